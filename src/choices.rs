@@ -1,0 +1,57 @@
+//! Numbering of the choices u (Eq. 3): primitives Q0..Q4, then one skill per
+//! feature (Eq. 2) in sensor order — light none/blue/green, floor
+//! white/blue/green, then one per cell. In the paper's world: Q5 no light,
+//! Q6 blue light, Q7 green light, Q8 white floor, Q9 blue floor, Q10 green
+//! floor, Q11..Q25 positions 0..14.
+
+use crate::world::{Action, Floor, Layout, Light};
+
+pub const PRIMITIVES: usize = Action::COUNT;
+
+/// A choice index u: `< PRIMITIVES` is a primitive, otherwise skill `u − PRIMITIVES`.
+pub type Choice = usize;
+
+pub fn choice_count(layout: Layout) -> usize {
+    PRIMITIVES + layout.features()
+}
+
+pub fn is_primitive(u: Choice) -> bool {
+    u < PRIMITIVES
+}
+
+/// The choice that pursues feature `f`.
+pub fn skill_choice(f: usize) -> Choice {
+    PRIMITIVES + f
+}
+
+/// What the feature of skill choice `u` is, in words: "blue floor", "position 4".
+pub fn feature_label(u: Choice) -> String {
+    let f = u - PRIMITIVES;
+    match f {
+        0..3 => format!("{} light", Light::ALL[f].name()),
+        3..6 => format!("{} floor", Floor::ALL[f - 3].name()),
+        _ => format!("position {}", f - 6),
+    }
+}
+
+/// The paper's comment for a choice: "Down", "Find blue panel", "Spatial location 0".
+pub fn description(u: Choice) -> String {
+    if is_primitive(u) {
+        return Action::from_index(u).name().to_string();
+    }
+    let f = u - PRIMITIVES;
+    match f {
+        0 => "Find no signal light".into(),
+        1 => "Find blue signal light".into(),
+        2 => "Find green signal light".into(),
+        3 => "Find white floor".into(),
+        4 => "Find blue panel".into(),
+        5 => "Find green panel".into(),
+        _ => format!("Spatial location {}", f - 6),
+    }
+}
+
+/// Short name: "Q9".
+pub fn name(u: Choice) -> String {
+    format!("Q{u}")
+}

@@ -1,0 +1,199 @@
+//! The whole experiment as one serde type tree (JSON, versioned). Defaults
+//! reproduce the paper; `validate` names the field and the allowed range of
+//! anything out of bounds.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{ConfigError, check_int, check_range};
+use crate::rules::{MAX_REWARD, RuleSet};
+use crate::world::WorldConfig;
+
+/// The configuration format this build reads and writes.
+pub const CONFIG_VERSION: u32 = 1;
+/// Longest phase accepted (steps).
+pub const MAX_PHASE_STEPS: u64 = 1_000_000_000_000;
+/// Most phases accepted.
+pub const MAX_PHASES: usize = 16;
+/// Caps on the skill caps themselves.
+pub const MAX_SKILL_STEPS: u32 = 10_000;
+pub const MAX_DEPTH: u32 = 16;
+
+/// Which learner drives the animat.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum LearnerKind {
+    #[default]
+    Nested,
+    /// Plain Q-learning over the 5 primitives on the same state, with r_EXT.
+    Flat,
+}
+
+/// How a skill call of K primitive steps is discounted (Eq. 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Discount {
+    /// Semi-Markov: R = Σ γ^k r_k inside the call, bootstrap with γ^K (default, measured).
+    #[default]
+    Smdp,
+    /// The paper's literal form: undiscounted sum inside the call, one γ per decision.
+    PerDecision,
+}
+
+/// Where r_EXT enters r_TOTAL (Eq. 10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ExternalReward {
+    /// Once, at the level that issued the primitive (default).
+    #[default]
+    Once,
+    /// The literal reading: every level adds the arrival step's r_EXT again.
+    EveryLevel,
+}
+
+/// Learner parameters. Greek letters as in the paper.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LearnerConfig {
+    pub kind: LearnerKind,
+    /// η_Q, Eq. 12.
+    pub eta_q: f64,
+    /// η_B, Eq. 15.
+    pub eta_b: f64,
+    /// γ, Eq. 11.
+    pub gamma: f64,
+    /// C, the cost of a primitive (Eq. 9).
+    pub cost: f64,
+    /// R_FEAT, Eq. 7.
+    pub r_feat: f64,
+    /// κ, the weight of the recency exploration bonus E = κ·√(n − n_last).
+    pub kappa: f64,
+    /// A skill invocation is aborted after this many primitive steps.
+    pub max_skill_steps: u32,
+    /// Most skills on the call stack at once.
+    pub max_depth: u32,
+    /// w_B, the weight of B in a skill's choice (Eq. 8 with B included).
+    pub bottom_up_weight: f64,
+    pub discount: Discount,
+    pub external_reward: ExternalReward,
+    /// Skills already on the stack may not be chosen (default); `false` allows
+    /// self-invocation within the depth cap, as the paper permits.
+    pub mask_stack: bool,
+}
+
+impl Default for LearnerConfig {
+    fn default() -> Self {
+        LearnerConfig {
+            kind: LearnerKind::Nested,
+            eta_q: 0.2,
+            eta_b: 0.01,
+            gamma: 0.9,
+            cost: 1.0,
+            r_feat: 1.0,
+            kappa: 0.1,
+            max_skill_steps: 50,
+            max_depth: 5,
+            bottom_up_weight: 1.0,
+            discount: Discount::Smdp,
+            external_reward: ExternalReward::Once,
+            mask_stack: true,
+        }
+    }
+}
+
+impl LearnerConfig {
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check_range("learner.eta_q", self.eta_q, 0.0, 1.0)?;
+        check_range("learner.eta_b", self.eta_b, 0.0, 1.0)?;
+        if !(self.gamma.is_finite() && self.gamma >= 0.0 && self.gamma < 1.0) {
+            return Err(ConfigError::new("learner.gamma", format!("must be a number in [0, 1), got {}", self.gamma)));
+        }
+        check_range("learner.cost", self.cost, 0.0, MAX_REWARD)?;
+        check_range("learner.r_feat", self.r_feat, 0.0, MAX_REWARD)?;
+        check_range("learner.kappa", self.kappa, 0.0, 100.0)?;
+        check_int("learner.max_skill_steps", self.max_skill_steps, 1, MAX_SKILL_STEPS)?;
+        check_int("learner.max_depth", self.max_depth, 0, MAX_DEPTH)?;
+        check_range("learner.bottom_up_weight", self.bottom_up_weight, 0.0, 10.0)?;
+        Ok(())
+    }
+}
+
+/// A stretch of the run under one rule set. Phases run in order on the same
+/// learner (nothing is reset between them: the §3.3 transfer experiment).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Phase {
+    pub name: String,
+    pub steps: u64,
+    pub rules: RuleSet,
+}
+
+/// One experiment: world, rules over time, learner and seed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    pub version: u32,
+    /// The preset this configuration started from, for labelling only.
+    #[serde(default)]
+    pub preset: Option<String>,
+    #[serde(default)]
+    pub seed: u64,
+    #[serde(default)]
+    pub world: WorldConfig,
+    #[serde(default)]
+    pub learner: LearnerConfig,
+    pub phases: Vec<Phase>,
+}
+
+impl Config {
+    /// Total steps over all phases.
+    pub fn total_steps(&self) -> u64 {
+        self.phases.iter().map(|p| p.steps).sum()
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if self.version != CONFIG_VERSION {
+            return Err(ConfigError::new(
+                "version",
+                format!("this build reads version {CONFIG_VERSION}, got {}", self.version),
+            ));
+        }
+        if let Some(p) = &self.preset {
+            if p.chars().count() > 32 {
+                return Err(ConfigError::new("preset", "must be at most 32 characters"));
+            }
+        }
+        self.world.validate()?;
+        self.learner.validate()?;
+        if self.phases.is_empty() || self.phases.len() > MAX_PHASES {
+            return Err(ConfigError::new(
+                "phases",
+                format!("must list 1 to {MAX_PHASES} phases, got {}", self.phases.len()),
+            ));
+        }
+        for (i, p) in self.phases.iter().enumerate() {
+            let field = format!("phases[{i}]");
+            if p.name.chars().count() > 32 {
+                return Err(ConfigError::new(format!("{field}.name"), "must be at most 32 characters"));
+            }
+            check_int(&format!("{field}.steps"), p.steps, 0, MAX_PHASE_STEPS)?;
+            p.rules.validate(&format!("{field}.rules"), self.world.cells())?;
+        }
+        Ok(())
+    }
+
+    /// Parses and validates JSON. Errors name the offending field.
+    pub fn from_json(text: &str) -> Result<Config, ConfigError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let config: Config = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let field = if path == "." { String::new() } else { path };
+            ConfigError::new(field, e.into_inner().to_string())
+        })?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a Config always serialises")
+    }
+}

@@ -1,0 +1,53 @@
+//! The one error type a user can cause: a configuration value out of range.
+
+use std::fmt;
+
+/// A refused input. `field` is the dotted path of the offending value
+/// (`learner.eta_q`, `world.configurations[1].panels[0].cell`), `message` says
+/// what is allowed and what was given.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ConfigError {
+    pub field: String,
+    pub message: String,
+}
+
+impl ConfigError {
+    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+        ConfigError { field: field.into(), message: message.into() }
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.field.is_empty() {
+            write!(f, "{}", self.message)
+        } else {
+            write!(f, "{}: {}", self.field, self.message)
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+/// Checks that `value` is finite and in `[lo, hi]`.
+pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(ConfigError::new(field, format!("must be a number in [{lo}, {hi}], got {value}")))
+    }
+}
+
+/// Checks that an integer is in `[lo, hi]`.
+pub(crate) fn check_int<T: PartialOrd + fmt::Display + Copy>(
+    field: &str,
+    value: T,
+    lo: T,
+    hi: T,
+) -> Result<(), ConfigError> {
+    if value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(ConfigError::new(field, format!("must be an integer in [{lo}, {hi}], got {value}")))
+    }
+}

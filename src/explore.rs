@@ -1,0 +1,51 @@
+//! Recency-based exploration (paper ref. [13], DESIGN §3):
+//! E^f(x, u) = κ·√(n^f(x) − n_last^f(x, u)), where n^f(x) counts the choices
+//! chooser f has made in state x and n_last^f(x, u) is that count when f last
+//! chose u there. Counting per (chooser, state) rather than global time keeps
+//! the bonus from swamping learning in rarely visited states (measured in the
+//! prototype, DESIGN §3). √ is correctly rounded in IEEE 754, so the bonus is
+//! bit-identical on every platform.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Recency {
+    choices: usize,
+    states: usize,
+    /// n^f(x), `[chooser][state]`.
+    visits: Vec<u32>,
+    /// n_last^f(x, u), `[chooser][state][choice]`.
+    last: Vec<u32>,
+}
+
+impl Recency {
+    pub fn new(choosers: usize, states: usize, choices: usize) -> Recency {
+        Recency { choices, states, visits: vec![0; choosers * states], last: vec![0; choosers * states * choices] }
+    }
+
+    /// Adds κ·√(n − n_last) to each score.
+    #[inline]
+    pub fn add_bonus(&self, chooser: usize, x: usize, kappa: f64, scores: &mut [f64]) {
+        let cs = chooser * self.states + x;
+        let n = self.visits[cs];
+        let last = &self.last[cs * self.choices..][..self.choices];
+        for (s, &l) in scores.iter_mut().zip(last) {
+            *s += kappa * f64::from(n - l).sqrt();
+        }
+    }
+
+    /// Notes that `chooser` chose `u` in `x`. Counts saturate rather than wrap,
+    /// so a run of any length keeps every difference non-negative.
+    #[inline]
+    pub fn note(&mut self, chooser: usize, x: usize, u: usize) {
+        let cs = chooser * self.states + x;
+        let n = self.visits[cs].saturating_add(1);
+        self.visits[cs] = n;
+        self.last[cs * self.choices + u] = n;
+    }
+
+    /// How many choices `chooser` has made in `x`.
+    pub fn visits(&self, chooser: usize, x: usize) -> u32 {
+        self.visits[chooser * self.states + x]
+    }
+}

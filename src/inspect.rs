@@ -1,0 +1,243 @@
+//! What the views show of a nested learner: greedy traces in the paper's
+//! table format (Tables 1–4), the emergent structure graph (Figs. 8–10), each
+//! skill's greedy policy over the grid, and the bottom-up responses (Fig. 7).
+//! Everything here runs on copies with learning frozen.
+
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+use serde::Serialize;
+
+use crate::choices::{self, Choice, PRIMITIVES, is_primitive};
+use crate::error::{ConfigError, check_int};
+use crate::nested::{Nested, Observer};
+use crate::rules::RuleSet;
+use crate::world::{Floor, Light, Sensors, StateId, Transition, World};
+
+/// One line of a trace table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Command {
+    /// 1 for the top-level choice, as in the paper's "Level Down" column.
+    pub depth: usize,
+    pub choice: Choice,
+    pub comment: String,
+}
+
+/// A greedy rollout of one top-level choice (Tables 1–4).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Trace {
+    pub top: Choice,
+    /// The configuration's name ("World1").
+    pub world: String,
+    pub start: u32,
+    pub light: Light,
+    pub commands: Vec<Command>,
+    /// Primitive steps the top-level choice took.
+    pub steps: u32,
+    /// Whether it ended on its feature (false: aborted by the step cap).
+    pub reached: bool,
+}
+
+impl Trace {
+    /// The deepest level reached.
+    pub fn depth(&self) -> usize {
+        self.commands.iter().map(|c| c.depth).max().unwrap_or(0)
+    }
+
+    /// The choices made at depth 2, in order: the sub-skills (or primitives)
+    /// the top-level skill delegated to.
+    pub fn second_level(&self) -> Vec<Choice> {
+        self.commands.iter().filter(|c| c.depth == 2).map(|c| c.choice).collect()
+    }
+
+    /// The table as the paper prints it.
+    pub fn table(&self) -> String {
+        let mut s = String::from("Level Down\tCommand\tComments\n");
+        for c in &self.commands {
+            let arrow = format!("{}>", "-".repeat(c.depth));
+            s.push_str(&format!("{}\t{} Q{}\t{}\n", c.depth, arrow, c.choice, c.comment));
+        }
+        s
+    }
+}
+
+struct TraceRecorder {
+    commands: Vec<Command>,
+    top_reached: bool,
+}
+
+impl Observer for TraceRecorder {
+    fn invoke(&mut self, depth: usize, _parent: Option<Choice>, choice: Choice) {
+        self.commands.push(Command { depth, choice, comment: choices::description(choice) });
+    }
+    fn ended(&mut self, _choice: Choice, reached: bool) {
+        self.top_reached = reached;
+    }
+}
+
+/// The light a trace of `top` runs under by default: for a floor-colour skill
+/// the light of that colour (the task it serves), else the first light.
+pub fn default_light_index(world: &World, top: Choice) -> usize {
+    let lights = &world.config().lights;
+    let wanted = match top.checked_sub(PRIMITIVES) {
+        Some(4) => Some(Light::Blue),
+        Some(5) => Some(Light::Green),
+        _ => None,
+    };
+    wanted.and_then(|w| lights.iter().position(|&l| l == w)).unwrap_or(0)
+}
+
+/// The greedy trace of top-level choice `top` from cell `start` under
+/// configuration `configuration` and light `lights[light_index]`.
+pub fn trace(
+    nested: &Nested,
+    world: &World,
+    rules: &RuleSet,
+    top: Choice,
+    configuration: usize,
+    start: u32,
+    light_index: usize,
+) -> Result<Trace, ConfigError> {
+    check_int("top", top, 0, nested.model.choices - 1)?;
+    let mut w = world.clone();
+    w.place(start, configuration, light_index)?;
+    let light = w.light();
+    let mut rt = nested.runtime.fresh_copy();
+    rt.forced_top = Some(top);
+    let mut rec = TraceRecorder { commands: Vec::new(), top_reached: is_primitive(top) };
+    let mut steps = 0;
+    // The top-level choice ends within max_skill_steps: the cap aborts it.
+    loop {
+        nested.greedy_step(&mut rt, &mut w, rules, &mut rec);
+        steps += 1;
+        if rt.stack.is_empty() {
+            break;
+        }
+    }
+    if rec.top_reached {
+        if let Some(last) = rec.commands.last_mut() {
+            last.comment.push_str(" and at goal");
+        }
+    }
+    Ok(Trace {
+        top,
+        world: w.config().configurations[configuration].name.clone(),
+        start,
+        light,
+        commands: rec.commands,
+        steps,
+        reached: rec.top_reached,
+    })
+}
+
+/// An edge of the structure graph: `parent` (None = the top level) invoked `child`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Edge {
+    pub parent: Option<Choice>,
+    pub child: Choice,
+    pub count: u64,
+}
+
+/// The emergent hierarchy seen in a greedy rollout (Figs. 8–10).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Structure {
+    /// Edges by use, most used first.
+    pub edges: Vec<Edge>,
+    /// Per choice: the shallowest depth it was invoked at (1 = top level).
+    pub depth: Vec<Option<usize>>,
+    /// Mean r_EXT per step of the rollout.
+    pub reward_per_step: f64,
+    pub steps: u64,
+}
+
+struct StructureRecorder {
+    choices: usize,
+    /// `counts[(parent + 1) · choices + child]`, parent −1 = top level.
+    counts: Vec<u64>,
+    depth: Vec<Option<usize>>,
+    reward: f64,
+}
+
+impl Observer for StructureRecorder {
+    fn invoke(&mut self, depth: usize, parent: Option<Choice>, child: Choice) {
+        let p = parent.map_or(0, |p| p + 1);
+        self.counts[p * self.choices + child] += 1;
+        let d = &mut self.depth[child];
+        *d = Some(d.map_or(depth, |d| d.min(depth)));
+    }
+    fn stepped(&mut self, tr: &Transition) {
+        self.reward += tr.reward;
+    }
+}
+
+/// Runs the greedy policy for `steps` steps on a copy of `world` and records
+/// which choice invoked which.
+pub fn structure(nested: &Nested, world: &World, rules: &RuleSet, steps: u64) -> Structure {
+    let nc = nested.model.choices;
+    let mut rec = StructureRecorder { choices: nc, counts: vec![0; (nc + 1) * nc], depth: vec![None; nc], reward: 0.0 };
+    let mut w = world.clone();
+    let mut rt = nested.runtime.fresh_copy();
+    for _ in 0..steps {
+        nested.greedy_step(&mut rt, &mut w, rules, &mut rec);
+    }
+    let mut edges: Vec<Edge> = rec
+        .counts
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| **c > 0)
+        .map(|(i, &count)| Edge { parent: (i / nc).checked_sub(1), child: i % nc, count })
+        .collect();
+    edges.sort_by(|a, b| b.count.cmp(&a.count).then((a.parent, a.child).cmp(&(b.parent, b.child))));
+    Structure {
+        edges,
+        depth: rec.depth,
+        reward_per_step: if steps == 0 { 0.0 } else { rec.reward / steps as f64 },
+        steps,
+    }
+}
+
+/// A skill's greedy choice in one cell.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PolicyCell {
+    pub cell: u32,
+    /// `None` where the skill's feature already holds (it would be done).
+    pub choice: Option<Choice>,
+    /// max_u Q^f(x, u) over the choices available there.
+    pub value: f64,
+}
+
+/// Skill `skill`'s greedy choice and value in every cell, under light `light`
+/// with the floors of configuration `configuration`.
+pub fn policy(
+    nested: &Nested,
+    world: &World,
+    skill: Choice,
+    light: Light,
+    configuration: usize,
+) -> Result<Vec<PolicyCell>, ConfigError> {
+    check_int("skill", skill, PRIMITIVES, nested.model.choices - 1)?;
+    check_int("configuration", configuration, 0, world.config().configurations.len() - 1)?;
+    let layout = world.layout();
+    let mut rng = Pcg64Mcg::seed_from_u64(0);
+    Ok((0..layout.cells as u32)
+        .map(|cell| {
+            let x = layout.state_id(Sensors { light, floor: world.floor_at(configuration, cell), position: cell });
+            if nested.model.holds(skill, x) {
+                PolicyCell { cell, choice: None, value: 0.0 }
+            } else {
+                let (choice, value) = nested.greedy_choice(skill, x, &mut rng);
+                PolicyCell { cell, choice: Some(choice), value }
+            }
+        })
+        .collect())
+}
+
+/// The start state under light `light` in configuration `configuration`.
+pub fn start_state(world: &World, light: Light, configuration: usize) -> StateId {
+    let start = world.config().start;
+    world.layout().state_id(Sensors { light, floor: world.floor_at(configuration, start), position: start })
+}
+
+/// The floor of `cell` under each configuration, for views.
+pub fn floors(world: &World, configuration: usize) -> Vec<Floor> {
+    (0..world.layout().cells as u32).map(|c| world.floor_at(configuration, c)).collect()
+}

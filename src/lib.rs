@@ -1,0 +1,40 @@
+//! # nestedq — Nested Q-learning (Digney, SAB 1996)
+//!
+//! A pure-Rust engine for the paper's gridworld and learner: no I/O, no
+//! JavaScript bindings. The CLI (`src/main.rs`) and the browser build are thin
+//! layers over [`Simulation`].
+//!
+//! Where each of the paper's equations lives:
+//! - Eqs. 1–3 (features, choices): [`choices`], [`world::Layout::features_of`]
+//! - Eq. 7 (r_FEAT), Eqs. 8–15 (choice, rewards, Q and B learning): [`nested`]
+//! - the recency exploration E of Eq. 8: [`explore`]
+//! - Eqs. 16–18 (the tasks): [`presets`]
+//!
+//! ```
+//! use nestedq::{presets, Simulation};
+//! let mut config = presets::preset("eq16").unwrap();
+//! config.phases[0].steps = 20_000;
+//! let mut sim = Simulation::new(&config).unwrap();
+//! sim.run(20_000);
+//! assert_eq!(sim.steps(), 20_000);
+//! ```
+
+pub mod choices;
+pub mod config;
+pub mod error;
+pub mod explore;
+pub mod flat;
+pub mod history;
+pub mod inspect;
+pub mod nested;
+pub mod presets;
+pub mod rules;
+pub mod select;
+pub mod sim;
+pub mod stats;
+pub mod summary;
+pub mod world;
+
+pub use config::Config;
+pub use error::ConfigError;
+pub use sim::Simulation;

@@ -1,0 +1,222 @@
+//! `nestedq`: headless runs of the Nested Q-learning engine.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use nestedq::config::{Config, LearnerKind};
+use nestedq::inspect;
+use nestedq::presets::{self, PRESETS};
+use nestedq::summary::{self, RunSummary};
+use nestedq::world::Light;
+use nestedq::{ConfigError, Simulation, choices};
+
+#[derive(Parser)]
+#[command(name = "nestedq", version, about = "Nested Q-learning (Digney 1996) in the paper's gridworld")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// What to run: a preset, optionally replaced by a configuration file, with overrides.
+#[derive(clap::Args)]
+struct Experiment {
+    /// Preset: eq16, eq17, eq18, routes, transfer.
+    #[arg(long, default_value = "eq16", value_parser = clap::builder::PossibleValuesParser::new(PRESETS))]
+    preset: String,
+    /// A configuration JSON file (see `nestedq config`); replaces the preset.
+    #[arg(long)]
+    config: Option<std::path::PathBuf>,
+    /// Total training steps, shared among the phases in proportion to their
+    /// lengths [default: the preset's, e.g. 1,000,000 for eq16].
+    #[arg(long)]
+    steps: Option<u64>,
+    /// Seed of the run's PRNG [default: the configuration's, 1 for presets].
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Which learner.
+    #[arg(long, value_enum)]
+    learner: Option<LearnerArg>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum LearnerArg {
+    Nested,
+    Flat,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Train and report reward, bottom-up responses and traces.
+    Run {
+        #[command(flatten)]
+        experiment: Experiment,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Train, then print a skill's greedy trace as in the paper's Tables 1–4.
+    Trace {
+        #[command(flatten)]
+        experiment: Experiment,
+        /// The top-level choice to trace (9 = find blue panel, 10 = find green panel).
+        #[arg(long, default_value_t = 9)]
+        skill: usize,
+        /// The panel configuration, by name.
+        #[arg(long, default_value = "World1")]
+        world: String,
+        /// Start cell [default: the world's start].
+        #[arg(long)]
+        start: Option<u32>,
+        /// Signal light [default: the skill's colour for Q9/Q10, else the first light].
+        #[arg(long, value_enum)]
+        light: Option<LightArg>,
+    },
+    /// Print a preset's configuration as JSON, to edit and pass to --config.
+    Config {
+        #[arg(long, default_value = "eq16", value_parser = clap::builder::PossibleValuesParser::new(PRESETS))]
+        preset: String,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum LightArg {
+    None,
+    Blue,
+    Green,
+}
+
+impl Experiment {
+    fn config(&self) -> Result<Config, String> {
+        let mut config = match &self.config {
+            Some(path) => {
+                let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+                Config::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?
+            }
+            None => presets::preset(&self.preset).map_err(|e| e.to_string())?,
+        };
+        if let Some(seed) = self.seed {
+            config.seed = seed;
+        }
+        if let Some(l) = self.learner {
+            config.learner.kind = match l {
+                LearnerArg::Nested => LearnerKind::Nested,
+                LearnerArg::Flat => LearnerKind::Flat,
+            };
+        }
+        if let Some(steps) = self.steps {
+            share_steps(&mut config, steps);
+        }
+        config.validate().map_err(|e| e.to_string())?;
+        Ok(config)
+    }
+}
+
+/// Shares `steps` among the phases in proportion to their lengths; the last
+/// phase takes the remainder.
+fn share_steps(config: &mut Config, steps: u64) {
+    let old = config.total_steps().max(1) as u128;
+    let n = config.phases.len();
+    let mut given = 0;
+    for (i, p) in config.phases.iter_mut().enumerate() {
+        p.steps = if i + 1 == n { steps - given } else { (p.steps as u128 * steps as u128 / old) as u64 };
+        given += p.steps;
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Run { experiment, json } => {
+            let config = experiment.config()?;
+            let (_, s) = summary::run(&config).map_err(|e| e.to_string())?;
+            if json {
+                println!("{}", serde_json::to_string(&s).expect("summaries serialise"));
+            } else {
+                print_summary(&s);
+            }
+            Ok(())
+        }
+        Command::Trace { experiment, skill, world, start, light } => {
+            let config = experiment.config()?;
+            let (sim, _) = summary::run(&config).map_err(|e| e.to_string())?;
+            print!("{}", trace_text(&sim, skill, &world, start, light).map_err(|e| e.to_string())?);
+            Ok(())
+        }
+        Command::Config { preset } => {
+            println!("{}", presets::preset(&preset).map_err(|e| e.to_string())?.to_json());
+            Ok(())
+        }
+    }
+}
+
+fn trace_text(sim: &Simulation, skill: usize, world_name: &str, start: Option<u32>, light: Option<LightArg>) -> Result<String, ConfigError> {
+    let nested = sim.nested().ok_or_else(|| ConfigError::new("learner", "traces need the nested learner"))?;
+    let world = sim.world();
+    let wc = world.config();
+    let configuration = wc.configuration_index(world_name).ok_or_else(|| {
+        let names: Vec<_> = wc.configurations.iter().map(|c| c.name.as_str()).collect();
+        ConfigError::new("world", format!("no configuration \"{world_name}\"; one of {}", names.join(", ")))
+    })?;
+    let light_index = match light {
+        None => inspect::default_light_index(world, skill),
+        Some(l) => {
+            let l = match l {
+                LightArg::None => Light::None,
+                LightArg::Blue => Light::Blue,
+                LightArg::Green => Light::Green,
+            };
+            wc.lights.iter().position(|&x| x == l).ok_or_else(|| {
+                ConfigError::new("light", format!("the light sequence never shows {}", l.name()))
+            })?
+        }
+    };
+    let t = inspect::trace(nested, world, sim.rules(), skill, configuration, start.unwrap_or(wc.start), light_index)?;
+    Ok(format!(
+        "Skill Q{skill}: {} ({}, start {}, {} light)\n{}{} primitive steps, {}\n",
+        choices::description(skill),
+        t.world,
+        t.start,
+        t.light.name(),
+        t.table(),
+        t.steps,
+        if t.reached { "reached its feature" } else { "aborted by the step cap" }
+    ))
+}
+
+fn print_summary(s: &RunSummary) {
+    println!(
+        "{} learner, preset {}, seed {}, {} steps, {} task completions",
+        match s.learner {
+            LearnerKind::Nested => "nested",
+            LearnerKind::Flat => "flat",
+        },
+        s.preset.as_deref().unwrap_or("(custom)"),
+        s.seed,
+        s.steps,
+        s.completions
+    );
+    println!("external reward per step, last 10% of training: {:.3}", s.reward_per_step);
+    println!("external reward per step, greedy (10,000 steps): {:.3}", s.greedy_reward_per_step);
+    if let Some(bu) = &s.bottom_up {
+        println!(
+            "largest bottom-up response at the start: blue light Q{} ({:+.2}), green light Q{} ({:+.2})",
+            bu.blue.argmax, bu.blue.values[bu.blue.argmax], bu.green.argmax, bu.green.values[bu.green.argmax]
+        );
+    }
+    if let Some(traces) = &s.traces {
+        for t in traces {
+            let cmds: Vec<String> =
+                t.commands.iter().map(|c| format!("{}Q{}", "-".repeat(c.depth) + ">", c.choice)).collect();
+            println!("trace Q{} {} ({} light, {} steps): {}", t.top, t.world, t.light.name(), t.steps, cmds.join(" "));
+        }
+    }
+}

@@ -1,0 +1,185 @@
+//! A whole experiment in motion: world, current rules (by phase), learner.
+//! This is the API the CLI, the report and the browser drive.
+
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Config, LearnerConfig, LearnerKind};
+use crate::error::ConfigError;
+use crate::flat::Flat;
+use crate::nested::Nested;
+use crate::rules::RuleSet;
+use crate::stats::Stats;
+use crate::world::{Transition, World};
+
+/// The learner behind a simulation.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub enum Learner {
+    Nested(Box<Nested>),
+    Flat(Box<Flat>),
+}
+
+impl Learner {
+    pub fn stats(&self) -> &Stats {
+        match self {
+            Learner::Nested(n) => &n.stats,
+            Learner::Flat(f) => &f.stats,
+        }
+    }
+    pub fn as_nested(&self) -> Option<&Nested> {
+        match self {
+            Learner::Nested(n) => Some(n),
+            Learner::Flat(_) => None,
+        }
+    }
+}
+
+/// Independent streams from one seed (SplitMix64 finaliser), so the world's
+/// draws do not depend on how many draws the learner made.
+pub fn derive_seed(seed: u64, stream: u64) -> u64 {
+    let mut z = seed ^ stream.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+const WORLD_STREAM: u64 = 1;
+const LEARNER_STREAM: u64 = 2;
+const GREEDY_STREAM: u64 = 3;
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Simulation {
+    config: Config,
+    world: World,
+    learner: Learner,
+    /// The phase in force and the step it began at.
+    phase: usize,
+    phase_start: u64,
+    rules: RuleSet,
+    completions: u64,
+}
+
+impl Simulation {
+    pub fn new(config: &Config) -> Result<Simulation, ConfigError> {
+        config.validate()?;
+        let world = World::new(&config.world, derive_seed(config.seed, WORLD_STREAM))?;
+        let learner = new_learner(&world, &config.learner, config.seed);
+        Ok(Simulation {
+            rules: config.phases[0].rules.clone(),
+            config: config.clone(),
+            world,
+            learner,
+            phase: 0,
+            phase_start: 0,
+            completions: 0,
+        })
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+    pub fn learner(&self) -> &Learner {
+        &self.learner
+    }
+    pub fn nested(&self) -> Option<&Nested> {
+        self.learner.as_nested()
+    }
+    pub fn stats(&self) -> &Stats {
+        self.learner.stats()
+    }
+    /// Primitive steps taken.
+    pub fn steps(&self) -> u64 {
+        self.stats().steps
+    }
+    pub fn completions(&self) -> u64 {
+        self.completions
+    }
+    pub fn rules(&self) -> &RuleSet {
+        &self.rules
+    }
+    /// Index of the phase in force.
+    pub fn phase(&self) -> usize {
+        self.phase
+    }
+
+    /// One primitive step; moves to the next phase when this one is used up
+    /// (the last phase goes on for ever).
+    pub fn step(&mut self) -> Transition {
+        while self.phase + 1 < self.config.phases.len()
+            && self.steps() - self.phase_start >= self.config.phases[self.phase].steps
+        {
+            self.phase_start += self.config.phases[self.phase].steps;
+            self.phase += 1;
+            self.rules = self.config.phases[self.phase].rules.clone();
+        }
+        let tr = match &mut self.learner {
+            Learner::Nested(n) => n.step(&mut self.world, &self.rules),
+            Learner::Flat(f) => f.step(&mut self.world, &self.rules),
+        };
+        self.completions += tr.completed as u64;
+        tr
+    }
+
+    pub fn run(&mut self, steps: u64) {
+        for _ in 0..steps {
+            self.step();
+        }
+    }
+
+    /// Replaces the rules in force, keeping everything learned (DESIGN §2).
+    pub fn set_rules(&mut self, rules: RuleSet) -> Result<(), ConfigError> {
+        rules.validate("rules", self.world.layout().cells)?;
+        self.config.phases[self.phase].rules = rules.clone();
+        self.rules = rules;
+        Ok(())
+    }
+
+    /// Changes learner parameters live. Switching between nested and flat
+    /// needs a new simulation, so it is refused here.
+    pub fn set_learner_params(&mut self, params: LearnerConfig) -> Result<(), ConfigError> {
+        params.validate()?;
+        if params.kind != self.config.learner.kind {
+            return Err(ConfigError::new("learner.kind", "cannot change while running; start a new run"));
+        }
+        match &mut self.learner {
+            Learner::Nested(n) => n.model.set_params(&params),
+            Learner::Flat(f) => f.params = params.clone(),
+        }
+        self.config.learner = params;
+        Ok(())
+    }
+
+    /// Mean r_EXT per step of the greedy policy over `steps` steps, on a copy
+    /// of the world with learning frozen and exploration off.
+    pub fn greedy_reward_per_step(&self, steps: u64) -> f64 {
+        let mut world = self.world.clone();
+        let mut sum = 0.0;
+        match &self.learner {
+            Learner::Nested(n) => {
+                let mut rt = n.runtime.fresh_copy();
+                for _ in 0..steps {
+                    sum += n.greedy_step(&mut rt, &mut world, &self.rules, &mut ()).reward;
+                }
+            }
+            Learner::Flat(f) => {
+                let mut rng = Pcg64Mcg::seed_from_u64(derive_seed(self.config.seed, GREEDY_STREAM));
+                for _ in 0..steps {
+                    sum += f.greedy_step(&mut rng, &mut world, &self.rules).reward;
+                }
+            }
+        }
+        if steps == 0 { 0.0 } else { sum / steps as f64 }
+    }
+}
+
+fn new_learner(world: &World, params: &LearnerConfig, seed: u64) -> Learner {
+    let seed = derive_seed(seed, LEARNER_STREAM);
+    match params.kind {
+        LearnerKind::Nested => Learner::Nested(Box::new(Nested::new(world.layout(), params, seed))),
+        LearnerKind::Flat => Learner::Flat(Box::new(Flat::new(world.layout(), params, seed))),
+    }
+}
