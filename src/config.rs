@@ -50,6 +50,19 @@ pub enum ExternalReward {
     EveryLevel,
 }
 
+/// Which choices' bottom-up response B^u enters a skill's choice (Eq. 8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum BottomUpIn {
+    /// Every choice, primitives too (DESIGN's reading; a variant: a
+    /// primitive's B, the reward of one step, lures skills off their routes
+    /// into loops — see README "Fidelity notes").
+    All,
+    /// Skills only (default, measured).
+    #[default]
+    Skills,
+}
+
 /// Learner parameters. Greek letters as in the paper.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -71,8 +84,11 @@ pub struct LearnerConfig {
     pub max_skill_steps: u32,
     /// Most skills on the call stack at once.
     pub max_depth: u32,
-    /// w_B, the weight of B in a skill's choice (Eq. 8 with B included).
+    /// w_B, the weight of B in a skill's choice (Eq. 8 with B included; the
+    /// paper gives no weight; 2 measured best, see README "Fidelity notes").
     pub bottom_up_weight: f64,
+    /// Which choices w_B·B^u is added to inside skills.
+    pub bottom_up_in: BottomUpIn,
     pub discount: Discount,
     pub external_reward: ExternalReward,
     /// Skills already on the stack may not be chosen (default); `false` allows
@@ -92,7 +108,8 @@ impl Default for LearnerConfig {
             kappa: 0.1,
             max_skill_steps: 50,
             max_depth: 5,
-            bottom_up_weight: 1.0,
+            bottom_up_weight: 2.0,
+            bottom_up_in: BottomUpIn::Skills,
             discount: Discount::Smdp,
             external_reward: ExternalReward::Once,
             mask_stack: true,

@@ -10,7 +10,7 @@ use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::choices::{Choice, PRIMITIVES, choice_count, is_primitive};
-use crate::config::{Discount, ExternalReward, LearnerConfig};
+use crate::config::{BottomUpIn, Discount, ExternalReward, LearnerConfig};
 use crate::explore::Recency;
 use crate::rules::RuleSet;
 use crate::select::{self, low_bits};
@@ -96,6 +96,8 @@ pub struct Model {
     /// Per state: the skill choices whose feature holds there.
     holding: Vec<u128>,
     skills_mask: u128,
+    /// Per choice: the weight of B^u in a skill's choice (w_B or 0).
+    bottom_up_weight: Vec<f64>,
 }
 
 impl Model {
@@ -111,6 +113,7 @@ impl Model {
             gamma_pow: Vec::new(),
             holding,
             skills_mask: low_bits(choices) & !low_bits(PRIMITIVES),
+            bottom_up_weight: Vec::new(),
         };
         m.set_params(params);
         m
@@ -125,6 +128,12 @@ impl Model {
             p *= params.gamma;
         }
         self.gamma_pow = g;
+        self.bottom_up_weight = (0..self.choices)
+            .map(|u| match params.bottom_up_in {
+                BottomUpIn::Skills if is_primitive(u) => 0.0,
+                _ => params.bottom_up_weight,
+            })
+            .collect();
     }
 
     pub fn skills(&self) -> usize {
@@ -274,8 +283,7 @@ fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, explore: bool, 
         scores.copy_from_slice(b);
     } else {
         let q = &t.q[((chooser - 1) * m.layout.states() + x as usize) * nc..][..nc];
-        let w = m.params.bottom_up_weight;
-        for ((s, &q), &b) in scores.iter_mut().zip(q).zip(b) {
+        for (((s, &q), &b), &w) in scores.iter_mut().zip(q).zip(b).zip(&m.bottom_up_weight) {
             *s = q + w * b;
         }
     }
