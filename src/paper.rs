@@ -66,3 +66,47 @@ pub fn functional_count(s: &RunSummary) -> usize {
 pub fn exact_count(s: &RunSummary) -> usize {
     shapes(s).iter().filter(|(_, sh)| sh.exact).count()
 }
+
+pub const POSITION_4: Choice = 15;
+pub const POSITION_9: Choice = 20;
+
+/// §3.2 (Fig. 9): whether Q15 (from 14, under the blue light that cues it) or
+/// Q25 (from 4, under green) calls Q20 — the cell between 4 and 14 — and then
+/// needs a single further step of its own, in a `routes` run.
+pub fn routes_built_on_9(sim: &crate::Simulation) -> bool {
+    let Some(n) = sim.nested() else { return false };
+    let w = sim.world();
+    let light = |l| w.config().lights.iter().position(|&x| x == l).unwrap_or(0);
+    [(POSITION_4, 14, light(crate::world::Light::Blue)), (POSITION_14, 4, light(crate::world::Light::Green))]
+        .iter()
+        .any(|&(skill, from, light)| {
+            let Ok(t) = crate::inspect::trace(n, w, sim.rules(), skill, 0, from, light) else { return false };
+            let calls = t.second_level();
+            t.reached && calls.first() == Some(&POSITION_9) && calls.len() == 2 && crate::choices::is_primitive(calls[1])
+        })
+}
+
+/// When a choice was mastered, from its performance curve (Figs. 5–6): the
+/// first step from which the mean performance over the next `WINDOW` buckets
+/// has covered three quarters of the way from its first level (the first
+/// `WINDOW` buckets) to its final level (the last tenth of the curve).
+/// Scale-free, so skills of different path lengths compare fairly. `None` if
+/// it never performed or never improved.
+pub fn mastery_step(curve: &[crate::history::Point]) -> Option<u64> {
+    const WINDOW: usize = 8;
+    let mean = |ps: &[crate::history::Point]| {
+        let (n, s) = ps.iter().fold((0u64, 0.0), |(n, s), p| (n + p.count, s + p.mean.unwrap_or(0.0) * p.count as f64));
+        (n > 0).then(|| s / n as f64)
+    };
+    if curve.len() < 2 * WINDOW {
+        return None;
+    }
+    let first = mean(&curve[..WINDOW])?;
+    let fin = mean(&curve[curve.len() - curve.len() / 10..])?;
+    if fin <= first {
+        return None;
+    }
+    (0..curve.len() - WINDOW)
+        .find(|&i| mean(&curve[i..i + WINDOW]).is_some_and(|m| (m - first) >= 0.75 * (fin - first)))
+        .map(|i| curve[i].start)
+}

@@ -3,7 +3,7 @@
 use crate::config::{CONFIG_VERSION, Config, LearnerConfig, Phase};
 use crate::error::ConfigError;
 use crate::rules::{Completion, Rule, RuleSet};
-use crate::world::{Configuration, Floor, Light, WorldConfig};
+use crate::world::{Configuration, Floor, Light, Placement, WorldConfig};
 
 /// Every preset name, in the order the paper introduces them.
 pub const PRESETS: [&str; 5] = ["eq16", "eq17", "eq18", "routes", "transfer"];
@@ -69,7 +69,10 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
         "eq18" => vec![phase("eq18", EQ_STEPS, eq18())],
         "routes" => {
             // The routes task is about positions only: no panels to distract.
+            // The animat stays where it completed, so it shuttles 4 ↔ 14
+            // through 9, the cell "directly between" them.
             world.configurations = vec![Configuration { name: "Plain".into(), panels: vec![] }];
+            world.after_completion = Placement::Stay;
             vec![phase("routes", ROUTES_STEPS, routes())]
         }
         "transfer" => vec![
