@@ -1,1 +1,87 @@
-fn main() {}
+//! Primitive steps per second: the nested learner and the flat baseline on
+//! `eq16`, each after 200,000 steps of training (so the hierarchy exists),
+//! and a plain hand-written flat Q-learning loop on the same world as the
+//! in-process baseline the README quotes ratios against.
+//!
+//!     cargo bench --bench steps
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use nestedq::config::LearnerKind;
+use nestedq::{Simulation, presets};
+use std::hint::black_box;
+
+const BATCH: u64 = 100_000;
+
+fn trained(kind: LearnerKind) -> Simulation {
+    let mut c = presets::preset("eq16").unwrap();
+    c.learner.kind = kind;
+    let mut sim = Simulation::new(&c).unwrap();
+    sim.run(200_000);
+    sim
+}
+
+/// The reference point: ε-free greedy-with-counter flat Q-learning written
+/// inline over arrays, no engine types (what "a plain hand-written flat Q
+/// loop" means in the issue).
+fn plain_flat_loop(q: &mut [f64; 135 * 5], pos: &mut usize, light: &mut usize, config: &mut usize, rng: &mut u64, steps: u64) -> f64 {
+    let mut total = 0.0;
+    for _ in 0..steps {
+        let floor = |c: usize, p: usize| match (c, p) {
+            (0, 0) | (1, 14) => 2,
+            (0, 14) | (1, 0) => 1,
+            _ => 0,
+        };
+        let x = ((*light + 1) * 3 + floor(*config, *pos)) * 15 + *pos;
+        *rng ^= *rng << 13;
+        *rng ^= *rng >> 7;
+        *rng ^= *rng << 17;
+        let a = if *rng % 10 == 0 { (*rng >> 8) as usize % 5 } else {
+            let row = &q[x * 5..x * 5 + 5];
+            (0..5).fold(0, |b, i| if row[i] > row[b] { i } else { b })
+        };
+        let (col, r) = (*pos % 5, *pos / 5);
+        *pos = match a {
+            0 if r < 2 => *pos + 5,
+            1 if r > 0 => *pos - 5,
+            2 if col > 0 => *pos - 1,
+            3 if col < 4 => *pos + 1,
+            _ => *pos,
+        };
+        let f = floor(*config, *pos);
+        let reward = match (*light, f) {
+            (0, 1) => 2.0,
+            (1, 2) => 4.0,
+            _ => -1.0,
+        };
+        let done = (*light == 0 && f == 1) || (*light == 1 && f == 2);
+        let xa = ((*light + 1) * 3 + f) * 15 + *pos;
+        if done {
+            *light ^= 1;
+            *config = (*rng >> 20) as usize & 1;
+            *pos = 10;
+        }
+        let xn = if done { ((*light + 1) * 3 + floor(*config, *pos)) * 15 + *pos } else { xa };
+        let next = q[xn * 5..xn * 5 + 5].iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        q[x * 5 + a] += 0.2 * (reward + 0.9 * next - q[x * 5 + a]);
+        total += reward;
+    }
+    total
+}
+
+fn steps(c: &mut Criterion) {
+    let mut g = c.benchmark_group("steps");
+    g.throughput(Throughput::Elements(BATCH));
+    g.sample_size(20);
+    let mut q = [0.0; 135 * 5];
+    let (mut pos, mut light, mut config, mut rng) = (10, 0, 0, 0x9E37_79B9_7F4A_7C15u64);
+    g.bench_function("plain_flat_loop", |b| {
+        b.iter(|| black_box(plain_flat_loop(&mut q, &mut pos, &mut light, &mut config, &mut rng, BATCH)))
+    });
+    let mut flat = trained(LearnerKind::Flat);
+    g.bench_function("flat", |b| b.iter(|| flat.run(black_box(BATCH))));
+    let mut nested = trained(LearnerKind::Nested);
+    g.bench_function("nested", |b| b.iter(|| nested.run(black_box(BATCH))));
+    g.finish();
+}
+
+criterion_group!(benches, steps);
+criterion_main!(benches);

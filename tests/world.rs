@@ -85,6 +85,29 @@ fn up_adds_a_row_down_removes_one_left_and_right_change_the_column_stay_stays() 
 }
 
 #[test]
+fn every_move_from_every_cell_reaches_its_neighbour_or_stays_at_an_edge() {
+    let rules = never_completes();
+    let (w, h) = (5u32, 3u32);
+    for cell in 0..w * h {
+        let (col, row) = (cell % w, cell / w);
+        for action in Action::ALL {
+            let (c, r) = match action {
+                Action::Up => (col, (row + 1).min(h - 1)),
+                Action::Down => (col, row.saturating_sub(1)),
+                Action::Left => (col.saturating_sub(1), row),
+                Action::Right => ((col + 1).min(w - 1), row),
+                Action::Stay => (col, row),
+            };
+            let mut world = paper_world(0);
+            world.place(cell, 0, 0).unwrap();
+            let tr = world.step(action, &rules);
+            assert_eq!(world.position(), r * w + c, "{action:?} from {cell}");
+            assert_eq!(sensed(&world, tr.arrival).position, r * w + c, "{action:?} from {cell}: arrival");
+        }
+    }
+}
+
+#[test]
 fn moves_use_the_grid_width_in_a_non_square_world() {
     // 4 columns × 6 rows; cell 9 = row 2, column 1.
     let config = WorldConfig {
