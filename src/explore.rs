@@ -12,15 +12,16 @@ use serde::{Deserialize, Serialize};
 pub struct Recency {
     choices: usize,
     states: usize,
-    /// n^f(x), `[chooser][state]`.
-    visits: Vec<u32>,
+    /// n^f(x), `[chooser][state]`. Counts are kept as f64 (exact up to 2^53)
+    /// so the bonus loop is a subtraction and a √ per lane, which vectorises.
+    visits: Vec<f64>,
     /// n_last^f(x, u), `[chooser][state][choice]`.
-    last: Vec<u32>,
+    last: Vec<f64>,
 }
 
 impl Recency {
     pub fn new(choosers: usize, states: usize, choices: usize) -> Recency {
-        Recency { choices, states, visits: vec![0; choosers * states], last: vec![0; choosers * states * choices] }
+        Recency { choices, states, visits: vec![0.0; choosers * states], last: vec![0.0; choosers * states * choices] }
     }
 
     /// Adds κ·√(n − n_last) to each score.
@@ -30,22 +31,24 @@ impl Recency {
         let n = self.visits[cs];
         let last = &self.last[cs * self.choices..][..self.choices];
         for (s, &l) in scores.iter_mut().zip(last) {
-            *s += kappa * f64::from(n - l).sqrt();
+            *s += kappa * (n - l).sqrt();
         }
     }
 
-    /// Notes that `chooser` chose `u` in `x`. Counts saturate rather than wrap,
-    /// so a run of any length keeps every difference non-negative.
+    /// Notes that `chooser` chose `u` in `x`. A count stops at 2^53 (where
+    /// f64 stops counting exactly) rather than drift, so every difference
+    /// stays a non-negative integer however long the run.
     #[inline]
     pub fn note(&mut self, chooser: usize, x: usize, u: usize) {
+        const LIMIT: f64 = 9_007_199_254_740_992.0; // 2^53
         let cs = chooser * self.states + x;
-        let n = self.visits[cs].saturating_add(1);
+        let n = (self.visits[cs] + 1.0).min(LIMIT);
         self.visits[cs] = n;
         self.last[cs * self.choices + u] = n;
     }
 
     /// How many choices `chooser` has made in `x`.
-    pub fn visits(&self, chooser: usize, x: usize) -> u32 {
+    pub fn visits(&self, chooser: usize, x: usize) -> f64 {
         self.visits[chooser * self.states + x]
     }
 }

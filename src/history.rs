@@ -15,8 +15,8 @@ struct Bucket {
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct History {
-    /// Steps per bucket (a power of two).
-    width: u64,
+    /// Steps per bucket is 2^shift.
+    shift: u32,
     /// `buckets[choice][i]` covers steps `[i·width, (i+1)·width)`.
     buckets: Vec<Vec<Bucket>>,
 }
@@ -34,20 +34,21 @@ pub struct Point {
 
 impl History {
     pub fn new(choices: usize) -> History {
-        History { width: 1, buckets: vec![Vec::new(); choices] }
+        History { shift: 0, buckets: vec![Vec::new(); choices] }
     }
 
+    /// Steps per bucket.
     pub fn width(&self) -> u64 {
-        self.width
+        1 << self.shift
     }
 
     /// Records that choice `u` returned `performance` at step `t`.
     #[inline]
     pub fn record(&mut self, u: usize, t: u64, performance: f64) {
-        let mut i = (t / self.width) as usize;
+        let mut i = (t >> self.shift) as usize;
         while i >= BUCKETS {
             self.merge();
-            i = (t / self.width) as usize;
+            i = (t >> self.shift) as usize;
         }
         let row = &mut self.buckets[u];
         if row.len() <= i {
@@ -65,17 +66,17 @@ impl History {
                 .collect();
             *row = merged;
         }
-        self.width *= 2;
+        self.shift += 1;
     }
 
     /// The curve of one choice, bucket by bucket up to step `now`.
     pub fn curve(&self, u: usize, now: u64) -> Vec<Point> {
-        let n = (now / self.width + 1).min(BUCKETS as u64) as usize;
+        let n = ((now >> self.shift) + 1).min(BUCKETS as u64) as usize;
         (0..n)
             .map(|i| {
                 let b = self.buckets[u].get(i).cloned().unwrap_or_default();
                 Point {
-                    start: i as u64 * self.width,
+                    start: (i as u64) << self.shift,
                     count: b.count,
                     mean: (b.count > 0).then(|| b.sum / b.count as f64),
                 }

@@ -1,12 +1,19 @@
 //! Masked argmax with seeded random tie-breaking, and masked max. A mask bit
-//! `u` set means choice `u` is available; at most 128 choices (the largest
+//! `u` set means choice `u` is available; at most 80 choices (the largest
 //! grid has 5 + 6 + 64 = 75).
 
 use rand::RngExt;
 use rand_pcg::Pcg64Mcg;
 
 /// Most choices any world can have.
-pub const MAX_CHOICES: usize = 128;
+pub const MAX_CHOICES: usize = 80;
+
+/// Whether bit `u` of `mask` is set, without a 128-bit variable shift.
+#[inline(always)]
+fn bit(mask: u128, u: usize) -> bool {
+    let word = if u < 64 { mask as u64 } else { (mask >> 64) as u64 };
+    word >> (u & 63) & 1 == 1
+}
 
 /// The available index with the largest score; equal maxima are broken
 /// uniformly at random with the run's RNG (drawn only when there is a tie).
@@ -16,10 +23,10 @@ pub fn argmax(scores: &[f64], available: u128, rng: &mut Pcg64Mcg) -> usize {
     let mut ties = [0u8; MAX_CHOICES];
     let mut count = 0usize;
     for (u, &s) in scores.iter().enumerate() {
-        if available >> u & 1 == 0 {
+        if !bit(available, u) {
             continue;
         }
-        if s > best || count == 0 {
+        if s > best {
             best = s;
             ties[0] = u as u8;
             count = 1;
@@ -37,7 +44,7 @@ pub fn argmax(scores: &[f64], available: u128, rng: &mut Pcg64Mcg) -> usize {
 pub fn max(values: &[f64], available: u128) -> f64 {
     let mut best = f64::NEG_INFINITY;
     for (u, &v) in values.iter().enumerate() {
-        if available >> u & 1 == 1 && v > best {
+        if bit(available, u) && v > best {
             best = v;
         }
     }

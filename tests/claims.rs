@@ -4,7 +4,6 @@
 //! spread, never at a single lucky seed.
 
 use nestedq::config::{Config, LearnerKind};
-use nestedq::inspect;
 use nestedq::paper::{self, FIND_BLUE, FIND_GREEN, NO_LIGHT, POSITION_0, POSITION_14};
 use nestedq::summary::{self, RunSummary};
 use nestedq::{Simulation, presets};
