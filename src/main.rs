@@ -162,9 +162,16 @@ fn trace_text(sim: &Simulation, skill: usize, world_name: &str, start: Option<u3
     let nested = sim.nested().ok_or_else(|| ConfigError::new("learner", "traces need the nested learner"))?;
     let world = sim.world();
     let wc = world.config();
+    let last = nested.model.choices - 1;
+    if skill > last {
+        return Err(ConfigError::new("--skill", format!("must be a choice in [0, {last}], got {skill}")));
+    }
+    if let Some(s) = start.filter(|&s| s as usize >= wc.cells()) {
+        return Err(ConfigError::new("--start", format!("must be a cell in [0, {}], got {s}", wc.cells() - 1)));
+    }
     let configuration = wc.configuration_index(world_name).ok_or_else(|| {
         let names: Vec<_> = wc.configurations.iter().map(|c| c.name.as_str()).collect();
-        ConfigError::new("world", format!("no configuration \"{world_name}\"; one of {}", names.join(", ")))
+        ConfigError::new("--world", format!("no configuration \"{world_name}\"; one of {}", names.join(", ")))
     })?;
     let light_index = match light {
         None => inspect::default_light_index(world, skill),
@@ -175,7 +182,7 @@ fn trace_text(sim: &Simulation, skill: usize, world_name: &str, start: Option<u3
                 LightArg::Green => Light::Green,
             };
             wc.lights.iter().position(|&x| x == l).ok_or_else(|| {
-                ConfigError::new("light", format!("the light sequence never shows {}", l.name()))
+                ConfigError::new("--light", format!("the light sequence never shows {}", l.name()))
             })?
         }
     };

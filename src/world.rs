@@ -293,6 +293,19 @@ impl Layout {
     }
 }
 
+/// Up is row + 1, Down row − 1 (rows count from the bottom); off the edge stays.
+fn grid_target(config: &WorldConfig, from: u32, action: Action) -> u32 {
+    let (w, h) = (config.width, config.height);
+    let (col, row) = (from % w, from / w);
+    match action {
+        Action::Up if row + 1 < h => from + w,
+        Action::Down if row > 0 => from - w,
+        Action::Left if col > 0 => from - 1,
+        Action::Right if col + 1 < w => from + 1,
+        _ => from,
+    }
+}
+
 /// The result of one primitive step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Transition {
@@ -315,6 +328,8 @@ pub struct World {
     layout: Layout,
     /// `floors[c][cell]` under configuration `c`.
     floors: Vec<Vec<Floor>>,
+    /// `moves[cell][action]`: where each action leads (no division per step).
+    moves: Vec<[u32; Action::COUNT]>,
     position: u32,
     configuration: usize,
     light_index: usize,
@@ -336,7 +351,9 @@ impl World {
                 f
             })
             .collect();
+        let moves = (0..cells as u32).map(|c| Action::ALL.map(|a| grid_target(config, c, a))).collect();
         Ok(World {
+            moves,
             config: config.clone(),
             layout: Layout { cells },
             floors,
@@ -388,16 +405,9 @@ impl World {
     }
 
     /// The cell a move leads to; a move off the edge leaves the animat in place.
+    #[inline]
     pub fn target(&self, from: u32, action: Action) -> u32 {
-        let (w, h) = (self.config.width, self.config.height);
-        let (col, row) = (from % w, from / w);
-        match action {
-            Action::Up if row + 1 < h => from + w,
-            Action::Down if row > 0 => from - w,
-            Action::Left if col > 0 => from - 1,
-            Action::Right if col + 1 < w => from + 1,
-            _ => from,
-        }
+        self.moves[from as usize][action as usize]
     }
 
     /// One primitive step under `rules` (DESIGN §1 ordering).
