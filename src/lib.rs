@@ -27,6 +27,7 @@ pub mod flat;
 pub mod history;
 pub mod inspect;
 pub mod nested;
+pub mod optimum;
 pub mod paper;
 pub mod presets;
 pub mod rules;
