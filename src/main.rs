@@ -213,6 +213,9 @@ fn print_summary(s: &RunSummary) {
     );
     println!("external reward per step, last 10% of training: {:.3}", s.reward_per_step);
     println!("external reward per step, greedy (10,000 steps): {:.3}", s.greedy_reward_per_step);
+    if let Some(o) = s.optimum_reward_per_step {
+        println!("optimum reward per step for these rules and world: {o:.3}");
+    }
     if let Some(bu) = &s.bottom_up {
         println!(
             "largest bottom-up response at the start: blue light Q{} ({:+.2}), green light Q{} ({:+.2})",

@@ -65,6 +65,9 @@ pub struct RunSummary {
     pub reward_per_step: f64,
     /// Mean r_EXT per step over 10,000 greedy steps, learning frozen.
     pub greedy_reward_per_step: f64,
+    /// The best achievable reward per step under the final rules
+    /// ([`crate::optimum`]); `null` when the world is too large to solve.
+    pub optimum_reward_per_step: Option<f64>,
     pub completions: u64,
     pub choices: Vec<ChoiceSummary>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -142,6 +145,7 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
         learner: config.learner.kind,
         reward_per_step: stats.reward_per_step_since(window),
         greedy_reward_per_step: sim.greedy_reward_per_step(GREEDY_STEPS),
+        optimum_reward_per_step: crate::optimum::optimal_reward_per_step(&config.world, sim.rules()).ok(),
         completions: sim.completions(),
         choices,
         bottom_up,
