@@ -264,12 +264,8 @@ impl Nested {
         let avail = m.available(x, 1, 1 << skill);
         let mut scores = [0.0; select::MAX_CHOICES];
         let scores = &mut scores[..m.choices];
-        score_into(m, self.tables(), 1 + skill - PRIMITIVES, x, false, scores);
+        score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, scores);
         (select::argmax(scores, avail, rng), select::max(self.q_row(skill, x), avail))
-    }
-
-    fn tables(&self) -> &Tables {
-        &self.tables
     }
 }
 
