@@ -30,13 +30,13 @@ fn main() {
     let steps: Option<u64> = args.next().map(|s| s.parse().expect("steps"));
     let only: Option<String> = args.next();
     // Extra settings for exploring: NQ_SET="learner.kappa=0.05,learner.bottom_up_weight=2"
-    let extra: Vec<(String, serde_json::Value)> = std::env::var("NQ_SET")
+    let extra: Vec<(String, String)> = std::env::var("NQ_SET")
         .unwrap_or_default()
         .split(',')
         .filter(|s| !s.is_empty())
         .map(|kv| {
             let (k, v) = kv.split_once('=').expect("key=value");
-            (k.to_string(), serde_json::from_str::<serde_json::Value>(v).expect("JSON value"))
+            (k.to_string(), v.to_string())
         })
         .collect();
     println!("| setting | greedy reward/step (mean, min) | B argmax Q9/Q10 | all 4 traces functional | functional traces | exact Q11/Q25 traces | depth-2 sequences (most common) |");
@@ -60,15 +60,9 @@ fn main() {
                                     c.phases[0].steps = n;
                                 }
                                 apply(&mut c);
-                                let mut v = serde_json::to_value(&c).unwrap();
-                                for (k, x) in extra {
-                                    let mut slot = &mut v;
-                                    for part in k.split('.') {
-                                        slot = slot.get_mut(part).expect("known key");
-                                    }
-                                    *slot = x.clone();
+                                for (k, v) in extra {
+                                    c = c.with_setting(k, v).unwrap_or_else(|e| panic!("NQ_SET: {e}"));
                                 }
-                                let c: nestedq::Config = serde_json::from_value(v).unwrap();
                                 summary::run(&c).unwrap().1
                             })
                             .collect::<Vec<_>>()

@@ -210,6 +210,24 @@ impl Config {
         Ok(config)
     }
 
+    /// A copy with the value at dotted `path` (`learner.kappa`,
+    /// `world.after_completion`) replaced by `value`, given as JSON (`0.05`,
+    /// `"stay"`), and validated again.
+    pub fn with_setting(&self, path: &str, value: &str) -> Result<Config, ConfigError> {
+        let value: serde_json::Value =
+            serde_json::from_str(value).map_err(|e| ConfigError::new(path, format!("not a JSON value: {e}")))?;
+        let mut tree = serde_json::to_value(self).expect("a Config always serialises");
+        let mut slot = &mut tree;
+        for part in path.split('.') {
+            slot = slot.get_mut(part).ok_or_else(|| ConfigError::new(path, "no such setting"))?;
+        }
+        *slot = value;
+        let config: Config = serde_path_to_error::deserialize(tree)
+            .map_err(|e| ConfigError::new(e.path().to_string(), e.into_inner().to_string()))?;
+        config.validate()?;
+        Ok(config)
+    }
+
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a Config always serialises")
     }

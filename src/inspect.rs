@@ -77,13 +77,12 @@ impl Observer for TraceRecorder {
 /// The light a trace of `top` runs under by default: for a floor-colour skill
 /// the light of that colour (the task it serves), else the first light.
 pub fn default_light_index(world: &World, top: Choice) -> usize {
-    let lights = &world.config().lights;
     let wanted = match top.checked_sub(PRIMITIVES) {
         Some(4) => Some(Light::Blue),
         Some(5) => Some(Light::Green),
         _ => None,
     };
-    wanted.and_then(|w| lights.iter().position(|&l| l == w)).unwrap_or(0)
+    wanted.and_then(|w| world.config().light_index(w)).unwrap_or(0)
 }
 
 /// The greedy trace of top-level choice `top` from cell `start` under

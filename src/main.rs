@@ -181,7 +181,7 @@ fn trace_text(sim: &Simulation, skill: usize, world_name: &str, start: Option<u3
                 LightArg::Blue => Light::Blue,
                 LightArg::Green => Light::Green,
             };
-            wc.lights.iter().position(|&x| x == l).ok_or_else(|| {
+            wc.light_index(l).ok_or_else(|| {
                 ConfigError::new("--light", format!("the light sequence never shows {}", l.name()))
             })?
         }

@@ -76,7 +76,7 @@ pub const POSITION_9: Choice = 20;
 pub fn routes_built_on_9(sim: &crate::Simulation) -> bool {
     let Some(n) = sim.nested() else { return false };
     let w = sim.world();
-    let light = |l| w.config().lights.iter().position(|&x| x == l).unwrap_or(0);
+    let light = |l| w.config().light_index(l).unwrap_or(0);
     [(POSITION_4, 14, light(crate::world::Light::Blue)), (POSITION_14, 4, light(crate::world::Light::Green))]
         .iter()
         .any(|&(skill, from, light)| {

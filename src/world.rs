@@ -195,6 +195,11 @@ impl WorldConfig {
         (self.width * self.height) as usize
     }
 
+    /// Where `light` first appears in the light sequence.
+    pub fn light_index(&self, light: Light) -> Option<usize> {
+        self.lights.iter().position(|&l| l == light)
+    }
+
     /// Index of the configuration with this name.
     pub fn configuration_index(&self, name: &str) -> Option<usize> {
         self.configurations.iter().position(|c| c.name == name)

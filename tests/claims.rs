@@ -150,7 +150,7 @@ fn transfer_from_eq17_learns_eq18_faster_than_from_scratch_and_keeps_find_blue()
         s.phases[0].steps = PHASE;
         let mut scratch = Simulation::new(&s).unwrap();
         scratch.run(PHASE);
-        let scratch_reward = scratch.stats().reward_per_step_since(&nestedq::stats::Stats::new(26));
+        let scratch_reward = scratch.stats().reward_sum / PHASE as f64;
         println!("seed {seed}: first {PHASE} steps of eq18: transfer {transfer_reward:.3}, scratch {scratch_reward:.3}");
         faster += (transfer_reward > scratch_reward) as usize;
 

@@ -479,3 +479,16 @@ fn the_flat_learner_runs_and_its_summary_has_no_bottom_up_or_traces() {
     let (_, n) = summary::run(&nested).unwrap();
     assert!(n.bottom_up.is_some() && n.traces.is_some());
 }
+
+#[test]
+fn with_setting_replaces_one_dotted_value_and_refuses_unknown_paths_and_bad_values() {
+    let c = nestedq::presets::preset("eq16").unwrap();
+    let k = c.with_setting("learner.kappa", "0.05").unwrap();
+    assert_eq!(k.learner.kappa, 0.05);
+    assert_eq!(k.with_setting("learner.kappa", "0.1").unwrap(), c);
+    let stay = c.with_setting("world.after_completion", "\"stay\"").unwrap();
+    assert_eq!(stay.world.after_completion, nestedq::world::Placement::Stay);
+    assert_eq!(c.with_setting("learner.nope", "1").unwrap_err().field, "learner.nope");
+    assert_eq!(c.with_setting("learner.gamma", "1.0").unwrap_err().field, "learner.gamma");
+    assert_eq!(c.with_setting("learner.gamma", "fast").unwrap_err().field, "learner.gamma");
+}
