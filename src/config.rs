@@ -14,6 +14,8 @@ pub const CONFIG_VERSION: u32 = 1;
 pub const MAX_PHASE_STEPS: u64 = 1_000_000_000_000;
 /// Most phases accepted.
 pub const MAX_PHASES: usize = 16;
+/// Longest configuration text accepted (a preset is about 2 KB).
+pub const MAX_CONFIG_BYTES: usize = 512 * 1024;
 /// Caps on the skill caps themselves.
 pub const MAX_SKILL_STEPS: u32 = 10_000;
 pub const MAX_DEPTH: u32 = 16;
@@ -200,6 +202,12 @@ impl Config {
 
     /// Parses and validates JSON. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
+        if text.len() > MAX_CONFIG_BYTES {
+            return Err(ConfigError::new(
+                "",
+                format!("configuration is {} bytes; at most {MAX_CONFIG_BYTES} are accepted", text.len()),
+            ));
+        }
         let de = &mut serde_json::Deserializer::from_str(text);
         let config: Config = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();

@@ -26,6 +26,7 @@ pub mod explore;
 pub mod flat;
 pub mod history;
 pub mod inspect;
+pub mod link;
 pub mod nested;
 pub mod optimum;
 pub mod paper;

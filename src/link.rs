@@ -1,0 +1,137 @@
+//! The share-link codec: a whole experiment ([`Config`]: world, rules,
+//! phases, parameters, seed) as a short URL-safe string, used by the page's
+//! URL hash and by `nestedq run --link`.
+//!
+//! Format: `v1.` followed by the URL-safe, unpadded base64 of the raw-DEFLATE
+//! compressed compact JSON of the configuration. The leading `v1` is the
+//! link format's version; the configuration inside carries its own `version`.
+//! A link may be given whole (`http://…/#v1.…`), as a hash (`#v1.…`) or bare.
+
+use base64::Engine;
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+
+use crate::config::{Config, MAX_CONFIG_BYTES};
+use crate::error::ConfigError;
+
+/// The link format this build writes and reads.
+pub const LINK_VERSION: u32 = 1;
+/// Longest link payload accepted, in characters (a few hundred is typical).
+pub const MAX_LINK_CHARS: usize = 64 * 1024;
+
+/// The link payload (what goes after `#`) for `config`.
+pub fn encode(config: &Config) -> String {
+    let json = serde_json::to_string(config).expect("a Config always serialises");
+    let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
+    format!("v{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(packed))
+}
+
+/// The configuration a link describes, validated. Errors say what was wrong
+/// with the link (`link: …`) or name the configuration field at fault.
+pub fn decode(link: &str) -> Result<Config, ConfigError> {
+    let err = |message: String| ConfigError::new("link", message);
+    let link = link.trim();
+    let payload = match link.find('#') {
+        Some(i) => &link[i + 1..],
+        None => link,
+    };
+    if payload.is_empty() {
+        return Err(err("is empty: expected `v1.` followed by the encoded experiment".into()));
+    }
+    if payload.len() > MAX_LINK_CHARS {
+        return Err(err(format!("is {} characters long; at most {MAX_LINK_CHARS} are accepted", payload.len())));
+    }
+    let (version, body) = payload
+        .split_once('.')
+        .ok_or_else(|| err("has no version: expected `v1.` followed by the encoded experiment".into()))?;
+    let version: u32 = version
+        .strip_prefix('v')
+        .and_then(|v| v.parse().ok())
+        .ok_or_else(|| err(format!("has no version: expected `v{LINK_VERSION}.`, got `{}`", preview(version))))?;
+    if version > LINK_VERSION {
+        return Err(err(format!(
+            "was made by a newer playground (link version {version}; this one reads up to {LINK_VERSION})"
+        )));
+    }
+    if version != LINK_VERSION {
+        return Err(err(format!("has unknown version {version}; this playground reads version {LINK_VERSION}")));
+    }
+    let packed = URL_SAFE_NO_PAD
+        .decode(body.trim_end_matches('='))
+        .map_err(|e| err(format!("is truncated or mistyped: it is not valid base64 ({e})")))?;
+    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_CONFIG_BYTES).map_err(|e| {
+        if e.status == miniz_oxide::inflate::TINFLStatus::HasMoreOutput {
+            err(format!("expands to more than {MAX_CONFIG_BYTES} bytes"))
+        } else {
+            err("is truncated or corrupt: its compressed data does not decode".into())
+        }
+    })?;
+    let json = String::from_utf8(json).map_err(|_| err("is corrupt: it does not decode to text".into()))?;
+    Config::from_json(&json)
+}
+
+/// At most 20 characters of `s`, for messages.
+fn preview(s: &str) -> String {
+    let mut p: String = s.chars().take(20).collect();
+    if s.chars().count() > 20 {
+        p.push('…');
+    }
+    p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    #[test]
+    fn every_preset_round_trips_and_stays_short() {
+        for name in presets::PRESETS {
+            let mut c = presets::preset(name).unwrap();
+            c.seed = 123_456_789;
+            let link = encode(&c);
+            assert!(link.len() < 1200, "{name}: {} characters", link.len());
+            assert_eq!(decode(&link).unwrap(), c, "{name}");
+            assert_eq!(decode(&format!("http://127.0.0.1:8000/#{link}")).unwrap(), c);
+            assert_eq!(decode(&format!("#{link}")).unwrap(), c);
+        }
+    }
+
+    #[test]
+    fn bad_links_say_what_is_wrong() {
+        let good = encode(&presets::preset("eq16").unwrap());
+        let cases = [
+            ("", "is empty"),
+            ("#", "is empty"),
+            ("hello", "has no version"),
+            ("x1.abc", "has no version"),
+            ("v9.abc", "newer playground"),
+            ("v0.abc", "unknown version 0"),
+            ("v1.!!!", "not valid base64"),
+            (&good[..good.len() / 2], "truncated"),
+            (&good[..good.len() - 3], "truncated"),
+        ];
+        for (link, want) in cases {
+            let e = decode(link).unwrap_err();
+            assert_eq!(e.field, "link", "{link}: {e}");
+            assert!(e.message.contains(want), "{link}: {e}");
+        }
+        let huge = format!("v1.{}", "A".repeat(MAX_LINK_CHARS));
+        assert!(decode(&huge).unwrap_err().message.contains("at most"));
+    }
+
+    #[test]
+    fn a_decompression_bomb_is_refused() {
+        let bomb = miniz_oxide::deflate::compress_to_vec(&vec![b' '; MAX_CONFIG_BYTES + 1], 9);
+        let link = format!("v1.{}", URL_SAFE_NO_PAD.encode(bomb));
+        assert!(link.len() < MAX_LINK_CHARS);
+        assert!(decode(&link).unwrap_err().message.contains("expands to more than"));
+    }
+
+    #[test]
+    fn invalid_configurations_name_their_field() {
+        let mut c = presets::preset("eq16").unwrap();
+        c.learner.gamma = 2.0;
+        let e = decode(&encode(&c)).unwrap_err();
+        assert_eq!(e.field, "learner.gamma");
+    }
+}
