@@ -16,6 +16,9 @@ pub const MAX_PHASE_STEPS: u64 = 1_000_000_000_000;
 pub const MAX_PHASES: usize = 16;
 /// Longest configuration text accepted (a preset is about 2 KB).
 pub const MAX_CONFIG_BYTES: usize = 512 * 1024;
+/// Largest seed: 2^53 − 1, so a seed survives a trip through JavaScript's
+/// numbers (the page, its links) exactly.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Caps on the skill caps themselves.
 pub const MAX_SKILL_STEPS: u32 = 10_000;
 pub const MAX_DEPTH: u32 = 16;
@@ -181,6 +184,7 @@ impl Config {
                 return Err(ConfigError::new("preset", "must be at most 32 characters"));
             }
         }
+        check_int("seed", self.seed, 0, MAX_SEED)?;
         self.world.validate()?;
         self.learner.validate()?;
         if self.phases.is_empty() || self.phases.len() > MAX_PHASES {

@@ -38,6 +38,23 @@ pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64) -> Result<(
     }
 }
 
+/// Checks that every number in `values` is finite (loaded snapshots).
+pub(crate) fn check_finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(ConfigError::new(format!("{field}[{i}]"), format!("must be a finite number, got {}", values[i]))),
+    }
+}
+
+/// Checks that a loaded table has the length its configuration implies.
+pub(crate) fn check_len(field: &str, len: usize, want: usize) -> Result<(), ConfigError> {
+    if len == want {
+        Ok(())
+    } else {
+        Err(ConfigError::new(field, format!("must have {want} entries for this configuration, got {len}")))
+    }
+}
+
 /// Checks that an integer is in `[lo, hi]`.
 pub(crate) fn check_int<T: PartialOrd + fmt::Display + Copy>(
     field: &str,

@@ -47,6 +47,24 @@ impl Recency {
         self.last[cs * self.choices + u] = n;
     }
 
+    /// Checks counts loaded from a snapshot: the shape `choosers × states ×
+    /// choices`, and 0 ≤ n_last ≤ n ≤ 2^53 so every √ is of a non-negative number.
+    pub(crate) fn check(&self, field: &str, choosers: usize, states: usize, choices: usize) -> Result<(), crate::ConfigError> {
+        use crate::error::{check_len, check_range};
+        check_len(&format!("{field}.choices"), self.choices, choices)?;
+        check_len(&format!("{field}.states"), self.states, states)?;
+        check_len(&format!("{field}.visits"), self.visits.len(), choosers * states)?;
+        check_len(&format!("{field}.last"), self.last.len(), choosers * states * choices)?;
+        const LIMIT: f64 = 9_007_199_254_740_992.0;
+        for (cs, &n) in self.visits.iter().enumerate() {
+            check_range(&format!("{field}.visits[{cs}]"), n, 0.0, LIMIT)?;
+            for (u, &l) in self.last[cs * choices..][..choices].iter().enumerate() {
+                check_range(&format!("{field}.last[{}]", cs * choices + u), l, 0.0, n)?;
+            }
+        }
+        Ok(())
+    }
+
     /// How many choices `chooser` has made in `x`.
     pub fn visits(&self, chooser: usize, x: usize) -> f64 {
         self.visits[chooser * self.states + x]

@@ -21,8 +21,12 @@ pub struct Flat {
     /// `q[x · 5 + a]`.
     pub q: Vec<f64>,
     pub recency: Recency,
+    #[serde(with = "crate::rng_text")]
     pub rng: Pcg64Mcg,
     pub stats: Stats,
+    /// The primitive of the last learning step (the page's stack view).
+    #[serde(default)]
+    pub last_action: Option<usize>,
 }
 
 impl Flat {
@@ -34,7 +38,23 @@ impl Flat {
             recency: Recency::new(1, ns, PRIMITIVES),
             rng: Pcg64Mcg::seed_from_u64(seed),
             stats: Stats::new(PRIMITIVES),
+            last_action: None,
         }
+    }
+
+    /// Checks a flat learner loaded from a snapshot against `layout`.
+    pub(crate) fn check(&self, layout: Layout) -> Result<(), crate::ConfigError> {
+        use crate::error::{check_finite, check_len};
+        self.params.validate()?;
+        let ns = layout.states();
+        check_len("learner.q", self.q.len(), ns * PRIMITIVES)?;
+        check_finite("learner.q", &self.q)?;
+        self.recency.check("learner.recency", 1, ns, PRIMITIVES)?;
+        self.stats.check("learner.stats", PRIMITIVES)?;
+        if let Some(a) = self.last_action {
+            crate::error::check_int("learner.last_action", a, 0, PRIMITIVES - 1)?;
+        }
+        Ok(())
     }
 
     /// argmax_a Q(x, a) (+ E when `explore` is given).
@@ -52,6 +72,7 @@ impl Flat {
         let x = world.state() as usize;
         let a = Self::choose(&self.q, Some((&self.recency, self.params.kappa)), x, &mut self.rng);
         self.recency.note(0, x, a);
+        self.last_action = Some(a);
         let tr = world.step(Action::from_index(a), rules);
         let next = select::max(&self.q[tr.next as usize * PRIMITIVES..][..PRIMITIVES], low_bits(PRIMITIVES));
         let q = &mut self.q[x * PRIMITIVES + a];

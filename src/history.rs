@@ -87,6 +87,20 @@ impl History {
     pub fn choices(&self) -> usize {
         self.buckets.len()
     }
+
+    /// Checks a history loaded from a snapshot.
+    pub(crate) fn check(&self, field: &str, choices: usize) -> Result<(), crate::ConfigError> {
+        use crate::error::{ConfigError, check_int, check_len};
+        check_len(&format!("{field}.buckets"), self.buckets.len(), choices)?;
+        check_int(&format!("{field}.shift"), self.shift, 0, 63)?;
+        for (u, row) in self.buckets.iter().enumerate() {
+            check_int(&format!("{field}.buckets[{u}]"), row.len(), 0, BUCKETS)?;
+            if let Some(i) = row.iter().position(|b| !b.sum.is_finite()) {
+                return Err(ConfigError::new(format!("{field}.buckets[{u}][{i}].sum"), "must be a finite number"));
+            }
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

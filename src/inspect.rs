@@ -31,6 +31,8 @@ pub struct Trace {
     pub start: u32,
     pub light: Light,
     pub commands: Vec<Command>,
+    /// The cells the animat visited, from `start` (Fig. 8b's route).
+    pub cells: Vec<u32>,
     /// Primitive steps the top-level choice took.
     pub steps: u32,
     /// Whether it ended on its feature (false: aborted by the step cap).
@@ -62,6 +64,8 @@ impl Trace {
 
 struct TraceRecorder {
     commands: Vec<Command>,
+    cells: Vec<u32>,
+    grid_cells: u32,
     top_reached: bool,
 }
 
@@ -71,6 +75,9 @@ impl Observer for TraceRecorder {
     }
     fn ended(&mut self, _choice: Choice, reached: bool) {
         self.top_reached = reached;
+    }
+    fn stepped(&mut self, tr: &Transition) {
+        self.cells.push(tr.arrival % self.grid_cells);
     }
 }
 
@@ -102,7 +109,8 @@ pub fn trace(
     let light = w.light();
     let mut rt = nested.runtime.fresh_copy();
     rt.forced_top = Some(top);
-    let mut rec = TraceRecorder { commands: Vec::new(), top_reached: is_primitive(top) };
+    let cells = world.layout().cells as u32;
+    let mut rec = TraceRecorder { commands: Vec::new(), cells: vec![start], grid_cells: cells, top_reached: is_primitive(top) };
     let mut steps = 0;
     // The top-level choice ends within max_skill_steps: the cap aborts it.
     loop {
@@ -123,6 +131,7 @@ pub fn trace(
         start,
         light,
         commands: rec.commands,
+        cells: rec.cells,
         steps,
         reached: rec.top_reached,
     })

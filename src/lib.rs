@@ -31,12 +31,17 @@ pub mod nested;
 pub mod optimum;
 pub mod paper;
 pub mod presets;
+pub mod rng_text;
 pub mod rules;
 pub mod select;
 pub mod sim;
+pub mod snapshot;
 pub mod stats;
 pub mod summary;
 pub mod world;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use config::Config;
 pub use error::ConfigError;

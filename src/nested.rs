@@ -55,6 +55,7 @@ pub struct Runtime {
     pub stack: Vec<Frame>,
     /// Bit u set when skill choice u is on the stack.
     stack_mask: u128,
+    #[serde(with = "crate::rng_text")]
     rng: Pcg64Mcg,
     /// Makes the next top-level choice this one (traces).
     pub forced_top: Option<Choice>,
@@ -65,6 +66,52 @@ pub struct Runtime {
 impl Runtime {
     pub fn new(seed: u64) -> Runtime {
         Runtime { stack: Vec::new(), stack_mask: 0, rng: Pcg64Mcg::seed_from_u64(seed), forced_top: None, last_primitive: None }
+    }
+
+    /// Drops every invocation in progress, uncredited (caps changed live).
+    pub fn abandon_stack(&mut self) {
+        self.stack.clear();
+        self.stack_mask = 0;
+    }
+
+    /// Checks a stack loaded from a snapshot: every index in range, every
+    /// invocation under its step cap, the mask matching the frames, each frame
+    /// waiting on the one above it.
+    fn check(&self, m: &Model) -> Result<(), crate::ConfigError> {
+        use crate::error::{ConfigError, check_finite, check_int};
+        let (nc, ns) = (m.choices, m.layout.states() as StateId);
+        let p = &m.params;
+        check_int("learner.runtime.stack", self.stack.len(), 0, p.max_depth as usize)?;
+        let mut mask = 0u128;
+        for (i, f) in self.stack.iter().enumerate() {
+            let at = format!("learner.runtime.stack[{i}]");
+            check_int(&format!("{at}.skill"), f.skill, PRIMITIVES, nc - 1)?;
+            check_int(&format!("{at}.invoked"), f.invoked, 0, ns - 1)?;
+            check_int(&format!("{at}.dec_state"), f.dec_state, 0, ns - 1)?;
+            check_int(&format!("{at}.dec_choice"), f.dec_choice, 0, nc - 1)?;
+            check_int(&format!("{at}.steps"), f.steps, 0, p.max_skill_steps - 1)?;
+            check_int(&format!("{at}.dec_start"), f.dec_start, 0, f.steps)?;
+            check_finite(&format!("{at}.sum"), &[f.sum, f.disc])?;
+            if p.mask_stack && mask >> f.skill & 1 == 1 {
+                return Err(ConfigError::new(format!("{at}.skill"), "is already on the stack"));
+            }
+            if let Some(next) = self.stack.get(i + 1) {
+                if f.dec_choice != next.skill {
+                    return Err(ConfigError::new(format!("{at}.dec_choice"), "must be the skill invoked above it"));
+                }
+            }
+            mask |= 1 << f.skill;
+        }
+        if mask != self.stack_mask {
+            return Err(ConfigError::new("learner.runtime.stack_mask", "does not match the stack"));
+        }
+        if self.forced_top.is_some() {
+            return Err(ConfigError::new("learner.runtime.forced_top", "must be null"));
+        }
+        if let Some(u) = self.last_primitive {
+            check_int("learner.runtime.last_primitive", u, 0, PRIMITIVES - 1)?;
+        }
+        Ok(())
     }
 
     /// An empty stack with the same RNG state.
@@ -86,7 +133,7 @@ pub trait Observer {
 impl Observer for () {}
 
 /// What the world and the parameters fix for the whole run.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Model {
     pub layout: Layout,
     pub choices: usize,
@@ -233,6 +280,37 @@ impl Nested {
             recency: Recency::new(1 + model.skills(), ns, nc),
         };
         Nested { stats: Stats::new(nc), model, tables, runtime: Runtime::new(seed) }
+    }
+
+    /// Changes the parameters live. When a cap or the stack masking changes,
+    /// the invocations in progress are dropped, since they may already break
+    /// the new caps.
+    pub fn set_params(&mut self, params: &LearnerConfig) {
+        let old = &self.model.params;
+        let caps = |p: &LearnerConfig| (p.max_skill_steps, p.max_depth, p.mask_stack);
+        if caps(old) != caps(params) {
+            self.runtime.abandon_stack();
+        }
+        self.model.set_params(params);
+    }
+
+    /// Checks a learner loaded from a snapshot against `layout`: the model is
+    /// what its parameters build, tables have their shapes and finite values,
+    /// and the stack is one [`advance`] could have left.
+    pub(crate) fn check(&self, layout: Layout) -> Result<(), crate::ConfigError> {
+        use crate::error::{ConfigError, check_finite, check_len};
+        self.model.params.validate()?;
+        if self.model != Model::new(layout, &self.model.params) {
+            return Err(ConfigError::new("learner.model", "does not match the world and the parameters"));
+        }
+        let (nc, ns, sk) = (self.model.choices, layout.states(), self.model.skills());
+        check_len("learner.tables.q", self.tables.q.len(), sk * ns * nc)?;
+        check_len("learner.tables.b", self.tables.b.len(), ns * nc)?;
+        check_finite("learner.tables.q", &self.tables.q)?;
+        check_finite("learner.tables.b", &self.tables.b)?;
+        self.tables.recency.check("learner.tables.recency", 1 + sk, ns, nc)?;
+        self.stats.check("learner.stats", nc)?;
+        self.runtime.check(&self.model)
     }
 
     /// One primitive step, learning.

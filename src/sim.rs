@@ -11,7 +11,7 @@ use crate::flat::Flat;
 use crate::nested::Nested;
 use crate::rules::RuleSet;
 use crate::stats::Stats;
-use crate::world::{Transition, World};
+use crate::world::{Transition, World, WorldConfig};
 
 /// The learner behind a simulation.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -146,11 +146,81 @@ impl Simulation {
             return Err(ConfigError::new("learner.kind", "cannot change while running; start a new run"));
         }
         match &mut self.learner {
-            Learner::Nested(n) => n.model.set_params(&params),
+            Learner::Nested(n) => n.set_params(&params),
             Learner::Flat(f) => f.params = params.clone(),
         }
         self.config.learner = params;
         Ok(())
+    }
+
+    /// Moves the animat (the page's "place here"); learning is kept.
+    pub fn place(&mut self, cell: u32, configuration: usize, light_index: usize) -> Result<(), ConfigError> {
+        self.world.place(cell, configuration, light_index)
+    }
+
+    /// Checks a simulation loaded from a snapshot, so that continuing it can
+    /// neither panic nor compute with values no run could have produced.
+    pub fn check(&self) -> Result<(), ConfigError> {
+        self.config.validate()?;
+        self.world.check()?;
+        if *self.world.config() != self.config.world {
+            return Err(ConfigError::new("world", "does not match config.world"));
+        }
+        let params = match &self.learner {
+            Learner::Nested(n) => {
+                n.check(self.world.layout())?;
+                &n.model.params
+            }
+            Learner::Flat(f) => {
+                f.check(self.world.layout())?;
+                &f.params
+            }
+        };
+        let kind = match self.learner {
+            Learner::Nested(_) => LearnerKind::Nested,
+            Learner::Flat(_) => LearnerKind::Flat,
+        };
+        if kind != self.config.learner.kind || *params != self.config.learner {
+            return Err(ConfigError::new("learner", "does not match config.learner"));
+        }
+        crate::error::check_int("phase", self.phase, 0, self.config.phases.len() - 1)?;
+        crate::error::check_int("phase_start", self.phase_start, 0, self.steps())?;
+        self.rules.validate("rules", self.world.layout().cells)?;
+        Ok(())
+    }
+
+    /// Edits the world live, keeping everything learned; the grid size cannot
+    /// change ([`World::reconfigure`]).
+    pub fn set_world(&mut self, world: WorldConfig) -> Result<(), ConfigError> {
+        self.world.reconfigure(&world)?;
+        self.config.world = world;
+        Ok(())
+    }
+
+    /// Forgets everything learned: fresh tables and statistics, step 0, the
+    /// first phase. The world goes on from where it is.
+    pub fn reset_learner(&mut self) {
+        self.learner = new_learner(&self.world, &self.config.learner, self.config.seed);
+        self.phase = 0;
+        self.phase_start = 0;
+        self.rules = self.config.phases[0].rules.clone();
+        self.completions = 0;
+    }
+
+    /// Puts the world back as it starts (animat at the start cell, initial
+    /// configuration, first light, its RNG reseeded); learning is kept.
+    pub fn reset_world(&mut self) {
+        self.world = World::new(&self.config.world, derive_seed(self.config.seed, WORLD_STREAM))
+            .expect("the world configuration was validated");
+    }
+
+    /// A 64-bit FNV-1a digest of the whole simulation (world and its RNG,
+    /// tables, statistics, the learner's RNG and stack): two runs with equal
+    /// checksums went the same way. The text hashed is serde_json's, whose
+    /// float formatting is exact and the same on every platform.
+    pub fn checksum(&self) -> u64 {
+        let text = serde_json::to_string(self).expect("a Simulation always serialises");
+        text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
     }
 
     /// Mean r_EXT per step of the greedy policy over `steps` steps, on a copy

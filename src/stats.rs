@@ -41,6 +41,17 @@ impl Stats {
         }
     }
 
+    /// Checks statistics loaded from a snapshot.
+    pub(crate) fn check(&self, field: &str, choices: usize) -> Result<(), crate::ConfigError> {
+        use crate::error::{check_finite, check_len};
+        check_len(&format!("{field}.invocations"), self.invocations.len(), choices)?;
+        check_len(&format!("{field}.successes"), self.successes.len(), choices)?;
+        check_len(&format!("{field}.performance_sum"), self.performance_sum.len(), choices)?;
+        check_finite(&format!("{field}.performance_sum"), &self.performance_sum)?;
+        check_finite(&format!("{field}.reward_sum"), &[self.reward_sum])?;
+        self.history.check(&format!("{field}.history"), choices)
+    }
+
     /// Choice `u` returned `performance`.
     #[inline]
     pub fn record(&mut self, u: usize, performance: f64, reached: bool) {

@@ -338,6 +338,7 @@ pub struct World {
     position: u32,
     configuration: usize,
     light_index: usize,
+    #[serde(with = "crate::rng_text")]
     rng: Pcg64Mcg,
 }
 
@@ -372,8 +373,48 @@ impl World {
     pub fn config(&self) -> &WorldConfig {
         &self.config
     }
+
+    /// Edits the world while it runs (the page's editor): panels, start,
+    /// lights, switching and placement may change, the grid size may not (the
+    /// learner's tables are sized by it). The animat stays where it is; the
+    /// configuration and light indices are kept when they still exist, else 0.
+    /// The RNG goes on where it was.
+    pub fn reconfigure(&mut self, config: &WorldConfig) -> Result<(), ConfigError> {
+        for (field, new, old) in [("world.width", config.width, self.config.width), ("world.height", config.height, self.config.height)] {
+            if new != old {
+                return Err(ConfigError::new(
+                    field,
+                    format!("cannot change from {old} to {new} while learning (the tables are sized by the grid); start a new run"),
+                ));
+            }
+        }
+        config.validate()?;
+        let rng = self.rng.clone();
+        let (position, configuration, light_index) = (self.position, self.configuration, self.light_index);
+        *self = World::new(config, 0)?;
+        self.rng = rng;
+        self.position = position;
+        self.configuration = if configuration < self.floors.len() { configuration } else { 0 };
+        self.light_index = if light_index < config.lights.len() { light_index } else { 0 };
+        Ok(())
+    }
+
     pub fn layout(&self) -> Layout {
         self.layout
+    }
+
+    /// Checks a world loaded from a snapshot: what it derives from its
+    /// configuration must be what the configuration builds, and the animat,
+    /// configuration and light must exist.
+    pub(crate) fn check(&self) -> Result<(), ConfigError> {
+        let fresh = World::new(&self.config, 0)?;
+        if self.layout != fresh.layout || self.floors != fresh.floors || self.moves != fresh.moves {
+            return Err(ConfigError::new("world", "its floors or moves do not match its configuration"));
+        }
+        check_int("world.position", self.position as usize, 0, self.layout.cells - 1)?;
+        check_int("world.configuration", self.configuration, 0, self.floors.len() - 1)?;
+        check_int("world.light_index", self.light_index, 0, self.config.lights.len() - 1)?;
+        Ok(())
     }
     pub fn position(&self) -> u32 {
         self.position

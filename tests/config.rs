@@ -75,7 +75,7 @@ fn every_preset_round_trips_through_json_to_an_equal_config() {
 #[test]
 fn a_config_with_every_option_changed_round_trips_through_json() {
     let mut config = presets::preset("routes").unwrap();
-    config.seed = u64::MAX;
+    config.seed = nestedq::config::MAX_SEED;
     config.preset = None;
     config.world = WorldConfig {
         width: 4,
@@ -491,4 +491,13 @@ fn with_setting_replaces_one_dotted_value_and_refuses_unknown_paths_and_bad_valu
     assert_eq!(c.with_setting("learner.nope", "1").unwrap_err().field, "learner.nope");
     assert_eq!(c.with_setting("learner.gamma", "1.0").unwrap_err().field, "learner.gamma");
     assert_eq!(c.with_setting("learner.gamma", "fast").unwrap_err().field, "learner.gamma");
+}
+
+#[test]
+fn seeds_beyond_what_javascript_keeps_exactly_are_refused() {
+    let mut config = presets::preset("eq16").unwrap();
+    config.seed = nestedq::config::MAX_SEED + 1;
+    let e = config.validate().unwrap_err();
+    assert_eq!(e.field, "seed");
+    assert!(e.message.contains("9007199254740991"), "{e}");
 }

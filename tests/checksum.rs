@@ -1,0 +1,32 @@
+//! The run's checksum, held to constants that the browser build is held to
+//! as well (tests/wasm.rs): the same configuration and seed give a
+//! bit-identical run natively and in WebAssembly.
+
+use nestedq::config::LearnerKind;
+use nestedq::{Simulation, presets};
+
+include!("common/checksums.rs");
+
+fn checksum(preset: &str, seed: u64, kind: LearnerKind, steps: u64) -> u64 {
+    let mut c = presets::preset(preset).unwrap();
+    c.seed = seed;
+    c.learner.kind = kind;
+    let mut sim = Simulation::new(&c).unwrap();
+    sim.run(steps);
+    sim.checksum()
+}
+
+#[test]
+fn native_checksums_match_the_constants_the_browser_is_held_to() {
+    let nested = checksum("eq16", 7, LearnerKind::Nested, 20_000);
+    assert_eq!(nested, EQ16_SEED7_20K, "got {nested:#018x}");
+    let flat = checksum("transfer", 3, LearnerKind::Flat, 20_000);
+    assert_eq!(flat, FLAT_TRANSFER_SEED3_20K, "got {flat:#018x}");
+}
+
+#[test]
+fn the_checksum_tells_runs_apart() {
+    let a = checksum("eq16", 7, LearnerKind::Nested, 20_000);
+    assert_ne!(a, checksum("eq16", 8, LearnerKind::Nested, 20_000));
+    assert_ne!(a, checksum("eq16", 7, LearnerKind::Nested, 20_001));
+}

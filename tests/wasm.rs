@@ -1,0 +1,144 @@
+//! The browser boundary, tested in headless Chromium (wasm-bindgen-test):
+//! `make test` runs it with `cargo test --target wasm32-unknown-unknown`.
+#![cfg(target_arch = "wasm32")]
+
+use nestedq::wasm::{Playground, decode_link, encode_link, limits, preset_json, preset_names, validate_config};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+include!("common/checksums.rs");
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn preset(name: &str, seed: u64) -> String {
+    let mut c: serde_json::Value = serde_json::from_str(&preset_json(name).unwrap()).unwrap();
+    c["seed"] = seed.into();
+    c.to_string()
+}
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(v, &key.into()).unwrap()
+}
+
+fn message(e: JsValue) -> String {
+    js_sys::Error::from(e).message().into()
+}
+
+#[wasm_bindgen_test]
+fn the_same_seed_gives_the_native_checksum() {
+    let mut p = Playground::new(&preset("eq16", 7)).unwrap();
+    p.run(20_000);
+    assert_eq!(p.steps(), 20_000.0);
+    assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
+
+    let mut c: serde_json::Value = serde_json::from_str(&preset("transfer", 3)).unwrap();
+    c["learner"]["kind"] = "flat".into();
+    let mut f = Playground::new(&c.to_string()).unwrap();
+    f.run(12_345);
+    f.run(20_000 - 12_345);
+    assert_eq!(f.checksum(), format!("{FLAT_TRANSFER_SEED3_20K:016x}"));
+}
+
+#[wasm_bindgen_test]
+fn links_round_trip_and_rebuild_the_same_run() {
+    let config = preset("routes", 42);
+    let link = encode_link(&config).unwrap();
+    let back: serde_json::Value = serde_json::from_str(&decode_link(&format!("#{link}")).unwrap()).unwrap();
+    assert_eq!(back, serde_json::from_str::<serde_json::Value>(&config).unwrap());
+    let mut a = Playground::new(&config).unwrap();
+    let mut b = Playground::from_link(&format!("http://127.0.0.1:8000/#{link}")).unwrap();
+    assert_eq!(a.link(), link);
+    a.run(3_000);
+    b.run(3_000);
+    assert_eq!(a.checksum(), b.checksum());
+    let e = Playground::from_link("v1.garbage!").err().expect("a bad link is refused");
+    assert!(message(e.into()).starts_with("link: "));
+}
+
+#[wasm_bindgen_test]
+fn rules_learner_and_world_change_live_without_forgetting() {
+    let mut p = Playground::new(&preset("eq16", 1)).unwrap();
+    p.run(5_000);
+    let before = p.invocations().to_vec();
+    let eq18: serde_json::Value = serde_json::from_str(&preset("eq18", 1)).unwrap();
+    p.set_rules(&eq18["phases"][0]["rules"].to_string()).unwrap();
+    assert_eq!(p.steps(), 5_000.0, "a rule edit keeps the step count");
+    assert_eq!(p.invocations().to_vec(), before, "and everything counted");
+    let cfg: serde_json::Value = serde_json::from_str(&p.config_json()).unwrap();
+    assert_eq!(cfg["phases"][0]["rules"], eq18["phases"][0]["rules"]);
+
+    let mut learner = cfg["learner"].clone();
+    learner["kappa"] = 0.05.into();
+    p.set_learner(&learner.to_string()).unwrap();
+    learner["eta_q"] = 7.into();
+    let e = message(p.set_learner(&learner.to_string()).err().unwrap().into());
+    assert!(e.contains("learner.eta_q"), "{e}");
+
+    let mut world = cfg["world"].clone();
+    world["configurations"][0]["panels"][0]["cell"] = 4.into();
+    p.set_world(&world.to_string()).unwrap();
+    let view = p.world_view();
+    let floors = get(&get(&view, "floors"), "0");
+    assert_eq!(get(&floors, "4").as_string().unwrap(), world["configurations"][0]["panels"][0]["colour"].as_str().unwrap());
+    world["width"] = 4.into();
+    let e = message(p.set_world(&world.to_string()).err().unwrap().into());
+    assert!(e.starts_with("world.width"), "{e}");
+    p.run(1_000);
+    assert_eq!(p.steps(), 6_000.0);
+    let e = message(p.set_rules("{\"rules\": 3}").err().unwrap().into());
+    assert!(e.starts_with("rules"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn every_view_reads() {
+    let mut p = Playground::new(&preset("eq16", 2)).unwrap();
+    p.set_compare_flat(true).unwrap();
+    p.run(30_000);
+    assert_eq!(p.flat_steps(), Some(30_000.0));
+    assert!(p.flat_reward_sum().unwrap() < 0.0);
+
+    let view = p.world_view();
+    assert_eq!(get(&view, "width").as_f64(), Some(5.0));
+    assert!(js_sys::Array::from(&get(&view, "path")).length() >= 1);
+    let stack = js_sys::Array::from(&get(&view, "stack"));
+    assert!(stack.length() >= 1, "at least the last primitive is shown");
+
+    let choices = js_sys::Array::from(&p.choices());
+    let nc = choices.length();
+    assert_eq!(nc, 26);
+    let perf = p.performance().to_vec();
+    assert_eq!(perf.len() % nc as usize, 0);
+    assert!(perf.iter().any(|v| v.is_finite()));
+    assert!(p.performance_width() >= 1.0);
+
+    let b = p.bottom_up(1, 0, 0).unwrap().to_vec();
+    assert_eq!(b.len(), nc as usize);
+    assert_eq!(p.available(1, 0, 0).unwrap().length(), nc);
+    assert!(p.bottom_up(3, 0, 0).is_err());
+
+    let s = p.structure(2_000).unwrap();
+    assert!(js_sys::Array::from(&get(&s, "edges")).length() > 0);
+    let t = p.trace(9, 0, 0, p.default_trace_light(9)).unwrap();
+    assert!(get(&t, "table").as_string().unwrap().starts_with("Level Down"));
+    assert!(js_sys::Array::from(&get(&t, "cells")).length() >= 1);
+    assert!(p.trace(99, 0, 0, 0).is_err());
+    let pol = js_sys::Array::from(&p.policy(9, 1, 0).unwrap());
+    assert_eq!(pol.length(), 15);
+    assert!(p.greedy_reward_per_step(1_000).is_finite());
+    assert!((p.optimum_reward_per_step().unwrap() + 0.2).abs() < 1e-6);
+
+    let snap = p.snapshot();
+    let mut q = Playground::from_snapshot(&snap).unwrap();
+    p.run(2_000);
+    q.run(2_000);
+    assert_eq!(p.checksum(), q.checksum(), "a snapshot continues exactly");
+    assert!(Playground::from_snapshot("{}").is_err());
+
+    assert_eq!(preset_names().len(), 5);
+    assert!(get(&limits(), "max_side").as_f64().unwrap() >= 8.0);
+    assert!(validate_config("{\"version\": 1}").is_err());
+    p.reset_learner();
+    assert_eq!(p.steps(), 0.0);
+    p.reset_world();
+    assert_eq!(get(&p.world_view(), "position").as_f64(), get(&p.world_view(), "start").as_f64());
+}
