@@ -22,3 +22,9 @@ bench: setup
 # The README's fidelity table: trace shapes over 20 seeds, defaults and variants.
 fidelity: setup
 	$(CARGO) run --release --example fidelity -- 20
+
+# The example reproduction report committed under docs/report/: every
+# experiment of the paper over 20 seeds, claims table, traces, SVG figures.
+.PHONY: report
+report: setup
+	$(CARGO) run --release -- reproduce --seeds 20 --out docs/report

@@ -1,7 +1,7 @@
 //! # nestedq — Nested Q-learning (Digney, SAB 1996)
 //!
 //! A pure-Rust engine for the paper's gridworld and learner: no I/O, no
-//! JavaScript bindings. The CLI (`src/main.rs`) and the browser build are thin
+//! JavaScript bindings. The CLI (`src/bin/nestedq/`) and the browser build are thin
 //! layers over [`Simulation`].
 //!
 //! Where each of the paper's equations lives:
@@ -9,6 +9,7 @@
 //! - Eq. 7 (r_FEAT), Eqs. 8–15 (choice, rewards, Q and B learning): [`nested`]
 //! - the recency exploration E of Eq. 8: [`explore`]
 //! - Eqs. 16–18 (the tasks): [`presets`]
+//! - the claims of DESIGN §4 over many seeds: [`experiments`]; sweeps: [`sweep`]
 //!
 //! ```
 //! use nestedq::{presets, Simulation};
@@ -22,6 +23,7 @@
 pub mod choices;
 pub mod config;
 pub mod error;
+pub mod experiments;
 pub mod explore;
 pub mod flat;
 pub mod history;
@@ -38,6 +40,7 @@ pub mod sim;
 pub mod snapshot;
 pub mod stats;
 pub mod summary;
+pub mod sweep;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]

@@ -39,6 +39,23 @@ use crate::world::{Action, Floor, Placement, Sensors, Switching, World, WorldCon
 pub const MAX_BELIEF_STATES: usize = 1_000_000;
 /// Most sweeps of value iteration before giving up.
 pub const MAX_SWEEPS: usize = 100_000;
+/// Most outcome evaluations (sweeps × outcomes) spent solving: a few seconds
+/// natively, so no world, however large, makes a caller wait for long.
+pub const MAX_WORK: u64 = 4_000_000_000;
+
+/// How much a caller lets the solver spend; the page uses a smaller one
+/// ([`Budget::INTERACTIVE`]) so it never stalls.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Budget {
+    pub states: usize,
+    pub work: u64,
+}
+
+impl Budget {
+    pub const DEFAULT: Budget = Budget { states: MAX_BELIEF_STATES, work: MAX_WORK };
+    /// Well under a second in a browser.
+    pub const INTERACTIVE: Budget = Budget { states: 50_000, work: 100_000_000 };
+}
 const TAU: f64 = 0.5;
 const TOLERANCE: f64 = 1e-10;
 /// Marks an outcome that leads to a post-completion node, not a decision state.
@@ -59,6 +76,7 @@ struct Model {
     /// `node_start[k] .. node_start[k + 1]`.
     node_start: Vec<usize>,
     node_out: Vec<(f64, u32)>,
+    max_states: usize,
 }
 
 impl Model {
@@ -66,8 +84,8 @@ impl Model {
         if let Some(&i) = self.index.get(&(pos, light, set)) {
             return Ok(i);
         }
-        if self.states.len() >= MAX_BELIEF_STATES {
-            let message = format!("more than {MAX_BELIEF_STATES} belief states are reachable; too many to solve");
+        if self.states.len() >= self.max_states {
+            let message = format!("more than {} belief states are reachable; too many to solve", self.max_states);
             return Err(ConfigError::new("world", message));
         }
         self.states.push((pos, light, set));
@@ -97,7 +115,7 @@ impl Model {
     }
 }
 
-fn build(config: &WorldConfig, rules: &RuleSet) -> Result<Model, ConfigError> {
+fn build(config: &WorldConfig, rules: &RuleSet, max_states: usize) -> Result<Model, ConfigError> {
     let world = World::new(config, 0)?;
     let (cells, n, lights) = (config.cells(), config.configurations.len(), config.lights.len());
     // masks[cell][floor]: the configurations with that floor at that cell.
@@ -106,7 +124,7 @@ fn build(config: &WorldConfig, rules: &RuleSet) -> Result<Model, ConfigError> {
         (0..n).for_each(|c| m[world.floor_at(c, q as u32) as usize] |= 1 << c);
     }
     let anywhere: Vec<(f64, u32)> = (0..cells as u32).map(|q| (1.0 / cells as f64, q)).collect();
-    let mut m = Model { out_start: vec![0], node_start: vec![0], ..Model::default() };
+    let mut m = Model { out_start: vec![0], node_start: vec![0], max_states, ..Model::default() };
     m.state(config.start, 0, 1 << config.initial_configuration)?;
     let mut i = 0;
     while i < m.states.len() {
@@ -151,13 +169,20 @@ fn build(config: &WorldConfig, rules: &RuleSet) -> Result<Model, ConfigError> {
 /// documentation). Errors name the offending field, or `world` if the belief
 /// space is too large or value iteration does not settle.
 pub fn optimal_reward_per_step(world: &WorldConfig, rules: &RuleSet) -> Result<f64, ConfigError> {
+    optimal_reward_per_step_within(world, rules, Budget::DEFAULT)
+}
+
+/// [`optimal_reward_per_step`] spending at most `budget`.
+pub fn optimal_reward_per_step_within(world: &WorldConfig, rules: &RuleSet, budget: Budget) -> Result<f64, ConfigError> {
     world.validate()?;
     rules.validate("rules", world.cells())?;
-    let m = build(world, rules)?;
+    let m = build(world, rules, budget.states.min(MAX_BELIEF_STATES))?;
     let n = m.states.len();
     let (mut h, mut next, mut last) = (vec![0.0; n], vec![0.0; n], vec![f64::INFINITY; n]);
     let mut u = vec![0.0; m.nodes.len()];
-    for _ in 0..MAX_SWEEPS {
+    let per_sweep = (m.outcomes.len() + m.node_out.len()).max(1) as u64;
+    let sweeps = (budget.work / per_sweep).min(MAX_SWEEPS as u64);
+    for _ in 0..sweeps {
         for (k, uk) in u.iter_mut().enumerate() {
             *uk = m.node_out[m.node_start[k]..m.node_start[k + 1]].iter().map(|&(p, s)| p * h[s as usize]).sum();
         }
@@ -185,7 +210,7 @@ pub fn optimal_reward_per_step(world: &WorldConfig, rules: &RuleSet) -> Result<f
         next.iter_mut().for_each(|x| *x -= base);
         std::mem::swap(&mut h, &mut next);
     }
-    Err(ConfigError::new("world", format!("value iteration did not settle within {MAX_SWEEPS} sweeps")))
+    Err(ConfigError::new("world", format!("value iteration did not settle within {sweeps} sweeps (the work budget)")))
 }
 
 #[cfg(test)]
@@ -274,5 +299,16 @@ mod tests {
         };
         let err = optimal_reward_per_step(&world, &presets::eq16()).unwrap_err();
         assert_eq!(err.field, "world");
+    }
+
+    #[test]
+    fn the_interactive_budget_refuses_what_it_cannot_finish() {
+        let (world, rules) = corridor(Switching::Random);
+        let tiny = Budget { states: 3, work: u64::MAX };
+        assert!(optimal_reward_per_step_within(&world, &rules, tiny).unwrap_err().message.contains("more than 3"));
+        let broke = Budget { states: MAX_BELIEF_STATES, work: 10 };
+        assert!(optimal_reward_per_step_within(&world, &rules, broke).unwrap_err().message.contains("work budget"));
+        let eq16 = optimal_reward_per_step_within(&WorldConfig::default(), &presets::eq16(), Budget::INTERACTIVE);
+        close(eq16.unwrap(), -0.2);
     }
 }

@@ -433,7 +433,8 @@ impl Playground {
     /// world is small enough to solve.
     #[wasm_bindgen(js_name = optimumRewardPerStep)]
     pub fn optimum_reward_per_step(&self) -> Option<f64> {
-        optimum::optimal_reward_per_step(&self.sim.config().world, self.sim.rules()).ok()
+        let budget = optimum::Budget::INTERACTIVE;
+        optimum::optimal_reward_per_step_within(&self.sim.config().world, self.sim.rules(), budget).ok()
     }
 
     /// [`Simulation::checksum`] as 16 hex digits (the native build gives the same).

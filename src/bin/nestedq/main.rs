@@ -1,5 +1,12 @@
-//! `nestedq`: headless runs of the Nested Q-learning engine.
+//! `nestedq`: headless runs of the Nested Q-learning engine, and the paper's
+//! experiments at scale (`reproduce`, `sweep`, `merge`).
 
+mod figures;
+mod report;
+mod reproduce;
+mod sweep;
+
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -8,7 +15,7 @@ use nestedq::inspect;
 use nestedq::presets::{self, PRESETS};
 use nestedq::summary::{self, RunSummary};
 use nestedq::world::Light;
-use nestedq::{ConfigError, Simulation, choices};
+use nestedq::{ConfigError, Simulation, choices, link};
 
 #[derive(Parser)]
 #[command(name = "nestedq", version, about = "Nested Q-learning (Digney 1996) in the paper's gridworld")]
@@ -24,8 +31,12 @@ struct Experiment {
     #[arg(long, default_value = "eq16", value_parser = clap::builder::PossibleValuesParser::new(PRESETS))]
     preset: String,
     /// A configuration JSON file (see `nestedq config`); replaces the preset.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "link")]
     config: Option<std::path::PathBuf>,
+    /// A playground share link (`http://…/#v1.…`), its hash or the bare
+    /// `v1.…` payload: runs the experiment it describes; replaces the preset.
+    #[arg(long)]
+    link: Option<String>,
     /// Total training steps, shared among the phases in proportion to their
     /// lengths [default: the preset's, e.g. 1,000,000 for eq16].
     #[arg(long)]
@@ -75,7 +86,61 @@ enum Command {
     Config {
         #[arg(long, default_value = "eq16", value_parser = clap::builder::PossibleValuesParser::new(PRESETS))]
         preset: String,
+        /// Print the share link (`v1.…`) of the configuration instead.
+        #[arg(long)]
+        link: bool,
     },
+    /// Run every experiment of the paper over many seeds, in parallel, and
+    /// write a report: claims table, trace tables, figures (SVG).
+    Reproduce {
+        /// Seeds 1..=N for every experiment.
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=10_000))]
+        seeds: u64,
+        /// Directory for index.md, claims.json and the figures (created if missing).
+        #[arg(long, default_value = "report")]
+        out: PathBuf,
+        /// Scale every experiment's step counts (1 = the presets' defaults,
+        /// 0.02 = a quick smoke run); recorded in the report. In (0, 10].
+        #[arg(long, default_value_t = 1.0, value_parser = parse_scale)]
+        steps_scale: f64,
+    },
+    /// Run the cross product of settings × seeds, one JSON line per run (the
+    /// `run --json` object plus `index`, `of` and `settings`).
+    Sweep {
+        #[command(flatten)]
+        experiment: Experiment,
+        /// PATH=V1,V2,…: a setting and its values; repeat for more axes. A
+        /// learner field may be named alone (eta_q = learner.eta_q); values
+        /// are JSON, or bare words as strings (world.after_completion=stay,start).
+        #[arg(long = "set", value_name = "PATH=V1,V2,…")]
+        sets: Vec<String>,
+        /// Seeds 1..=N for every combination.
+        #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+        seeds: u64,
+        /// I/N: run only every N-th run, starting at run I (0 ≤ I < N), e.g.
+        /// one task of a Slurm array job; `merge` puts the shards together.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
+        /// Output file [default: standard output].
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Combine sweep shards (JSON lines) and print a summary table per setting.
+    Merge {
+        /// The shards' files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// Also write the merged lines, sorted by run index, to this file.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+fn parse_scale(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= 10.0 => Ok(v),
+        _ => Err(format!("must be a number in (0, 10], got {s}")),
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -87,12 +152,13 @@ enum LightArg {
 
 impl Experiment {
     fn config(&self) -> Result<Config, String> {
-        let mut config = match &self.config {
-            Some(path) => {
+        let mut config = match (&self.config, &self.link) {
+            (Some(path), _) => {
                 let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
                 Config::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?
             }
-            None => presets::preset(&self.preset).map_err(|e| e.to_string())?,
+            (None, Some(l)) => link::decode(l).map_err(|e| format!("--link: {e}"))?,
+            (None, None) => presets::preset(&self.preset).map_err(|e| e.to_string())?,
         };
         if let Some(seed) = self.seed {
             config.seed = seed;
@@ -151,10 +217,21 @@ fn run(cli: Cli) -> Result<(), String> {
             print!("{}", trace_text(&sim, skill, &world, start, light).map_err(|e| e.to_string())?);
             Ok(())
         }
-        Command::Config { preset } => {
-            println!("{}", presets::preset(&preset).map_err(|e| e.to_string())?.to_json());
+        Command::Config { preset, link } => {
+            let c = presets::preset(&preset).map_err(|e| e.to_string())?;
+            println!("{}", if link { link::encode(&c) } else { c.to_json() });
             Ok(())
         }
+        Command::Reproduce { seeds, out, steps_scale } => {
+            let args: Vec<String> = std::env::args().skip(1).collect();
+            let command = format!("nestedq {}", args.join(" "));
+            reproduce::run(reproduce::Args { seeds, out, steps_scale, command })
+        }
+        Command::Sweep { experiment, sets, seeds, shard, out } => {
+            let base = experiment.config()?;
+            sweep::run(sweep::Args { base, sets, seeds, shard, out })
+        }
+        Command::Merge { files, out } => sweep::merge(&files, out.as_ref()),
     }
 }
 

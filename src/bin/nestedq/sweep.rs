@@ -1,0 +1,79 @@
+//! `nestedq sweep` (settings × seeds, optionally one shard of them, one JSON
+//! line per run) and `nestedq merge` (shards back together, with a summary).
+
+use std::io::{BufRead, IsTerminal, Write};
+use std::path::PathBuf;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use nestedq::Config;
+use nestedq::summary;
+use nestedq::sweep::{self, Axis, Shard};
+use rayon::prelude::*;
+use serde_json::Value;
+
+pub struct Args {
+    pub base: Config,
+    pub sets: Vec<String>,
+    pub seeds: u64,
+    pub shard: Option<String>,
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(a: Args) -> Result<(), String> {
+    let axes: Vec<Axis> = a.sets.iter().map(|s| sweep::parse_axis(s, &a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let shard = a.shard.as_deref().map(Shard::parse).transpose().map_err(|e| e.to_string())?.unwrap_or(Shard::ALL);
+    let all = sweep::grid(&axes, a.seeds);
+    let of = all.len();
+    let mine = shard.select(all);
+    let configs: Vec<Config> = mine.iter().map(|r| r.config(&a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let bar = ProgressBar::with_draw_target(
+        Some(mine.len() as u64),
+        if std::io::stderr().is_terminal() { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() },
+    )
+    .with_style(ProgressStyle::with_template("sweep [{bar:30}] {pos}/{len} runs {elapsed}").expect("valid").progress_chars("=> "));
+    let lines: Vec<String> = mine
+        .par_iter()
+        .zip(&configs)
+        .map(|(spec, c)| {
+            let (_, s) = summary::run(c).map_err(|e| e.to_string())?;
+            let mut v = serde_json::to_value(&s).expect("summaries serialise");
+            let o = v.as_object_mut().expect("a summary is an object");
+            o.insert("index".into(), spec.index.into());
+            o.insert("of".into(), of.into());
+            o.insert("settings".into(), spec.settings_json());
+            bar.inc(1);
+            Ok(serde_json::to_string(&v).expect("values serialise"))
+        })
+        .collect::<Result<_, String>>()?;
+    bar.finish_and_clear();
+    let mut text = lines.join("\n");
+    text.push('\n');
+    match &a.out {
+        Some(p) => std::fs::write(p, text).map_err(|e| format!("--out {}: {e}", p.display()))?,
+        None => std::io::stdout().write_all(text.as_bytes()).map_err(|e| e.to_string())?,
+    }
+    eprintln!("{} of {of} runs (shard {}/{})", mine.len(), shard.index, shard.count);
+    Ok(())
+}
+
+pub fn merge(files: &[PathBuf], out: Option<&PathBuf>) -> Result<(), String> {
+    let mut lines = Vec::new();
+    for f in files {
+        let file = std::fs::File::open(f).map_err(|e| format!("{}: {e}", f.display()))?;
+        for (k, line) in std::io::BufReader::new(file).lines().enumerate() {
+            let line = line.map_err(|e| format!("{}: {e}", f.display()))?;
+            if line.trim().is_empty() {
+                continue;
+            }
+            let v: Value = serde_json::from_str(&line).map_err(|e| format!("{}:{}: not JSON: {e}", f.display(), k + 1))?;
+            lines.push(v);
+        }
+    }
+    let m = sweep::merge(lines).map_err(|e| e.to_string())?;
+    if let Some(p) = out {
+        let text: String = m.lines.iter().map(|l| serde_json::to_string(l).expect("values serialise") + "\n").collect();
+        std::fs::write(p, text).map_err(|e| format!("--out {}: {e}", p.display()))?;
+    }
+    print!("{}", sweep::summary_table(&m));
+    Ok(())
+}

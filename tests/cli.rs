@@ -1,0 +1,155 @@
+//! The CLI's experiments at scale: `reproduce` writes a report whose figures
+//! are well-formed SVG with data in them, identically on any thread count;
+//! `sweep` shards cover the sweep and `merge` puts them back; `run --link`
+//! runs what a share link describes; bad flags are refused by name.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn nestedq(args: &[&str], threads: Option<&str>) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_nestedq"));
+    c.args(args);
+    if let Some(t) = threads {
+        c.env("RAYON_NUM_THREADS", t);
+    }
+    c.output().expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = nestedq(args, None);
+    assert!(o.status.success(), "{args:?} failed: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).unwrap()
+}
+
+/// A fresh scratch directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("nestedq-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn reproduce(out: &Path, threads: &str) {
+    let o = nestedq(&["reproduce", "--seeds", "2", "--steps-scale", "0.02", "--out", out.to_str().unwrap()], Some(threads));
+    assert!(o.status.success(), "reproduce failed: {}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// Points plotted in an SVG: polyline/polygon vertices plus rects and circles
+/// (the background rect aside).
+fn plotted(doc: &roxmltree::Document) -> usize {
+    doc.descendants()
+        .map(|n| match n.tag_name().name() {
+            "polyline" | "polygon" => n.attribute("points").map_or(0, |p| p.split_whitespace().count()),
+            "rect" | "circle" => 1,
+            "path" => n.attribute("d").map_or(0, |d| d.matches(['L', 'l']).count()),
+            _ => 0,
+        })
+        .sum::<usize>()
+        - 1
+}
+
+#[test]
+fn reproduce_writes_every_figure_as_well_formed_svg_with_data_and_lists_every_claim() {
+    let out = scratch("report");
+    reproduce(&out, "2");
+    let index = std::fs::read_to_string(out.join("index.md")).unwrap();
+    let figures: Vec<&str> = index.lines().filter_map(|l| l.strip_prefix("![")).filter_map(|l| l.split("](").nth(1)).map(|l| l.trim_end_matches(')')).collect();
+    for want in ["fig5", "fig6", "fig7", "fig8a", "nested_vs_flat", "transfer"] {
+        assert!(figures.iter().any(|f| f.contains(want)), "no {want} figure in {figures:?}");
+    }
+    for f in &figures {
+        let text = std::fs::read_to_string(out.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{f} is not well-formed XML: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "svg", "{f}");
+        let n = plotted(&doc);
+        assert!(n >= 20, "{f} plots only {n} points");
+    }
+    for claim in 1..=8 {
+        assert!(index.contains(&format!("\n| {claim} | ")), "claim {claim} missing from the claims table");
+    }
+    assert!(index.contains("reproduce --seeds 2 --steps-scale 0.02"), "the command is recorded");
+    assert!(index.contains("scaled by 0.02"), "the step scale is recorded");
+    assert!(index.contains("| Level Down | Command | Comments |"), "trace tables");
+    assert!(index.contains("| eq16 (Eq. 16), reset to start after completion (the default) | -0.200 |"));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn reproduce_gives_the_same_report_on_one_and_two_threads() {
+    let (a, b) = (scratch("t1"), scratch("t2"));
+    reproduce(&a, "1");
+    reproduce(&b, "2");
+    let strip = |d: &Path| -> String {
+        std::fs::read_to_string(d.join("index.md")).unwrap().lines().filter(|l| !l.contains("reproduce --seeds")).collect()
+    };
+    assert_eq!(strip(&a), strip(&b));
+    for e in std::fs::read_dir(&a).unwrap() {
+        let name = e.unwrap().file_name();
+        if name.to_string_lossy().ends_with(".svg") || name == "claims.json" {
+            assert_eq!(std::fs::read(a.join(&name)).unwrap(), std::fs::read(b.join(&name)).unwrap(), "{name:?} differs");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn sweep_shards_merge_back_into_the_whole_sweep() {
+    let d = scratch("sweep");
+    let p = |n: &str| d.join(n).to_str().unwrap().to_string();
+    let base = ["sweep", "--preset", "eq16", "--steps", "3000", "--set", "eta_q=0.1,0.2", "--set", "learner.kappa=0.05", "--seeds", "3"];
+    let whole = ok(&[&base[..], &["--out", &p("all.jsonl")]].concat());
+    assert!(whole.is_empty());
+    for i in 0..2 {
+        ok(&[&base[..], &["--shard", &format!("{i}/2"), "--out", &p(&format!("runs-{i}.jsonl"))]].concat());
+    }
+    let lines = |n: &str| std::fs::read_to_string(d.join(n)).unwrap().lines().count();
+    assert_eq!((lines("all.jsonl"), lines("runs-0.jsonl"), lines("runs-1.jsonl")), (6, 3, 3));
+    let table = ok(&["merge", &p("runs-1.jsonl"), &p("runs-0.jsonl"), "--out", &p("merged.jsonl")]);
+    assert!(table.contains("learner.eta_q=0.1 learner.kappa=0.05 | 3 |"), "{table}");
+    assert!(table.contains("learner.eta_q=0.2 learner.kappa=0.05 | 3 |"), "{table}");
+    assert!(!table.contains("missing"), "{table}");
+    let mut all: Vec<String> = std::fs::read_to_string(d.join("all.jsonl")).unwrap().lines().map(String::from).collect();
+    let merged: Vec<String> = std::fs::read_to_string(d.join("merged.jsonl")).unwrap().lines().map(String::from).collect();
+    all.sort_by_key(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["index"].as_u64());
+    let parse = |v: &[String]| v.iter().map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()).collect::<Vec<_>>();
+    assert_eq!(parse(&all), parse(&merged), "sharded and merged = the whole sweep");
+    let one = ok(&["merge", &p("runs-0.jsonl")]);
+    assert!(one.contains("3 run(s) missing: 1, 3, 5"), "{one}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn run_link_runs_the_experiment_the_link_describes() {
+    let link = ok(&["config", "--preset", "eq16", "--link"]);
+    let link = link.trim();
+    assert!(link.starts_with("v1."));
+    let from_link = ok(&["run", "--link", &format!("http://localhost:8000/#{link}"), "--steps", "5000", "--seed", "3", "--json"]);
+    let from_preset = ok(&["run", "--preset", "eq16", "--steps", "5000", "--seed", "3", "--json"]);
+    assert_eq!(from_link, from_preset);
+    let bad = nestedq(&["run", "--link", "v1.@@@"], None);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--link"));
+}
+
+#[test]
+fn bad_flags_are_refused_naming_the_flag_and_range() {
+    let cases: [(&[&str], &[&str]); 7] = [
+        (&["sweep", "--steps", "100", "--shard", "3/2"], &["--shard", "[0, 1]"]),
+        (&["sweep", "--steps", "100", "--shard", "0/0"], &["--shard", "≥ 1"]),
+        (&["sweep", "--steps", "100", "--seeds", "0"], &["--seeds", "1..=100000"]),
+        (&["reproduce", "--seeds", "0"], &["--seeds", "1..=10000"]),
+        (&["reproduce", "--steps-scale", "0"], &["--steps-scale", "(0, 10]"]),
+        (&["sweep", "--steps", "100", "--set", "learner.nope=1"], &["--set", "learner.nope", "no such setting"]),
+        (&["sweep", "--steps", "100", "--set", "gamma=2"], &["--set", "learner.gamma", "[0, 1)"]),
+    ];
+    for (args, wants) in cases {
+        let o = nestedq(args, None);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+        for w in wants {
+            assert!(err.contains(w), "{args:?}: {err} does not name {w}");
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! The report's claims table (`nestedq::experiments::claims`) against a small
+//! run: every claim of DESIGN §4 is listed, its counts are the checks' own,
+//! and the table does not depend on the order the records arrived in.
+
+use nestedq::experiments::{self, Experiment, Results, need};
+use nestedq::paper;
+
+const SCALE: f64 = 0.02;
+
+#[test]
+fn claims_table_lists_every_claim_with_the_checks_own_counts() {
+    let r = Results::run_serial(&[1, 2], SCALE).unwrap();
+    let rows = experiments::claims(&r);
+    let claims: Vec<u8> = rows.iter().map(|x| x.claim).collect();
+    for c in 1..=8 {
+        assert!(claims.contains(&c), "claim {c} missing from {claims:?}");
+    }
+    assert_eq!(rows.len(), 12);
+    for row in &rows {
+        assert!(row.passed <= row.total, "{row:?}");
+        assert_eq!(row.pass(), row.passed >= row.needed, "{row:?}");
+    }
+    let by = |claim: u8| rows.iter().filter(move |x| x.claim == claim).collect::<Vec<_>>();
+    let prim = by(1)[0];
+    assert_eq!((prim.passed, prim.total, prim.needed), (
+        r.eq16.iter().filter(|e| e.primitives_exact).count(),
+        2,
+        need::PRIMITIVES.of(2)
+    ));
+    let traces = by(3);
+    assert_eq!(traces[0].total, 8, "four traces per seed");
+    assert_eq!(traces[0].passed, r.eq16.iter().map(|e| paper::functional_count(&e.summary)).sum::<usize>());
+    assert_eq!(traces[2].passed, r.eq16.iter().map(|e| paper::exact_count(&e.summary)).sum::<usize>());
+    let q5 = by(5)[0];
+    assert_eq!(q5.passed, r.eq16.iter().filter(|e| experiments::no_light_never_achieved(&e.summary)).count());
+    let flat = by(6)[1];
+    assert_eq!(flat.passed, r.flat.iter().filter(|f| experiments::flat_fails(&f.summary)).count());
+    let routes = by(7)[0];
+    assert_eq!((routes.passed, routes.total, routes.needed), (r.routes.iter().filter(|x| x.built_on_9).count(), 2, 1));
+    let faster = by(8)[0];
+    let want = r.transfer.iter().zip(&r.scratch).filter(|(t, s)| t.window_reward > s.window_reward).count();
+    assert_eq!(faster.passed, want);
+}
+
+#[test]
+fn claims_table_does_not_depend_on_the_order_records_arrive_in() {
+    let seeds = [2u64, 1];
+    let mut records = Vec::new();
+    for e in Experiment::ALL {
+        for &s in &seeds {
+            records.push(e.run(s, SCALE).unwrap());
+        }
+    }
+    let forward = experiments::claims(&Results::collect(records.clone()));
+    records.reverse();
+    let backward = experiments::claims(&Results::collect(records));
+    assert_eq!(forward, backward);
+    assert_eq!(forward, experiments::claims(&Results::run_serial(&[1, 2], SCALE).unwrap()));
+}
