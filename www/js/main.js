@@ -1,0 +1,123 @@
+// The playground's entry module: loads the engine, opens the experiment in
+// the URL hash (or the default eq16), wires the views to the handle and the
+// time-sliced loop. Each view lives in its own module under views/.
+import init from '../pkg/nestedq.js';
+import { $ } from './dom.js';
+import { Experiment, DEFAULT_PRESET } from './experiment.js';
+import { Runner } from './loop.js';
+import { Curves } from './curves.js';
+import { Message } from './views/message.js';
+import { WorldView } from './views/world.js';
+import { Controls } from './views/controls.js';
+import { Share } from './views/share.js';
+import { About } from './views/about.js';
+import { cellAt } from './grid.js';
+
+/** Analysis views refresh at most this often while playing. */
+const ANALYSIS_MS = 500;
+
+const message = new Message($('#message'));
+
+/** Runs `fn`, showing any error's message (which names the field) on the page. */
+function report(fn) {
+  try {
+    return fn();
+  } catch (e) {
+    message.error(e.message ?? String(e));
+    return undefined;
+  }
+}
+
+try {
+  await init();
+} catch (e) {
+  message.error(`The engine could not be loaded (${e.message}). Build it with "make wasm" and reload.`);
+  throw e;
+}
+
+const exp = new Experiment();
+const runner = new Runner(exp);
+const curves = new Curves();
+const worldView = new WorldView($('#world'), {
+  onCellClick: (ev, canvas, view) => report(() => {
+    const cell = cellAt(canvas, ev, view.width, view.height);
+    if (cell === null) return;
+    exp.handle.place(cell, view.configuration, view.light_index);
+    dirty = true;
+  }),
+});
+const controls = new Controls($('#controls'), { experiment: exp, runner, report });
+new Share($('#share'), { experiment: exp, message });
+const about = new About($('#about'));
+/** Views refreshed every ANALYSIS_MS: objects with render(exp). */
+const analysis = [];
+
+let dirty = true;
+let analysisDirty = true;
+let lastAnalysis = 0;
+
+function refreshStatic() {
+  worldView.setOptimum(exp.handle.optimumRewardPerStep());
+  controls.sync();
+  dirty = true;
+  analysisDirty = true;
+}
+
+exp.addEventListener('rebuild', () => {
+  curves.reset(exp.handle);
+  refreshStatic();
+});
+exp.addEventListener('config', refreshStatic);
+exp.addEventListener('reset', () => {
+  curves.reset(exp.handle);
+  refreshStatic();
+});
+exp.addEventListener('flat', () => {
+  curves.reset(exp.handle);
+  refreshStatic();
+});
+runner.addEventListener('advanced', () => {
+  curves.sample(exp.handle);
+  dirty = true;
+  analysisDirty = true;
+});
+runner.addEventListener('state', () => { dirty = true; analysisDirty = true; });
+runner.addEventListener('frame', (ev) => {
+  const now = ev.detail;
+  const running = runner.playing || runner.busy;
+  if (dirty) {
+    worldView.render(exp.handle.worldView(), curves.movingAverage());
+    about.render(exp, running);
+    dirty = false;
+  }
+  if (analysisDirty && (!running || now - lastAnalysis > ANALYSIS_MS)) {
+    for (const v of analysis) report(() => v.render(exp, curves));
+    analysisDirty = false;
+    lastAnalysis = now;
+  }
+});
+
+/** Opens the experiment in the hash; a bad link says why and falls back to eq16. */
+function openFromHash() {
+  runner.pause();
+  runner.cancel();
+  const hash = location.hash;
+  if (hash.length > 1) {
+    try {
+      exp.loadLink(hash);
+      return;
+    } catch (e) {
+      message.error(`This link could not be opened: ${e.message}. Showing the default ${DEFAULT_PRESET} experiment instead.`);
+    }
+  }
+  exp.loadPreset(DEFAULT_PRESET);
+}
+
+openFromHash();
+// Pasting another link into the address bar opens it (replaceState, which
+// the page uses to keep the hash current, does not fire this).
+window.addEventListener('hashchange', openFromHash);
+
+// Read-only hooks for the browser tests and the benchmark.
+window.playground = { experiment: exp, runner, curves };
+document.body.dataset.ready = '1';

@@ -1,0 +1,78 @@
+// Run controls: preset, play/pause, one step, speed, run N steps, resets,
+// seed. Keyboard: space = play/pause, → = one step (not while typing).
+import * as nq from '../../pkg/nestedq.js';
+import { el, select } from '../dom.js';
+import { SPEEDS } from '../loop.js';
+
+export class Controls {
+  constructor(root, { experiment, runner, report }) {
+    this.exp = experiment;
+    this.runner = runner;
+    const presets = nq.presetNames().map((n) => [n, n]);
+    this.preset = select(presets, 'eq16', { id: 'preset', title: 'A preset experiment of the paper: eq16 (§3.1, Tables 1–4, Figs. 5–8), eq17/eq18 (§3.3 tasks), routes (§3.2), transfer (§3.3: eq17 then eq18 on the same learner).' });
+    const load = el('button', { id: 'load-preset', text: 'Load preset', title: 'Start a new run of the chosen preset (the seed is kept).' });
+    this.playBtn = el('button', { id: 'play', class: 'primary', text: 'Play', title: 'Play / pause learning (space).' });
+    const step = el('button', { id: 'step', text: 'Step', title: 'One primitive step (→).' });
+    this.speed = select(Object.keys(SPEEDS).map((s) => [s, s]), runner.speed, { id: 'speed', title: 'slow: 4 steps/s, normal: 30 steps/s, fast: 2 000 steps/s, max: as many as fit in each frame.' });
+    this.n = el('input', { id: 'run-n', type: 'number', min: 1, max: 100000000, step: 1, value: 10000, title: 'How many primitive steps "Run" takes, exactly.' });
+    this.runN = el('button', { id: 'run-n-button', text: 'Run', title: 'Run exactly this many steps, as fast as possible, then pause.' });
+    const resetL = el('button', { id: 'reset-learner', text: 'Reset learner', title: 'Forget everything learned (tables, statistics, step 0, first phase); the world goes on.' });
+    const resetW = el('button', { id: 'reset-world', text: 'Reset world', title: 'Animat back to the start, initial configuration and first light, world RNG reseeded; what was learned is kept.' });
+    this.seed = el('input', { id: 'seed', type: 'number', min: 0, step: 1, title: 'The seed of the run: the same seed and configuration give the same run, step for step. Changing it starts a new run.' });
+    const fresh = el('button', { id: 'new-seed', text: 'New seed', title: 'Draw a fresh seed from the browser\'s entropy and start a new run.' });
+
+    root.append(
+      el('div', { class: 'row' }, el('label', { for: 'preset', text: 'Preset' }), this.preset, load),
+      el('div', { class: 'row' }, this.playBtn, step, el('label', { for: 'speed', text: 'Speed' }), this.speed),
+      el('div', { class: 'row' }, el('label', { for: 'run-n', text: 'Steps' }), this.n, this.runN),
+      el('div', { class: 'row' }, resetL, resetW),
+      el('div', { class: 'row' }, el('label', { for: 'seed', text: 'Seed' }), this.seed, fresh),
+      el('p', { class: 'hint', text: 'Keys: space = play/pause, → = one step.' }),
+    );
+
+    load.addEventListener('click', () => report(() => {
+      const c = JSON.parse(nq.presetJson(this.preset.value));
+      c.seed = this.exp.config.seed;
+      runner.cancel();
+      this.exp.load(c);
+    }));
+    this.playBtn.addEventListener('click', () => runner.toggle());
+    step.addEventListener('click', () => runner.stepOnce());
+    this.speed.addEventListener('change', () => { runner.speed = this.speed.value; });
+    this.runN.addEventListener('click', () => report(() => {
+      const n = Number(this.n.value);
+      if (!Number.isInteger(n) || n < 1 || n > 1e8) throw new Error(`steps: must be an integer in [1, 100000000], got ${this.n.value}`);
+      runner.runExactly(n);
+    }));
+    resetL.addEventListener('click', () => { runner.cancel(); this.exp.handle.resetLearner(); this.exp.dispatchEvent(new Event('reset')); });
+    resetW.addEventListener('click', () => { this.exp.handle.resetWorld(); this.exp.dispatchEvent(new Event('reset')); });
+    this.seed.addEventListener('change', () => report(() => this.newSeed(this.seed.value)));
+    fresh.addEventListener('click', () => report(() => this.newSeed(nq.freshSeed())));
+    runner.addEventListener('state', () => this.sync());
+    document.addEventListener('keydown', (ev) => {
+      const t = ev.target;
+      if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || t?.isContentEditable) return;
+      if (ev.key === ' ' || ev.code === 'Space') { ev.preventDefault(); runner.toggle(); }
+      else if (ev.key === 'ArrowRight') { ev.preventDefault(); runner.stepOnce(); }
+    });
+  }
+
+  newSeed(value) {
+    const s = Number(value);
+    const max = nq.limits().max_seed;
+    if (!Number.isInteger(s) || s < 0 || s > max) throw new Error(`seed: must be an integer in [0, ${max}], got ${value}`);
+    this.runner.cancel();
+    this.exp.load({ ...this.exp.config, seed: s });
+  }
+
+  /** Reflects the experiment and the runner's state. */
+  sync() {
+    this.playBtn.textContent = this.runner.playing ? 'Pause' : 'Play';
+    this.playBtn.classList.toggle('playing', this.runner.playing);
+    this.runN.disabled = this.runner.busy;
+    this.runN.textContent = this.runner.busy ? 'Running…' : 'Run';
+    const seed = String(this.exp.config.seed);
+    if (this.seed.value !== seed && document.activeElement !== this.seed) this.seed.value = seed;
+    if (this.exp.config.preset && nq.presetNames().includes(this.exp.config.preset)) this.preset.value = this.exp.config.preset;
+  }
+}

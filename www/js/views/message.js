@@ -1,0 +1,36 @@
+// The page's message line: what went wrong (the engine's error, which names
+// the field) or what just happened. Errors stay until dismissed.
+import { el } from '../dom.js';
+
+export class Message {
+  constructor(root) {
+    this.text = el('span', { id: 'message-text' });
+    const close = el('button', { class: 'close', text: '×', title: 'Dismiss this message.', 'aria-label': 'Dismiss' });
+    this.root = root;
+    root.append(this.text, close);
+    root.hidden = true;
+    close.addEventListener('click', () => this.clear());
+  }
+
+  error(text) {
+    this.show(text, 'error');
+  }
+
+  info(text) {
+    this.show(text, 'info');
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => { if (this.kind === 'info') this.clear(); }, 4000);
+  }
+
+  show(text, kind) {
+    this.kind = kind;
+    this.text.textContent = text;
+    this.root.className = `message ${kind}`;
+    this.root.hidden = false;
+  }
+
+  clear() {
+    this.root.hidden = true;
+    this.kind = null;
+  }
+}

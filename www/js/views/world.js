@@ -1,0 +1,82 @@
+// World view: the grid with the current configuration's floors, the signal
+// light, the animat and its recent path, the live call stack written as in
+// the paper's tables (-> Q9, --> Q25, ---> Q3) and the running figures.
+import { el, fmt, int } from '../dom.js';
+import { fit, drawFloors, drawPath, drawAnimat, cellSize } from '../grid.js';
+
+export class WorldView {
+  constructor(root, { onCellClick } = {}) {
+    this.canvas = el('canvas', { id: 'world-canvas', title: 'The gridworld. Blue and green squares are the panels of the current configuration; the orange trail is the animat\'s recent path. Click a cell to put the animat there.' });
+    this.light = el('span', { class: 'light', id: 'light' });
+    this.lightText = el('span', { id: 'light-text' });
+    this.confText = el('span', { id: 'configuration-text' });
+    this.stack = el('ol', { class: 'stack', id: 'stack', title: 'The call stack, outermost skill first, ending with the primitive just executed (the paper\'s "Level Down / Command" notation).' });
+    this.stats = {
+      steps: el('output', { id: 'stat-steps' }),
+      completions: el('output', { id: 'stat-completions' }),
+      sum: el('output', { id: 'stat-reward-sum' }),
+      ma: el('output', { id: 'stat-reward-ma' }),
+      optimum: el('output', { id: 'stat-optimum' }),
+      phase: el('output', { id: 'stat-phase' }),
+    };
+    const stat = (label, out, title) => el('div', { class: 'stat', title }, el('span', { class: 'stat-label', text: label }), out);
+    root.append(
+      el('div', { class: 'world-top' },
+        el('div', { class: 'light-box', title: 'The signal light. It advances through the light sequence at every task completion.' }, this.light, this.lightText),
+        this.confText),
+      this.canvas,
+      el('div', { class: 'stats' },
+        stat('steps', this.stats.steps, 'Primitive steps taken so far.'),
+        stat('completions', this.stats.completions, 'Tasks completed (floor matches the light, or a rule marked as completing).'),
+        stat('reward sum', this.stats.sum, 'Sum of the external reward r_EXT over all steps.'),
+        stat('reward / step', this.stats.ma, 'External reward per step, moving average over the last 2 000 steps.'),
+        stat('optimum', this.stats.optimum, 'The best achievable reward per step under the rules in force (value iteration over the belief about the configuration).'),
+        stat('phase', this.stats.phase, 'The phase of the experiment (transfer has two: eq17 then eq18).')),
+      el('h3', { text: 'Call stack' }),
+      this.stack,
+    );
+    this.canvas.addEventListener('click', (ev) => onCellClick?.(ev, this.canvas, this.view));
+  }
+
+  setOptimum(v) {
+    this.stats.optimum.value = v === undefined ? 'too big to solve' : fmt(v, 3);
+  }
+
+  render(view, movingAverage) {
+    this.view = view;
+    const { width, height } = view;
+    const size = cellSize(width, height);
+    const ctx = fit(this.canvas, width, height, size);
+    const g = { width, height, size };
+    drawFloors(ctx, { ...g, floors: view.floors[view.configuration], start: view.start });
+    drawPath(ctx, view.path, g);
+    drawAnimat(ctx, view.position, g);
+    this.light.className = `light light-${view.light}`;
+    this.lightText.textContent = `light: ${view.light}`;
+    this.confText.textContent = `configuration: ${view.configuration_name}`;
+    this.stats.steps.value = int(view.steps);
+    this.stats.completions.value = int(view.completions);
+    this.stats.sum.value = int(view.reward_sum);
+    this.stats.ma.value = fmt(movingAverage, 3);
+    this.stats.phase.value = view.phase_name;
+    this.renderStack(view.stack);
+  }
+
+  renderStack(stack) {
+    const items = this.stack.children;
+    while (items.length > stack.length) items[items.length - 1].remove();
+    stack.forEach((s, i) => {
+      let li = items[i];
+      if (!li) {
+        li = el('li', {}, el('code'), el('span', { class: 'desc' }));
+        this.stack.append(li);
+      }
+      const text = `${'-'.repeat(s.depth)}> ${s.name}`;
+      if (li.firstChild.textContent !== text) li.firstChild.textContent = text;
+      const desc = s.choice < 5 ? s.description : `${s.description} (${s.steps} step${s.steps === 1 ? '' : 's'})`;
+      if (li.lastChild.textContent !== desc) li.lastChild.textContent = desc;
+      li.className = s.choice < 5 ? 'primitive' : 'skill';
+    });
+    if (stack.length === 0 && !this.stack.dataset.empty) this.stack.dataset.empty = '1';
+  }
+}
