@@ -1,0 +1,43 @@
+//! Writes seed inputs for the fuzz targets (fuzz/): every preset as a
+//! configuration and as a link, and small snapshots mid-run.
+//! `cargo run --example fuzz_seeds -- fuzz/seeds` (the Makefile's `fuzz`).
+
+use std::fs;
+use std::path::Path;
+
+use nestedq::snapshot::Snapshot;
+use nestedq::world::{Colour, Configuration, Panel, WorldConfig};
+use nestedq::{Simulation, link, presets};
+
+fn main() -> std::io::Result<()> {
+    let out = std::env::args().nth(1).unwrap_or_else(|| "fuzz/seeds".into());
+    let out = Path::new(&out);
+    for dir in ["config", "link", "snapshot"] {
+        fs::create_dir_all(out.join(dir))?;
+    }
+    for name in presets::PRESETS {
+        let config = presets::preset(name).expect("a preset");
+        fs::write(out.join("config").join(name), config.to_json())?;
+        fs::write(out.join("link").join(name), link::encode(&config))?;
+    }
+    // Snapshots of a 2 × 1 world, small enough for the fuzzer to mutate.
+    let mut config = presets::preset("eq16").expect("a preset");
+    config.world = WorldConfig {
+        width: 2,
+        height: 1,
+        start: 0,
+        configurations: vec![
+            Configuration { name: "A".into(), panels: vec![Panel { cell: 1, colour: Colour::Blue }] },
+            Configuration { name: "B".into(), panels: vec![Panel { cell: 0, colour: Colour::Green }] },
+        ],
+        ..WorldConfig::default()
+    };
+    for (kind, name) in [(nestedq::config::LearnerKind::Nested, "nested"), (nestedq::config::LearnerKind::Flat, "flat")] {
+        config.learner.kind = kind;
+        let mut sim = Simulation::new(&config).expect("a valid configuration");
+        sim.run(37);
+        fs::write(out.join("snapshot").join(name), Snapshot::new(sim, None).to_json())?;
+    }
+    println!("seeds written under {}", out.display());
+    Ok(())
+}
