@@ -1,7 +1,7 @@
 // The playground's entry module: loads the engine, opens the experiment in
 // the URL hash (or the default eq16), wires the views to the handle and the
 // time-sliced loop. Each view lives in its own module under views/.
-import init from '../pkg/nestedq.js';
+import init, { limits } from '../pkg/nestedq.js';
 import { $ } from './dom.js';
 import { Experiment, DEFAULT_PRESET } from './experiment.js';
 import { Runner } from './loop.js';
@@ -11,6 +11,9 @@ import { WorldView } from './views/world.js';
 import { Controls } from './views/controls.js';
 import { Share } from './views/share.js';
 import { About } from './views/about.js';
+import { RulesEditor } from './views/rules.js';
+import { WorldEditor } from './views/worldEditor.js';
+import { LearnerPanel } from './views/learner.js';
 import { cellAt } from './grid.js';
 
 /** Analysis views refresh at most this often while playing. */
@@ -49,8 +52,14 @@ const worldView = new WorldView($('#world'), {
 const controls = new Controls($('#controls'), { experiment: exp, runner, report });
 new Share($('#share'), { experiment: exp, message });
 const about = new About($('#about'));
-/** Views refreshed every ANALYSIS_MS: objects with render(exp). */
-const analysis = [];
+const rules = new RulesEditor($('#rules-editor'), { experiment: exp, report });
+const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report, limits: limits() });
+new LearnerPanel($('#learner-panel'), { experiment: exp, report });
+/** Views refreshed every ANALYSIS_MS: objects with render(exp, curves). */
+const analysis = [
+  { render: () => rules.render(false) }, // a new phase brings new rules
+  { render: () => worldEditor.refresh() },
+];
 
 let dirty = true;
 let analysisDirty = true;
