@@ -14,6 +14,12 @@ import { About } from './views/about.js';
 import { RulesEditor } from './views/rules.js';
 import { WorldEditor } from './views/worldEditor.js';
 import { LearnerPanel } from './views/learner.js';
+import { RewardPlot } from './views/rewardPlot.js';
+import { Heatmap } from './views/heatmap.js';
+import { SkillPlot } from './views/skillPlot.js';
+import { BottomUp } from './views/bottomUp.js';
+import { Structure } from './views/structure.js';
+import { SkillDetail } from './views/skillDetail.js';
 import { cellAt } from './grid.js';
 
 /** Analysis views refresh at most this often while playing. */
@@ -56,9 +62,18 @@ const rules = new RulesEditor($('#rules-editor'), { experiment: exp, report });
 const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report, limits: limits() });
 new LearnerPanel($('#learner-panel'), { experiment: exp, report });
 /** Views refreshed every ANALYSIS_MS: objects with render(exp, curves). */
+const detail = new SkillDetail($('#skill-detail'));
+const structure = new Structure($('#structure'), { onSelect: (u) => detail.show(u) });
+detail.onSkill = (u) => structure.select(u);
 const analysis = [
   { render: () => rules.render(false) }, // a new phase brings new rules
   { render: () => worldEditor.refresh() },
+  new RewardPlot($('#reward-plot')),
+  structure,
+  detail,
+  new Heatmap($('#heatmap')),
+  new SkillPlot($('#skill-plot')),
+  new BottomUp($('#bottom-up')),
 ];
 
 let dirty = true;
@@ -66,7 +81,8 @@ let analysisDirty = true;
 let lastAnalysis = 0;
 
 function refreshStatic() {
-  worldView.setOptimum(exp.handle.optimumRewardPerStep());
+  exp.optimum = exp.handle.optimumRewardPerStep();
+  worldView.setOptimum(exp.optimum);
   controls.sync();
   dirty = true;
   analysisDirty = true;

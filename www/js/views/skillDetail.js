@@ -1,0 +1,107 @@
+// One skill in detail: its greedy trace from a chosen start cell,
+// configuration and light (Tables 1–4, in the paper's format), its route on
+// the grid (Fig. 8b) and its greedy choice in every cell (arrows for
+// primitives, names for sub-skills).
+import { el, select, fmt } from '../dom.js';
+import { fit, drawFloors, drawPath, centre, cellSize, INK } from '../grid.js';
+
+const ARROWS = ['↑', '↓', '←', '→', '·'];
+const LIGHT_INDEX = { none: 0, blue: 1, green: 2 };
+
+export class SkillDetail {
+  constructor(root) {
+    this.skill = el('select', { id: 'detail-skill', title: 'The skill to trace.' });
+    this.conf = el('select', { id: 'detail-configuration', title: 'The configuration (World1, World2, …) to trace in.' });
+    this.start = el('input', { id: 'detail-start', type: 'number', min: 0, step: 1, class: 'short', title: 'The cell the trace starts from.' });
+    this.light = el('select', { id: 'detail-light', title: 'The light in force: a position in the light sequence.' });
+    this.summary = el('p', { class: 'hint', id: 'trace-summary' });
+    this.table = el('tbody');
+    this.canvas = el('canvas', { id: 'policy-canvas', title: 'The skill\'s greedy choice in every cell (arrows: primitives; names: sub-skills), and the traced route in orange.' });
+    root.append(
+      el('h3', { text: 'Skill detail' }),
+      el('div', { class: 'row' }, el('label', { for: 'detail-skill', text: 'Skill' }), this.skill,
+        el('label', { for: 'detail-configuration', text: 'in' }), this.conf,
+        el('label', { for: 'detail-start', text: 'from cell' }), this.start,
+        el('label', { for: 'detail-light', text: 'light' }), this.light),
+      this.summary,
+      el('div', { class: 'detail-grid' },
+        el('table', { class: 'trace', id: 'trace-table' },
+          el('thead', {}, el('tr', {}, el('th', { text: 'Level Down' }), el('th', { text: 'Command' }), el('th', { text: 'Comments' }))),
+          this.table),
+        this.canvas));
+    for (const c of [this.conf, this.start, this.light]) c.addEventListener('change', () => this.render(this.exp));
+    this.skill.addEventListener('change', () => this.show(Number(this.skill.value)));
+    this.current = 9;
+  }
+
+  /** Selects `skill` with its task's light and the start cell. */
+  show(skill) {
+    this.current = skill;
+    this.lightFor = null;
+    this.onSkill?.(skill);
+    this.render(this.exp);
+  }
+
+  options(exp) {
+    const h = exp.handle;
+    const w = exp.config.world;
+    this.choices ??= h.choices();
+    if (this.skill.options.length === 0) {
+      this.skill.replaceChildren(...this.choices.filter((c) => !c.primitive).map((c) => el('option', { value: c.id, text: `${c.name} ${c.description}` })));
+    }
+    this.skill.value = String(this.current);
+    const key = JSON.stringify([w.configurations.map((c) => c.name), w.lights, w.width * w.height, w.start]);
+    if (key !== this.worldKey) {
+      this.worldKey = key;
+      this.conf.replaceChildren(...w.configurations.map((c, i) => el('option', { value: i, text: c.name })));
+      this.light.replaceChildren(...w.lights.map((l, i) => el('option', { value: i, text: `${i + 1}. ${l}` })));
+      this.start.max = w.width * w.height - 1;
+      this.start.value = w.start;
+      this.lightFor = null;
+    }
+    if (this.lightFor !== this.current) {
+      this.lightFor = this.current;
+      this.light.value = String(h.defaultTraceLight(this.current));
+    }
+  }
+
+  render(exp) {
+    this.exp = exp;
+    const h = exp.handle;
+    if (!h.isNested()) {
+      this.summary.textContent = 'Traces belong to the nested learner; this run is flat.';
+      this.table.replaceChildren();
+      return;
+    }
+    this.options(exp);
+    const w = exp.config.world;
+    const conf = Number(this.conf.value);
+    const lightIndex = Number(this.light.value);
+    const t = h.trace(this.current, conf, Number(this.start.value), lightIndex);
+    this.table.replaceChildren(...t.commands.map((c, i) => el('tr', {},
+      el('td', { text: String(c.depth) }),
+      el('td', { class: 'cmd', text: `${'-'.repeat(c.depth)}> ${this.choices[c.choice].name}` }),
+      el('td', { text: c.comment }))));
+    this.summary.textContent = `${this.choices[this.current].name} ${this.choices[this.current].description} (${t.world}, start ${t.start}, ${t.light} light): ${t.reached ? `reached in ${t.steps} primitive steps` : `not reached within ${t.steps} steps`}.`;
+    const policy = h.policy(this.current, LIGHT_INDEX[w.lights[lightIndex]], conf);
+    this.draw(w, h.worldView().floors[conf], policy, t.cells);
+  }
+
+  draw(w, floors, policy, route) {
+    const size = cellSize(w.width, w.height, 300, 58);
+    const g = { width: w.width, height: w.height, size };
+    const ctx = fit(this.canvas, w.width, w.height, size);
+    drawFloors(ctx, { ...g, floors, start: Number(this.start.value) });
+    drawPath(ctx, route, { ...g, fade: false, lineWidth: 5 });
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    for (const p of policy) {
+      const [x, y] = centre(p.cell, w.width, w.height, size);
+      const label = p.choice === null ? '★' : p.choice < 5 ? ARROWS[p.choice] : this.choices[p.choice].name;
+      ctx.font = p.choice !== null && p.choice < 5 ? `bold ${Math.round(size * 0.42)}px system-ui` : `bold ${Math.round(size * 0.24)}px ui-monospace, monospace`;
+      ctx.fillStyle = floors[p.cell] === 'white' ? INK : '#fff';
+      ctx.fillText(label, x, y + 4);
+    }
+    this.canvas.title = `Greedy choice per cell; values: ${policy.map((p) => `${p.cell}: ${fmt(p.value, 1)}`).join(', ')}`;
+  }
+}
