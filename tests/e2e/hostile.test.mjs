@@ -86,13 +86,13 @@ test('hostile text echoed by an error, garbage and a 1 MB hash: message, nothing
 });
 
 test('the page is served with a CSP that forbids inline script and eval', async () => {
-  const { page, errors } = await open(env.browser, env.base);
+  const { page } = await open(env.browser, env.base);
   const response = await page.request.get(env.base);
   const csp = response.headers()['content-security-policy'];
   assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
   assert.doesNotMatch(csp, /unsafe-inline|'unsafe-eval'/);
-  const meta = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content').catch(() => null);
-  if (meta) assert.doesNotMatch(meta, /unsafe-inline|'unsafe-eval'/);
+  const meta = await page.$('meta[http-equiv="Content-Security-Policy"]');
+  if (meta) assert.doesNotMatch(await meta.getAttribute('content'), /unsafe-inline|'unsafe-eval'/);
   // A script the page itself adds inline is refused by the policy.
   const ran = await page.evaluate(() => new Promise((ok) => {
     window.__inline = false;
@@ -103,6 +103,5 @@ test('the page is served with a CSP that forbids inline script and eval', async 
     setTimeout(() => ok(window.__inline), 1000);
   }));
   assert.equal(ran, false, 'inline script did not run');
-  errors.length = 0; // the refusal above is reported on the console by design
   await page.context().close();
 });
