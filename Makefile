@@ -1,17 +1,100 @@
-# Two commands: `make test` sets up and runs every test; `make run` is the
-# main job until the playground lands.
+# Two commands on a fresh machine:
+#   make play   installs what is missing, builds the WebAssembly engine and
+#               serves the playground at http://127.0.0.1:8000
+#   make test   installs what the tests need (Chromium, ChromeDriver, npm
+#               packages, wasm-bindgen) and runs every test
 SHELL := /bin/bash
 CARGO ?= cargo
+PORT ?= 8000
+# wasm-bindgen-cli must be exactly the version Cargo.lock pins.
+WASM_BINDGEN_VERSION := $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/[^0-9.]/, ""); print; exit}' Cargo.lock)
+WASM_TARGET := wasm32-unknown-unknown
+WASM_OUT := target/$(WASM_TARGET)/release/nestedq.wasm
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+export CHROMEDRIVER ?= /usr/bin/chromedriver
 
-.PHONY: test run bench fidelity setup
+.PHONY: test play wasm run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
 
-# The toolchain is the machine's rustup; nothing else to install yet.
+# The toolchain is the machine's rustup.
 setup:
 	@command -v $(CARGO) >/dev/null || { echo "cargo not found: install Rust with rustup (https://rustup.rs)"; exit 1; }
 
-test: setup
+setup-wasm: setup
+	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" != "$(WASM_BINDGEN_VERSION)" ]; then \
+	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) (about 5 minutes, once)"; \
+	  $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --locked \
+	  || $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION); \
+	fi
+
+# npm packages (uPlot for the page, playwright-core for the browser tests),
+# exactly as package-lock.json pins them; uPlot is copied next to the page.
+setup-npm: node_modules/.installed www/vendor/uPlot.esm.js
+node_modules/.installed: package.json package-lock.json
+	npm ci --no-audit --no-fund
+	@touch $@
+www/vendor/uPlot.esm.js: node_modules/.installed
+	@mkdir -p www/vendor
+	cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE www/vendor/
+
+# Debian's Chromium and ChromeDriver (never a downloaded browser).
+setup-browser:
+	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || { \
+	  $(SUDO) apt-get update && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y chromium chromium-driver; }
+
+# The engine compiled to WebAssembly, with its JS glue, in www/pkg/.
+wasm: setup-wasm
+	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
+	wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)
+
+play: wasm setup-npm
+	node scripts/serve.mjs --port $(PORT)
+
+test: test-native test-wasm test-e2e test-fuzz
+
+test-native: setup
 	$(CARGO) test --release --all-targets
 	$(CARGO) test --release --doc
+
+# The boundary in headless Chromium (tests/wasm.rs), held to native checksums.
+test-wasm: setup-wasm setup-browser
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+	  $(CARGO) test --release --target $(WASM_TARGET) --no-default-features --test wasm
+
+# The page end to end in headless Chromium (tests/e2e/), screenshots in
+# target/e2e/.
+test-e2e: wasm setup-npm setup-browser
+	node --test tests/e2e/
+
+# libFuzzer on every parser of outside input (fuzz/): configuration JSON,
+# share links, snapshot files. `make test` runs a short bounded pass;
+# `make fuzz` runs FUZZ_RUNS executions per target (README figures). No
+# sanitizer: the engine has no unsafe code, and the stable toolchain has none.
+FUZZ_TARGETS := config link snapshot
+FUZZ_RUNS ?= 1000000
+FUZZ_SMOKE_RUNS ?= 20000
+setup-fuzz: setup
+	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked || $(CARGO) install cargo-fuzz
+
+fuzz-seeds: setup
+	$(CARGO) run --release --no-default-features --example fuzz_seeds -- fuzz/seeds
+
+test-fuzz: setup-fuzz fuzz-seeds
+	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
+	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=65536 || exit 1; done
+
+fuzz: setup-fuzz fuzz-seeds
+	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
+	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_RUNS) -max_len=65536 || exit 1; done
+
+# Memory of a 10^8-step run, natively and in Chromium (README figures).
+bench-memory: wasm setup-npm setup-browser
+	$(CARGO) run --release --no-default-features --example memory -- 100000000
+	node bench/memory.mjs 100000000
+
+# Learning speed and frame rate of the page at maximum speed (README figures).
+bench-browser: wasm setup-npm setup-browser
+	node bench/browser.mjs
 
 run: setup
 	$(CARGO) run --release -- run --preset eq16
