@@ -20,6 +20,7 @@ import { SkillPlot } from './views/skillPlot.js';
 import { BottomUp } from './views/bottomUp.js';
 import { Structure } from './views/structure.js';
 import { SkillDetail } from './views/skillDetail.js';
+import { ExportImport } from './views/exportImport.js';
 import { cellAt } from './grid.js';
 
 /** Analysis views refresh at most this often while playing. */
@@ -58,6 +59,7 @@ const worldView = new WorldView($('#world'), {
 const controls = new Controls($('#controls'), { experiment: exp, runner, report });
 new Share($('#share'), { experiment: exp, message });
 const about = new About($('#about'));
+new ExportImport($('#export'), { experiment: exp, runner, report, message });
 const rules = new RulesEditor($('#rules-editor'), { experiment: exp, report });
 const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report, limits: limits() });
 new LearnerPanel($('#learner-panel'), { experiment: exp, report });
