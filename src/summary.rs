@@ -69,6 +69,9 @@ pub struct RunSummary {
     /// ([`crate::optimum`]); `null` when the world is too large to solve.
     pub optimum_reward_per_step: Option<f64>,
     pub completions: u64,
+    /// [`Simulation::checksum`] at the end of training, 16 hex digits: the
+    /// page shows the same value after the same steps of the same link.
+    pub checksum: String,
     pub choices: Vec<ChoiceSummary>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub bottom_up: Option<BottomUpPair>,
@@ -147,6 +150,7 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
         greedy_reward_per_step: sim.greedy_reward_per_step(GREEDY_STEPS),
         optimum_reward_per_step: crate::optimum::optimal_reward_per_step(&config.world, sim.rules()).ok(),
         completions: sim.completions(),
+        checksum: format!("{:016x}", sim.checksum()),
         choices,
         bottom_up,
         traces,
