@@ -718,7 +718,7 @@ pub fn claims(r: &Results) -> Vec<ClaimRow> {
         row(
             6,
             "flat Q-learner's greedy reward per step stays below −0.8",
-            "a flat learner faces a “moving target” (§2)",
+            "a monolithic evaluation function “would have a constantly changing correct action. Such a moving target would make convergence impossible” (§3.1)",
             format!("flat greedy reward per step {}", spread_text(&flat, 3)),
             count(&r.flat, |x| flat_fails(&x.summary)),
             r.flat.len(),
