@@ -134,7 +134,7 @@ fn run_link_runs_the_experiment_the_link_describes() {
 
 #[test]
 fn bad_flags_are_refused_naming_the_flag_and_range() {
-    let cases: [(&[&str], &[&str]); 7] = [
+    let cases: [(&[&str], &[&str]); 13] = [
         (&["sweep", "--steps", "100", "--shard", "3/2"], &["--shard", "[0, 1]"]),
         (&["sweep", "--steps", "100", "--shard", "0/0"], &["--shard", "≥ 1"]),
         (&["sweep", "--steps", "100", "--seeds", "0"], &["--seeds", "1..=100000"]),
@@ -142,6 +142,13 @@ fn bad_flags_are_refused_naming_the_flag_and_range() {
         (&["reproduce", "--steps-scale", "0"], &["--steps-scale", "(0, 10]"]),
         (&["sweep", "--steps", "100", "--set", "learner.nope=1"], &["--set", "learner.nope", "no such setting"]),
         (&["sweep", "--steps", "100", "--set", "gamma=2"], &["--set", "learner.gamma", "[0, 1)"]),
+        // Hostile files and values: bounded reads, fields named.
+        (&["run", "--config", "/dev/zero"], &["/dev/zero", "larger than 524288 bytes"]),
+        (&["run", "--config", "/nonexistent/x.json"], &["/nonexistent/x.json"]),
+        (&["run", "--link", "v1.<script>"], &["--link", "link: ", "base64"]),
+        (&["run", "--link", "v7.AAAA"], &["--link", "newer playground"]),
+        (&["run", "--seed", "9007199254740992", "--steps", "10"], &["seed", "9007199254740991"]),
+        (&["run", "--seed=-1"], &["--seed", "-1"]),
     ];
     for (args, wants) in cases {
         let o = nestedq(args, None);

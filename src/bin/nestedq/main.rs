@@ -154,7 +154,7 @@ impl Experiment {
     fn config(&self) -> Result<Config, String> {
         let mut config = match (&self.config, &self.link) {
             (Some(path), _) => {
-                let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+                let text = read_text(path, nestedq::config::MAX_CONFIG_BYTES)?;
                 Config::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?
             }
             (None, Some(l)) => link::decode(l).map_err(|e| format!("--link: {e}"))?,
@@ -187,6 +187,19 @@ fn share_steps(config: &mut Config, steps: u64) {
         p.steps = if i + 1 == n { steps - given } else { (p.steps as u128 * steps as u128 / old) as u64 };
         given += p.steps;
     }
+}
+
+/// A file's text, refusing anything larger than `limit` bytes (so `/dev/zero`
+/// or a huge file is an error, not an out-of-memory) or not UTF-8.
+pub(crate) fn read_text(path: &std::path::Path, limit: usize) -> Result<String, String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut bytes = Vec::new();
+    file.take(limit as u64 + 1).read_to_end(&mut bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    if bytes.len() > limit {
+        return Err(format!("{}: larger than {limit} bytes, the most accepted", path.display()));
+    }
+    String::from_utf8(bytes).map_err(|_| format!("{}: not UTF-8 text", path.display()))
 }
 
 fn main() -> ExitCode {

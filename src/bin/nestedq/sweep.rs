@@ -1,7 +1,7 @@
 //! `nestedq sweep` (settings × seeds, optionally one shard of them, one JSON
 //! line per run) and `nestedq merge` (shards back together, with a summary).
 
-use std::io::{BufRead, IsTerminal, Write};
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -56,12 +56,14 @@ pub fn run(a: Args) -> Result<(), String> {
     Ok(())
 }
 
+/// Largest shard file `merge` reads (a run's line is a few KB).
+const MAX_RUNS_FILE_BYTES: usize = 256 << 20;
+
 pub fn merge(files: &[PathBuf], out: Option<&PathBuf>) -> Result<(), String> {
     let mut lines = Vec::new();
     for f in files {
-        let file = std::fs::File::open(f).map_err(|e| format!("{}: {e}", f.display()))?;
-        for (k, line) in std::io::BufReader::new(file).lines().enumerate() {
-            let line = line.map_err(|e| format!("{}: {e}", f.display()))?;
+        let text = crate::read_text(f, MAX_RUNS_FILE_BYTES)?;
+        for (k, line) in text.lines().enumerate() {
             if line.trim().is_empty() {
                 continue;
             }
