@@ -7,7 +7,7 @@
 export const SPEEDS = {
   slow: 4, // steps per second: every move can be followed
   normal: 30,
-  fast: 2000,
+  fast: 20_000, // the hierarchy forms in seconds (Q11/Q25 by ~50k steps, Q9/Q10 by ~60k)
   max: Infinity, // as many as fit in BUDGET_MS per frame
 };
 
@@ -20,7 +20,7 @@ export class Runner extends EventTarget {
     super();
     this.exp = experiment;
     this.playing = false;
-    this.speed = 'normal';
+    this.speed = 'fast'; // a newcomer pressing play sees skills form within seconds
     this.owed = 0; // fractional steps carried between frames
     this.chunk = 1000; // steps per chunk at max speed, adapted
     this.pending = 0; // steps left of a "run N steps" request

@@ -13,7 +13,7 @@ export class Controls {
     const load = el('button', { id: 'load-preset', text: 'Load preset', title: 'Start a new run of the chosen preset (the seed is kept).' });
     this.playBtn = el('button', { id: 'play', class: 'primary', text: 'Play', title: 'Play / pause learning (space).' });
     const step = el('button', { id: 'step', text: 'Step', title: 'One primitive step (→).' });
-    this.speed = select(Object.keys(SPEEDS).map((s) => [s, s]), runner.speed, { id: 'speed', title: 'slow: 4 steps/s, normal: 30 steps/s, fast: 2 000 steps/s, max: as many as fit in each frame.' });
+    this.speed = select(Object.keys(SPEEDS).map((s) => [s, s]), runner.speed, { id: 'speed', title: 'slow: 4 steps/s, normal: 30 steps/s, fast: 20 000 steps/s (the default: skills form within seconds), max: as many as fit in each frame.' });
     this.n = el('input', { id: 'run-n', type: 'number', min: 1, max: 100000000, step: 1, value: 10000, title: 'How many primitive steps "Run" takes, exactly.' });
     this.runN = el('button', { id: 'run-n-button', text: 'Run', title: 'Run exactly this many steps, as fast as possible, then pause.' });
     const resetL = el('button', { id: 'reset-learner', text: 'Reset learner', title: 'Forget everything learned (tables, statistics, step 0, first phase); the world goes on.' });
