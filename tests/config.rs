@@ -501,3 +501,43 @@ fn seeds_beyond_what_javascript_keeps_exactly_are_refused() {
     assert_eq!(e.field, "seed");
     assert!(e.message.contains("9007199254740991"), "{e}");
 }
+
+/// Hand-edited JSON a stranger might send: each is refused with the field at
+/// fault, none panics or overflows the stack.
+#[test]
+fn hostile_json_is_refused_naming_the_field() {
+    let base: serde_json::Value = serde_json::from_str(&presets::preset("eq16").unwrap().to_json()).unwrap();
+    let text = |patch: &dyn Fn(&mut serde_json::Value)| {
+        let mut v = base.clone();
+        patch(&mut v);
+        v.to_string()
+    };
+    let cases: Vec<(String, &str, &str)> = vec![
+        (text(&|_| {}).replace("\"eta_q\":0.2", "\"eta_q\":1e999"), "learner.eta_q", ""),
+        (text(&|v| v["world"]["configurations"][0]["panels"][0]["colour"] = "purple".into()), "world.configurations[0].panels[0].colour", "unknown variant"),
+        (text(&|v| v["phases"][0]["rules"]["rules"][0]["floor"] = "red".into()), "phases[0].rules.rules[0].floor", "unknown variant"),
+        (text(&|v| v["world"]["width"] = (-1).into()), "world.width", ""),
+        (text(&|v| v["world"]["width"] = 1000.into()), "world.width", "[1, 8]"),
+        (text(&|v| v["world"]["height"] = 0.into()), "world.height", "[1, 8]"),
+        (text(&|v| v["phases"][0]["steps"] = serde_json::json!(1e30)), "phases[0].steps", ""),
+        (text(&|v| v["seed"] = "<script>".into()), "seed", ""),
+        (text(&|v| v["world"]["lights"] = serde_json::json!(["blue", "ultraviolet"])), "world.lights[1]", "unknown variant"),
+        (text(&|v| v["learner"]["max_depth"] = 100_000.into()), "learner.max_depth", "[0, 16]"),
+        (text(&|v| v["world"]["configurations"][0]["name"] = "x".repeat(33).into()), "world.configurations[0].name", "1 to 32"),
+    ];
+    for (json, field, message) in cases {
+        let e = Config::from_json(&json).unwrap_err();
+        assert_eq!(e.field, field, "{e}");
+        assert!(e.message.contains(message), "{e}");
+    }
+    // Nesting far deeper than any configuration: serde_json's depth limit, not a stack overflow.
+    let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    assert!(Config::from_json(&deep).is_err());
+    let deep_field = format!("{{\"version\": 1, \"phases\": {}{}}}", "[".repeat(50_000), "]".repeat(50_000));
+    assert!(Config::from_json(&deep_field).is_err());
+    // Truncated and empty text.
+    let full = text(&|_| {});
+    for cut in [0, 1, full.len() / 2, full.len() - 1] {
+        assert!(Config::from_json(&full[..cut]).is_err());
+    }
+}
