@@ -64,7 +64,7 @@ impl Flat {
         if let Some((recency, kappa)) = explore {
             recency.add_bonus(0, x, kappa, &mut scores);
         }
-        select::argmax(&scores, low_bits(PRIMITIVES), rng)
+        select::argmax(&mut scores, low_bits(PRIMITIVES), rng)
     }
 
     /// One learning step: Q(x, a) += η_Q (r_EXT + γ max_a' Q(x', a') − Q(x, a)).

@@ -46,6 +46,12 @@ impl History {
     #[inline]
     pub fn record(&mut self, u: usize, t: u64, performance: f64) {
         let mut i = (t >> self.shift) as usize;
+        // The common case: the bucket exists already (and so i < BUCKETS).
+        if let Some(b) = self.buckets[u].get_mut(i) {
+            b.count += 1;
+            b.sum += performance;
+            return;
+        }
         while i >= BUCKETS {
             self.merge();
             i = (t >> self.shift) as usize;

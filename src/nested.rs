@@ -472,7 +472,7 @@ fn advance<A: Access, O: Observer>(
                 0.0
             } else {
                 let qi = m.q_index(f.skill, tr.next);
-                select::max(&t.q[qi..][..m.choices], m.available(tr.next, level, rt.stack_mask))
+                select::max_with(&t.q[qi..][..m.choices], m.available(tr.next, level, rt.stack_mask), scores)
             };
             let (r, g) = match p.discount {
                 Discount::Smdp => (disc, m.gamma_pow[k]),

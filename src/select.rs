@@ -15,28 +15,61 @@ fn bit(mask: u128, u: usize) -> bool {
     word >> (u & 63) & 1 == 1
 }
 
+/// The set bits of `mask`, lowest first, a 64-bit word at a time (cheaper
+/// than 128-bit arithmetic per bit).
+#[inline(always)]
+fn ones(mask: u128) -> impl Iterator<Item = usize> {
+    [(0, mask as u64), (64, (mask >> 64) as u64)].into_iter().flat_map(|(base, mut word)| {
+        std::iter::from_fn(move || {
+            (word != 0).then(|| {
+                let u = base + word.trailing_zeros() as usize;
+                word &= word - 1;
+                u
+            })
+        })
+    })
+}
+
+/// Sets the scores of the unavailable choices to −∞, so that a scan needs
+/// no mask test per choice (few choices are unavailable: the features that
+/// hold, the skills on the stack).
+#[inline]
+fn mask_out(scores: &mut [f64], available: u128) {
+    let unavailable = !available & low_bits(scores.len());
+    if unavailable == 0 {
+        return;
+    }
+    for u in ones(unavailable) {
+        scores[u] = f64::NEG_INFINITY;
+    }
+}
+
 /// The available index with the largest score; equal maxima are broken
 /// uniformly at random with the run's RNG (drawn only when there is a tie).
-#[inline]
-pub fn argmax(scores: &[f64], available: u128, rng: &mut Pcg64Mcg) -> usize {
-    let mut best = f64::NEG_INFINITY;
-    let mut ties = [0u8; MAX_CHOICES];
-    let mut count = 0usize;
+/// `scores` is used as scratch: the unavailable entries are overwritten.
+#[inline(always)]
+pub fn argmax(scores: &mut [f64], available: u128, rng: &mut Pcg64Mcg) -> usize {
+    mask_out(scores, available);
+    let (mut best, mut first, mut count) = (f64::NEG_INFINITY, 0, 0u32);
     for (u, &s) in scores.iter().enumerate() {
-        if !bit(available, u) {
-            continue;
-        }
         if s > best {
-            best = s;
-            ties[0] = u as u8;
-            count = 1;
+            (best, first, count) = (s, u, 1);
         } else if s == best {
-            ties[count] = u as u8;
             count += 1;
         }
     }
-    debug_assert!(count > 0, "no choice available");
-    if count == 1 { ties[0] as usize } else { ties[rng.random_range(0..count as u32) as usize] as usize }
+    if count == 1 {
+        return first;
+    }
+    // A tie: the k-th of the available choices scoring `best`, in index order.
+    let mut ties = ones(available & low_bits(scores.len())).fold(0u128, |m, u| m | ((scores[u] == best) as u128) << u);
+    debug_assert!(ties != 0, "no choice available");
+    if ties.count_ones() > 1 {
+        for _ in 0..rng.random_range(0..ties.count_ones()) {
+            ties &= ties - 1;
+        }
+    }
+    (ties.trailing_zeros() as usize) % 128
 }
 
 /// The largest available value (Eq. 11's max_u).
@@ -49,6 +82,36 @@ pub fn max(values: &[f64], available: u128) -> f64 {
         }
     }
     best
+}
+
+/// [`max`], faster for long rows: `values` is copied into `scratch` (at least
+/// as long), the unavailable entries set to −∞, and four running maxima kept
+/// so the comparisons do not wait on each other.
+#[inline]
+pub fn max_with(values: &[f64], available: u128, scratch: &mut [f64]) -> f64 {
+    let row = &mut scratch[..values.len()];
+    row.copy_from_slice(values);
+    mask_out(row, available);
+    let mut lanes = [f64::NEG_INFINITY; 4];
+    let mut chunks = row.chunks_exact(4);
+    for c in &mut chunks {
+        for j in 0..4 {
+            lanes[j] = if c[j] > lanes[j] { c[j] } else { lanes[j] };
+        }
+    }
+    for (j, &v) in chunks.remainder().iter().enumerate() {
+        lanes[j] = if v > lanes[j] { v } else { lanes[j] };
+    }
+    let [a, b, c, d] = lanes;
+    let (ab, cd) = (if b > a { b } else { a }, if d > c { d } else { c });
+    let best = if cd > ab { cd } else { ab };
+    if best != 0.0 {
+        // Values equal to a non-zero maximum are the same f64, whichever
+        // lane found it.
+        return best;
+    }
+    // 0.0 and −0.0 compare equal: return the first, as one scan in order does.
+    row.iter().fold(f64::NEG_INFINITY, |b, &v| if v > b { v } else { b })
 }
 
 /// A mask with the low `n` bits set.
@@ -68,7 +131,7 @@ mod tests {
         let avail = 0b10111; // choice 3 (the best) is masked out
         let mut seen = [0u32; 5];
         for _ in 0..3000 {
-            seen[argmax(&scores, avail, &mut rng)] += 1;
+            seen[argmax(&mut scores.clone(), avail, &mut rng)] += 1;
         }
         assert_eq!(seen[0], 0);
         assert_eq!(seen[3], 0);
@@ -76,5 +139,6 @@ mod tests {
             assert!((800..1200).contains(&seen[u]), "choice {u} won {} of 3000", seen[u]);
         }
         assert_eq!(max(&scores, avail), 3.0);
+        assert_eq!(max_with(&scores, avail, &mut [0.0; 5]), 3.0);
     }
 }

@@ -462,10 +462,14 @@ impl World {
         let sensed = self.sensors();
         let arrival = self.layout().state_id(sensed);
         let (reward, completed) = rules.judge(sensed);
-        if completed {
+        // Without a completion nothing else moved: the next state is the arrival.
+        let next = if completed {
             self.complete();
-        }
-        Transition { arrival, reward, completed, next: self.state() }
+            self.state()
+        } else {
+            arrival
+        };
+        Transition { arrival, reward, completed, next }
     }
 
     /// Completion events: the light advances, the configuration switches, the
