@@ -224,3 +224,39 @@ proptest! {
         }
     }
 }
+
+/// The extremes of every range at once, for ten million steps: the largest
+/// rates, γ just below 1, the largest costs, rewards and weights, the deepest
+/// stack with self-invocation allowed, the longest skills. Values may grow,
+/// but only linearly in the steps, so they stay finite.
+#[test]
+fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
+    let mut config = nestedq::presets::preset("eq16").unwrap();
+    config.learner = LearnerConfig {
+        kind: LearnerKind::Nested,
+        eta_q: 1.0,
+        eta_b: 1.0,
+        gamma: 1.0 - f64::EPSILON,
+        cost: MAX_REWARD,
+        r_feat: MAX_REWARD,
+        kappa: 100.0,
+        max_skill_steps: nestedq::config::MAX_SKILL_STEPS,
+        max_depth: nestedq::config::MAX_DEPTH,
+        bottom_up_weight: 10.0,
+        bottom_up_in: BottomUpIn::All,
+        discount: Discount::PerDecision,
+        external_reward: ExternalReward::EveryLevel,
+        mask_stack: false,
+    };
+    config.phases[0].rules.default_reward = MAX_REWARD;
+    config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);
+    let mut sim = Simulation::new(&config).unwrap();
+    sim.run(10_000_000);
+    let values = table_values(&sim);
+    let bad = values.iter().find(|v| !v.is_finite());
+    assert!(bad.is_none(), "non-finite table entry {bad:?}");
+    let largest = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    println!("largest |table value| after 10^7 steps: {largest:e}");
+    assert!(largest < 1e300, "largest |value| {largest:e}");
+    assert!(sim.stats().reward_sum.is_finite());
+}
