@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ConfigError, check_int, check_range};
+use crate::error::{ConfigError, check_int, check_range, deserialize_at};
 use crate::rules::{MAX_REWARD, RuleSet};
 use crate::world::WorldConfig;
 
@@ -212,12 +212,7 @@ impl Config {
                 format!("configuration is {} bytes; at most {MAX_CONFIG_BYTES} are accepted", text.len()),
             ));
         }
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let config: Config = serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            let field = if path == "." { String::new() } else { path };
-            ConfigError::new(field, e.into_inner().to_string())
-        })?;
+        let config: Config = deserialize_at("", &mut serde_json::Deserializer::from_str(text))?;
         config.validate()?;
         Ok(config)
     }
@@ -234,8 +229,7 @@ impl Config {
             slot = slot.get_mut(part).ok_or_else(|| ConfigError::new(path, "no such setting"))?;
         }
         *slot = value;
-        let config: Config = serde_path_to_error::deserialize(tree)
-            .map_err(|e| ConfigError::new(e.path().to_string(), e.into_inner().to_string()))?;
+        let config: Config = deserialize_at("", tree)?;
         config.validate()?;
         Ok(config)
     }

@@ -38,6 +38,25 @@ pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64) -> Result<(
     }
 }
 
+/// Deserialises a `T` from `de`, naming the value at fault by its path under
+/// `prefix` (`prefix` alone when the whole text is at fault; the bare path when
+/// `prefix` is empty). Every parser of outside JSON goes through here.
+pub(crate) fn deserialize_at<'de, T, D>(prefix: &str, de: D) -> Result<T, ConfigError>
+where
+    T: serde::Deserialize<'de>,
+    D: serde::Deserializer<'de>,
+{
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = match (path.as_str(), prefix) {
+            (".", _) => prefix.to_string(),
+            (_, "") => path,
+            _ => format!("{prefix}.{path}"),
+        };
+        ConfigError::new(field, e.into_inner().to_string())
+    })
+}
+
 /// Checks that every number in `values` is finite (loaded snapshots).
 pub(crate) fn check_finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
     match values.iter().position(|v| !v.is_finite()) {

@@ -8,6 +8,9 @@
 
 use serde::{Deserialize, Serialize};
 
+/// 2^53: where f64 stops counting exactly; counts stop there.
+const COUNT_LIMIT: f64 = 9_007_199_254_740_992.0;
+
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Recency {
     choices: usize,
@@ -40,9 +43,8 @@ impl Recency {
     /// stays a non-negative integer however long the run.
     #[inline]
     pub fn note(&mut self, chooser: usize, x: usize, u: usize) {
-        const LIMIT: f64 = 9_007_199_254_740_992.0; // 2^53
         let cs = chooser * self.states + x;
-        let n = (self.visits[cs] + 1.0).min(LIMIT);
+        let n = (self.visits[cs] + 1.0).min(COUNT_LIMIT);
         self.visits[cs] = n;
         self.last[cs * self.choices + u] = n;
     }
@@ -55,9 +57,8 @@ impl Recency {
         check_len(&format!("{field}.states"), self.states, states)?;
         check_len(&format!("{field}.visits"), self.visits.len(), choosers * states)?;
         check_len(&format!("{field}.last"), self.last.len(), choosers * states * choices)?;
-        const LIMIT: f64 = 9_007_199_254_740_992.0;
         for (cs, &n) in self.visits.iter().enumerate() {
-            check_range(&format!("{field}.visits[{cs}]"), n, 0.0, LIMIT)?;
+            check_range(&format!("{field}.visits[{cs}]"), n, 0.0, COUNT_LIMIT)?;
             for (u, &l) in self.last[cs * choices..][..choices].iter().enumerate() {
                 check_range(&format!("{field}.last[{}]", cs * choices + u), l, 0.0, n)?;
             }

@@ -63,7 +63,7 @@ pub struct Simulation {
 impl Simulation {
     pub fn new(config: &Config) -> Result<Simulation, ConfigError> {
         config.validate()?;
-        let world = World::new(&config.world, derive_seed(config.seed, WORLD_STREAM))?;
+        let world = new_world(config)?;
         let learner = new_learner(&world, &config.learner, config.seed);
         Ok(Simulation {
             rules: config.phases[0].rules.clone(),
@@ -166,19 +166,15 @@ impl Simulation {
         if *self.world.config() != self.config.world {
             return Err(ConfigError::new("world", "does not match config.world"));
         }
-        let params = match &self.learner {
+        let (kind, params) = match &self.learner {
             Learner::Nested(n) => {
                 n.check(self.world.layout())?;
-                &n.model.params
+                (LearnerKind::Nested, &n.model.params)
             }
             Learner::Flat(f) => {
                 f.check(self.world.layout())?;
-                &f.params
+                (LearnerKind::Flat, &f.params)
             }
-        };
-        let kind = match self.learner {
-            Learner::Nested(_) => LearnerKind::Nested,
-            Learner::Flat(_) => LearnerKind::Flat,
         };
         if kind != self.config.learner.kind || *params != self.config.learner {
             return Err(ConfigError::new("learner", "does not match config.learner"));
@@ -210,8 +206,7 @@ impl Simulation {
     /// Puts the world back as it starts (animat at the start cell, initial
     /// configuration, first light, its RNG reseeded); learning is kept.
     pub fn reset_world(&mut self) {
-        self.world = World::new(&self.config.world, derive_seed(self.config.seed, WORLD_STREAM))
-            .expect("the world configuration was validated");
+        self.world = new_world(&self.config).expect("the world configuration was validated");
     }
 
     /// A 64-bit FNV-1a digest of the whole simulation (world and its RNG,
@@ -244,6 +239,10 @@ impl Simulation {
         }
         if steps == 0 { 0.0 } else { sum / steps as f64 }
     }
+}
+
+fn new_world(config: &Config) -> Result<World, ConfigError> {
+    World::new(&config.world, derive_seed(config.seed, WORLD_STREAM))
 }
 
 fn new_learner(world: &World, params: &LearnerConfig, seed: u64) -> Learner {

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::ConfigError;
+use crate::error::{ConfigError, deserialize_at};
 use crate::sim::Simulation;
 
 pub const SNAPSHOT_FORMAT: &str = "nestedq-snapshot";
@@ -41,12 +41,7 @@ impl Snapshot {
                 format!("is {} bytes; at most {MAX_SNAPSHOT_BYTES} are accepted", text.len()),
             ));
         }
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let snap: Snapshot = serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            let field = if path == "." { "snapshot".to_string() } else { format!("snapshot.{path}") };
-            ConfigError::new(field, e.into_inner().to_string())
-        })?;
+        let snap: Snapshot = deserialize_at("snapshot", &mut serde_json::Deserializer::from_str(text))?;
         if snap.format != SNAPSHOT_FORMAT {
             return Err(ConfigError::new(
                 "snapshot.format",

@@ -11,7 +11,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::choices::{self, Choice, is_primitive};
 use crate::config::{Config, LearnerConfig, LearnerKind, MAX_SEED};
-use crate::error::{ConfigError, check_int};
+use crate::error::{ConfigError, check_int, deserialize_at};
 use crate::inspect;
 use crate::rules::RuleSet;
 use crate::sim::Simulation;
@@ -36,12 +36,7 @@ fn parse<T: serde::de::DeserializeOwned>(field: &str, json: &str) -> Result<T, J
     if json.len() > crate::config::MAX_CONFIG_BYTES {
         return Err(JsError::new(&format!("{field}: text too long ({} bytes)", json.len())));
     }
-    let de = &mut serde_json::Deserializer::from_str(json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let at = if path == "." { field.to_string() } else { format!("{field}.{path}") };
-        JsError::new(&format!("{at}: {}", e.into_inner()))
-    })
+    deserialize_at(field, &mut serde_json::Deserializer::from_str(json)).map_err(js_error)
 }
 
 #[derive(Serialize)]
@@ -98,6 +93,12 @@ impl Playground {
         let mut path = VecDeque::with_capacity(PATH_LEN);
         path.push_back(sim.world().position());
         Playground { sim, flat, path }
+    }
+
+    /// The recent path starts again where the animat now is.
+    fn restart_path(&mut self) {
+        self.path.clear();
+        self.path.push_back(self.sim.world().position());
     }
 
     fn flat_twin(&self) -> Result<Simulation, ConfigError> {
@@ -235,8 +236,7 @@ impl Playground {
         if let Some(f) = &mut self.flat {
             f.set_world(world).map_err(js_error)?;
         }
-        self.path.clear();
-        self.path.push_back(self.sim.world().position());
+        self.restart_path();
         Ok(())
     }
 
@@ -244,8 +244,7 @@ impl Playground {
     /// `light_index`-th light of the sequence.
     pub fn place(&mut self, cell: u32, configuration: usize, light_index: usize) -> Result<(), JsError> {
         self.sim.place(cell, configuration, light_index).map_err(js_error)?;
-        self.path.clear();
-        self.path.push_back(cell);
+        self.restart_path();
         Ok(())
     }
 
@@ -263,8 +262,7 @@ impl Playground {
         if let Some(f) = &mut self.flat {
             f.reset_world();
         }
-        self.path.clear();
-        self.path.push_back(self.sim.world().position());
+        self.restart_path();
     }
 
     /// Starts (from step 0, on the same world stream) or drops a flat learner
