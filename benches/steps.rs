@@ -22,7 +22,14 @@ fn trained(kind: LearnerKind) -> Simulation {
 /// The reference point: ε-free greedy-with-counter flat Q-learning written
 /// inline over arrays, no engine types (what "a plain hand-written flat Q
 /// loop" means in the issue).
-fn plain_flat_loop(q: &mut [f64; 135 * 5], pos: &mut usize, light: &mut usize, config: &mut usize, rng: &mut u64, steps: u64) -> f64 {
+fn plain_flat_loop(
+    q: &mut [f64; 135 * 5],
+    pos: &mut usize,
+    light: &mut usize,
+    config: &mut usize,
+    rng: &mut u64,
+    steps: u64,
+) -> f64 {
     let mut total = 0.0;
     for _ in 0..steps {
         let floor = |c: usize, p: usize| match (c, p) {
@@ -34,7 +41,9 @@ fn plain_flat_loop(q: &mut [f64; 135 * 5], pos: &mut usize, light: &mut usize, c
         *rng ^= *rng << 13;
         *rng ^= *rng >> 7;
         *rng ^= *rng << 17;
-        let a = if *rng % 10 == 0 { (*rng >> 8) as usize % 5 } else {
+        let a = if *rng % 10 == 0 {
+            (*rng >> 8) as usize % 5
+        } else {
             let row = &q[x * 5..x * 5 + 5];
             (0..5).fold(0, |b, i| if row[i] > row[b] { i } else { b })
         };

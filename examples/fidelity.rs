@@ -10,10 +10,13 @@ use nestedq::{paper, presets, summary};
 fn variants() -> Vec<(&'static str, Box<dyn Fn(&mut Config) + Sync>)> {
     vec![
         ("defaults (SMDP, mask stack, B of skills in Eq. 8, w_B 2)", Box::new(|_c: &mut Config| {})),
-        ("B of every choice in Eq. 8, w_B 1 (DESIGN's first reading)", Box::new(|c: &mut Config| {
-            c.learner.bottom_up_in = BottomUpIn::All;
-            c.learner.bottom_up_weight = 1.0;
-        })),
+        (
+            "B of every choice in Eq. 8, w_B 1 (DESIGN's first reading)",
+            Box::new(|c: &mut Config| {
+                c.learner.bottom_up_in = BottomUpIn::All;
+                c.learner.bottom_up_weight = 1.0;
+            }),
+        ),
         ("B of every choice in Eq. 8, w_B 2", Box::new(|c: &mut Config| c.learner.bottom_up_in = BottomUpIn::All)),
         ("B of skills, w_B 1", Box::new(|c: &mut Config| c.learner.bottom_up_weight = 1.0)),
         ("self-invocation allowed", Box::new(|c: &mut Config| c.learner.mask_stack = false)),
@@ -39,7 +42,9 @@ fn main() {
             (k.to_string(), v.to_string())
         })
         .collect();
-    println!("| setting | greedy reward/step (mean, min) | B argmax Q9/Q10 | all 4 traces functional | functional traces | exact Q11/Q25 traces | depth-2 sequences (most common) |");
+    println!(
+        "| setting | greedy reward/step (mean, min) | B argmax Q9/Q10 | all 4 traces functional | functional traces | exact Q11/Q25 traces | depth-2 sequences (most common) |"
+    );
     println!("|---|---|---|---|---|---|---|");
     for (name, apply) in variants() {
         if only.as_deref().is_some_and(|o| !name.contains(o)) {

@@ -32,7 +32,8 @@ fn main() -> std::io::Result<()> {
         ],
         ..WorldConfig::default()
     };
-    for (kind, name) in [(nestedq::config::LearnerKind::Nested, "nested"), (nestedq::config::LearnerKind::Flat, "flat")] {
+    for (kind, name) in [(nestedq::config::LearnerKind::Nested, "nested"), (nestedq::config::LearnerKind::Flat, "flat")]
+    {
         config.learner.kind = kind;
         let mut sim = Simulation::new(&config).expect("a valid configuration");
         sim.run(37);

@@ -23,7 +23,9 @@ fn main() {
             for start in 0..15u32 {
                 let Ok(t) = inspect::trace(n, w, sim.rules(), skill, 0, start, light) else { continue };
                 let calls = t.second_level();
-                if t.commands.len() <= 1 { continue; }
+                if t.commands.len() <= 1 {
+                    continue;
+                }
                 total += 1;
                 if calls.first() == Some(&20) && t.reached {
                     via9 += 1;

@@ -61,7 +61,9 @@ where
 pub(crate) fn check_finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
-        Some(i) => Err(ConfigError::new(format!("{field}[{i}]"), format!("must be a finite number, got {}", values[i]))),
+        Some(i) => {
+            Err(ConfigError::new(format!("{field}[{i}]"), format!("must be a finite number, got {}", values[i])))
+        }
     }
 }
 

@@ -585,15 +585,7 @@ impl ClaimRow {
 }
 
 fn row(claim: u8, check: &str, paper: &str, measured: String, passed: usize, total: usize, need: Need) -> ClaimRow {
-    ClaimRow {
-        claim,
-        check: check.into(),
-        paper: paper.into(),
-        measured,
-        passed,
-        total,
-        needed: need.of(total),
-    }
+    ClaimRow { claim, check: check.into(), paper: paper.into(), measured, passed, total, needed: need.of(total) }
 }
 
 fn count<T>(xs: &[T], f: impl Fn(&T) -> bool) -> usize {
@@ -605,17 +597,17 @@ fn count<T>(xs: &[T], f: impl Fn(&T) -> bool) -> usize {
 pub fn claims(r: &Results) -> Vec<ClaimRow> {
     let e = &r.eq16;
     let n = e.len();
-    let prim_means: Vec<f64> = e
-        .iter()
-        .flat_map(|x| (0..PRIMITIVES).filter_map(|u| x.summary.choices[u].mean_performance))
-        .collect();
+    let prim_means: Vec<f64> =
+        e.iter().flat_map(|x| (0..PRIMITIVES).filter_map(|u| x.summary.choices[u].mean_performance)).collect();
     let spatial: Vec<f64> = e.iter().filter_map(|x| Some(x.mastery.q11?.max(x.mastery.q25?) as f64)).collect();
     let panels: Vec<f64> = e.iter().filter_map(|x| Some(x.mastery.q9?.min(x.mastery.q10?) as f64)).collect();
     let functional: Vec<f64> = e.iter().map(|x| paper::functional_count(&x.summary) as f64).collect();
     let exact: Vec<f64> = e.iter().map(|x| paper::exact_count(&x.summary) as f64).collect();
     let b = |blue: bool, u: Choice| -> Vec<f64> {
         e.iter()
-            .filter_map(|x| x.summary.bottom_up.as_ref().map(|b| if blue { b.blue.values[u] } else { b.green.values[u] }))
+            .filter_map(|x| {
+                x.summary.bottom_up.as_ref().map(|b| if blue { b.blue.values[u] } else { b.green.values[u] })
+            })
             .collect()
     };
     let q5: Vec<f64> = e.iter().map(|x| x.summary.choices[NO_LIGHT].invocations as f64).collect();
@@ -737,7 +729,11 @@ pub fn claims(r: &Results) -> Vec<ClaimRow> {
             8,
             "first tenth of eq18 after eq17 earns more per step than eq18 from scratch",
             "“With most of the control strategy already learned from the previous task …” (§3.3)",
-            format!("reward per step in that window: transfer {}, scratch {}", spread_text(&tw, 3), spread_text(&sw, 3)),
+            format!(
+                "reward per step in that window: transfer {}, scratch {}",
+                spread_text(&tw, 3),
+                spread_text(&sw, 3)
+            ),
             faster,
             r.transfer.len(),
             need::TRANSFER_FASTER,

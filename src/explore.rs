@@ -51,7 +51,13 @@ impl Recency {
 
     /// Checks counts loaded from a snapshot: the shape `choosers × states ×
     /// choices`, and 0 ≤ n_last ≤ n ≤ 2^53 so every √ is of a non-negative number.
-    pub(crate) fn check(&self, field: &str, choosers: usize, states: usize, choices: usize) -> Result<(), crate::ConfigError> {
+    pub(crate) fn check(
+        &self,
+        field: &str,
+        choosers: usize,
+        states: usize,
+        choices: usize,
+    ) -> Result<(), crate::ConfigError> {
         use crate::error::{check_len, check_range};
         check_len(&format!("{field}.choices"), self.choices, choices)?;
         check_len(&format!("{field}.states"), self.states, states)?;

@@ -110,7 +110,8 @@ pub fn trace(
     let mut rt = nested.runtime.fresh_copy();
     rt.forced_top = Some(top);
     let cells = world.layout().cells as u32;
-    let mut rec = TraceRecorder { commands: Vec::new(), cells: vec![start], grid_cells: cells, top_reached: is_primitive(top) };
+    let mut rec =
+        TraceRecorder { commands: Vec::new(), cells: vec![start], grid_cells: cells, top_reached: is_primitive(top) };
     let mut steps = 0;
     // The top-level choice ends within max_skill_steps: the cap aborts it.
     loop {

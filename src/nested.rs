@@ -65,7 +65,13 @@ pub struct Runtime {
 
 impl Runtime {
     pub fn new(seed: u64) -> Runtime {
-        Runtime { stack: Vec::new(), stack_mask: 0, rng: Pcg64Mcg::seed_from_u64(seed), forced_top: None, last_primitive: None }
+        Runtime {
+            stack: Vec::new(),
+            stack_mask: 0,
+            rng: Pcg64Mcg::seed_from_u64(seed),
+            forced_top: None,
+            last_primitive: None,
+        }
     }
 
     /// Drops every invocation in progress, uncredited (caps changed live).
@@ -321,7 +327,13 @@ impl Nested {
 
     /// One primitive step of the greedy policy (exploration off, tables
     /// frozen) on a caller's runtime and world.
-    pub fn greedy_step<O: Observer>(&self, rt: &mut Runtime, world: &mut World, rules: &RuleSet, obs: &mut O) -> Transition {
+    pub fn greedy_step<O: Observer>(
+        &self,
+        rt: &mut Runtime,
+        world: &mut World,
+        rules: &RuleSet,
+        obs: &mut O,
+    ) -> Transition {
         advance(&self.model, &mut Frozen(&self.tables), rt, world, rules, obs)
     }
 
@@ -411,7 +423,16 @@ fn advance<A: Access, O: Observer>(
         if is_primitive(u) {
             break u;
         }
-        rt.stack.push(Frame { skill: u, invoked: x, steps: 0, sum: 0.0, disc: 0.0, dec_state: x, dec_choice: u, dec_start: 0 });
+        rt.stack.push(Frame {
+            skill: u,
+            invoked: x,
+            steps: 0,
+            sum: 0.0,
+            disc: 0.0,
+            dec_state: x,
+            dec_choice: u,
+            dec_start: 0,
+        });
         rt.stack_mask |= 1 << u;
     };
 
@@ -456,11 +477,8 @@ fn advance<A: Access, O: Observer>(
         let holds = m.holds(f.skill, tr.arrival);
         let r_feat = if holds { 0.0 } else { -p.r_feat }; // Eq. 7
         // r_EXT is counted once, where the primitive was issued (variant: at every level).
-        let r_ext = if is_primitive(ret.choice) || p.external_reward == ExternalReward::EveryLevel {
-            tr.reward
-        } else {
-            0.0
-        };
+        let r_ext =
+            if is_primitive(ret.choice) || p.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
         let k = ret.steps as usize;
         let total = r_ext + r_feat + ret.sum; // Eq. 10, r_INT = 0
         let disc = ret.disc + m.gamma_pow[k - 1] * (r_ext + r_feat);

@@ -173,7 +173,11 @@ pub fn optimal_reward_per_step(world: &WorldConfig, rules: &RuleSet) -> Result<f
 }
 
 /// [`optimal_reward_per_step`] spending at most `budget`.
-pub fn optimal_reward_per_step_within(world: &WorldConfig, rules: &RuleSet, budget: Budget) -> Result<f64, ConfigError> {
+pub fn optimal_reward_per_step_within(
+    world: &WorldConfig,
+    rules: &RuleSet,
+    budget: Budget,
+) -> Result<f64, ConfigError> {
     world.validate()?;
     rules.validate("rules", world.cells())?;
     let m = build(world, rules, budget.states.min(MAX_BELIEF_STATES))?;

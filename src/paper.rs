@@ -82,7 +82,10 @@ pub fn routes_built_on_9(sim: &crate::Simulation) -> bool {
         .any(|&(skill, from, light)| {
             let Ok(t) = crate::inspect::trace(n, w, sim.rules(), skill, 0, from, light) else { return false };
             let calls = t.second_level();
-            t.reached && calls.first() == Some(&POSITION_9) && calls.len() == 2 && crate::choices::is_primitive(calls[1])
+            t.reached
+                && calls.first() == Some(&POSITION_9)
+                && calls.len() == 2
+                && crate::choices::is_primitive(calls[1])
         })
 }
 

@@ -48,7 +48,8 @@ pub fn eq18() -> RuleSet {
 /// §3.2 (reward not given in the paper): +4 at cell 4 under a blue light, +4 at
 /// cell 14 under green; reaching the cued target completes the task.
 pub fn routes() -> RuleSet {
-    let target = |light, cell| Rule { light: Some(light), floor: None, position: Some(cell), reward: 4.0, completes: true };
+    let target =
+        |light, cell| Rule { light: Some(light), floor: None, position: Some(cell), reward: 4.0, completes: true };
     RuleSet {
         rules: vec![target(Light::Blue, 4), target(Light::Green, 14)],
         default_reward: -1.0,
@@ -75,12 +76,12 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
             world.after_completion = Placement::Stay;
             vec![phase("routes", ROUTES_STEPS, routes())]
         }
-        "transfer" => vec![
-            phase("eq17", TRANSFER_PHASE_STEPS, eq17()),
-            phase("eq18", TRANSFER_PHASE_STEPS, eq18()),
-        ],
+        "transfer" => vec![phase("eq17", TRANSFER_PHASE_STEPS, eq17()), phase("eq18", TRANSFER_PHASE_STEPS, eq18())],
         _ => {
-            return Err(ConfigError::new("preset", format!("unknown preset \"{name}\"; one of {}", PRESETS.join(", "))));
+            return Err(ConfigError::new(
+                "preset",
+                format!("unknown preset \"{name}\"; one of {}", PRESETS.join(", ")),
+            ));
         }
     };
     Ok(Config {

@@ -100,9 +100,12 @@ mod tests {
             ("snapshot.format", Box::new(|v| v["format"] = "other".into())),
             ("snapshot.version", Box::new(|v| v["version"] = 2.into())),
             ("snapshot.simulation.world.position", Box::new(|v| v["simulation"]["world"]["position"] = 99.into())),
-            ("snapshot.simulation.learner.tables.b", Box::new(|v| {
-                v["simulation"]["learner"]["Nested"]["tables"]["b"].as_array_mut().unwrap().pop();
-            })),
+            (
+                "snapshot.simulation.learner.tables.b",
+                Box::new(|v| {
+                    v["simulation"]["learner"]["Nested"]["tables"]["b"].as_array_mut().unwrap().pop();
+                }),
+            ),
             ("snapshot.simulation.learner", Box::new(|v| v["simulation"]["config"]["learner"]["eta_q"] = 0.5.into())),
             ("snapshot.simulation.phase", Box::new(|v| v["simulation"]["phase"] = 3.into())),
         ];

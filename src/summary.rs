@@ -133,7 +133,11 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
                         light: t.light,
                         steps: t.steps,
                         reached: t.reached,
-                        commands: t.commands.iter().map(|c| TraceCommand { depth: c.depth, choice: c.choice }).collect(),
+                        commands: t
+                            .commands
+                            .iter()
+                            .map(|c| TraceCommand { depth: c.depth, choice: c.choice })
+                            .collect(),
                     });
                 }
             }

@@ -37,8 +37,9 @@ pub fn parse_value(text: &str) -> Value {
 /// path or value is refused before anything runs. Errors name `--set`.
 pub fn parse_axis(arg: &str, base: &Config) -> Result<Axis, ConfigError> {
     let err = |m: String| ConfigError::new("--set", m);
-    let (name, values) =
-        arg.split_once('=').ok_or_else(|| err(format!("expected PATH=V1,V2,… (e.g. eta_q=0.05,0.1), got \"{arg}\"")))?;
+    let (name, values) = arg
+        .split_once('=')
+        .ok_or_else(|| err(format!("expected PATH=V1,V2,… (e.g. eta_q=0.05,0.1), got \"{arg}\"")))?;
     let path = expand_path(name.trim());
     if path.is_empty() {
         return Err(err(format!("no setting named in \"{arg}\"")));
@@ -119,7 +120,8 @@ impl Shard {
         if n == 0 {
             return Err(err("N must be an integer ≥ 1, got 0".into()));
         }
-        let i: usize = i.trim().parse().map_err(|_| err(format!("I must be an integer in [0, {}], got \"{i}\"", n - 1)))?;
+        let i: usize =
+            i.trim().parse().map_err(|_| err(format!("I must be an integer in [0, {}], got \"{i}\"", n - 1)))?;
         if i >= n {
             return Err(err(format!("I must be an integer in [0, {}], got {i}", n - 1)));
         }
@@ -187,7 +189,8 @@ pub fn merge(lines: Vec<Value>) -> Result<Merged, ConfigError> {
         }
         groups.entry(key).or_default().push(l);
     }
-    let num = |ls: &[&Value], f: &str| -> Vec<f64> { ls.iter().filter_map(|l| l.get(f).and_then(Value::as_f64)).collect() };
+    let num =
+        |ls: &[&Value], f: &str| -> Vec<f64> { ls.iter().filter_map(|l| l.get(f).and_then(Value::as_f64)).collect() };
     let groups = order
         .iter()
         .map(|k| {
@@ -197,7 +200,9 @@ pub fn merge(lines: Vec<Value>) -> Result<Merged, ConfigError> {
                 runs: ls.len(),
                 greedy_reward_per_step: Spread::of(&num(ls, "greedy_reward_per_step")),
                 reward_per_step: Spread::of(&num(ls, "reward_per_step")),
-                optimum_reward_per_step: ls.iter().find_map(|l| l.get("optimum_reward_per_step").and_then(Value::as_f64)),
+                optimum_reward_per_step: ls
+                    .iter()
+                    .find_map(|l| l.get("optimum_reward_per_step").and_then(Value::as_f64)),
             }
         })
         .collect();
@@ -206,13 +211,18 @@ pub fn merge(lines: Vec<Value>) -> Result<Merged, ConfigError> {
 
 /// The merged groups as a Markdown table.
 pub fn summary_table(m: &Merged) -> String {
-    let mut s = String::from("| settings | runs | greedy reward/step (mean ± sd, min…max) | reward/step, last 10% (mean ± sd) | optimum |\n|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "| settings | runs | greedy reward/step (mean ± sd, min…max) | reward/step, last 10% (mean ± sd) | optimum |\n|---|---|---|---|---|\n",
+    );
     for g in &m.groups {
         let settings = match &g.settings {
-            Value::Object(o) if !o.is_empty() => o.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "),
+            Value::Object(o) if !o.is_empty() => {
+                o.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ")
+            }
             _ => "(defaults)".into(),
         };
-        let greedy = g.greedy_reward_per_step.map_or("–".into(), |s| format!("{} ({:.3}…{:.3})", s.text(3), s.min, s.max));
+        let greedy =
+            g.greedy_reward_per_step.map_or("–".into(), |s| format!("{} ({:.3}…{:.3})", s.text(3), s.min, s.max));
         let reward = g.reward_per_step.map_or("–".into(), |s| s.text(3));
         let opt = g.optimum_reward_per_step.map_or("–".into(), |o| format!("{o:.3}"));
         s.push_str(&format!("| {settings} | {} | {greedy} | {reward} | {opt} |\n", g.runs));

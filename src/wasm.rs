@@ -15,8 +15,8 @@ use crate::error::{ConfigError, check_int, deserialize_at};
 use crate::inspect;
 use crate::rules::RuleSet;
 use crate::sim::Simulation;
-use crate::world::{Light, Sensors, WorldConfig};
 use crate::snapshot::Snapshot;
+use crate::world::{Light, Sensors, WorldConfig};
 use crate::{link, optimum, presets};
 
 /// Cells of the animat's recent path kept for the world view.
@@ -27,9 +27,7 @@ fn js_error(e: ConfigError) -> JsError {
 }
 
 fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .expect("views serialise to plain objects")
+    value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).expect("views serialise to plain objects")
 }
 
 fn parse<T: serde::de::DeserializeOwned>(field: &str, json: &str) -> Result<T, JsError> {
@@ -335,7 +333,12 @@ impl Playground {
     pub fn choices(&self) -> JsValue {
         let n = self.sim.stats().invocations.len();
         let list: Vec<ChoiceInfo> = (0..n)
-            .map(|u| ChoiceInfo { id: u, name: choices::name(u), description: choices::description(u), primitive: is_primitive(u) })
+            .map(|u| ChoiceInfo {
+                id: u,
+                name: choices::name(u),
+                description: choices::description(u),
+                primitive: is_primitive(u),
+            })
             .collect();
         to_js(&list)
     }

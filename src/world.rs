@@ -173,14 +173,8 @@ impl Default for WorldConfig {
             height: 3,
             start: 10,
             configurations: vec![
-                Configuration {
-                    name: "World1".into(),
-                    panels: vec![panel(0, Colour::Green), panel(14, Colour::Blue)],
-                },
-                Configuration {
-                    name: "World2".into(),
-                    panels: vec![panel(0, Colour::Blue), panel(14, Colour::Green)],
-                },
+                Configuration { name: "World1".into(), panels: vec![panel(0, Colour::Green), panel(14, Colour::Blue)] },
+                Configuration { name: "World2".into(), panels: vec![panel(0, Colour::Blue), panel(14, Colour::Green)] },
             ],
             initial_configuration: 0,
             lights: vec![Light::Blue, Light::Green],
@@ -380,11 +374,15 @@ impl World {
     /// configuration and light indices are kept when they still exist, else 0.
     /// The RNG goes on where it was.
     pub fn reconfigure(&mut self, config: &WorldConfig) -> Result<(), ConfigError> {
-        for (field, new, old) in [("world.width", config.width, self.config.width), ("world.height", config.height, self.config.height)] {
+        for (field, new, old) in
+            [("world.width", config.width, self.config.width), ("world.height", config.height, self.config.height)]
+        {
             if new != old {
                 return Err(ConfigError::new(
                     field,
-                    format!("cannot change from {old} to {new} while learning (the tables are sized by the grid); start a new run"),
+                    format!(
+                        "cannot change from {old} to {new} while learning (the tables are sized by the grid); start a new run"
+                    ),
                 ));
             }
         }
@@ -432,7 +430,11 @@ impl World {
         self.floors[configuration][cell as usize]
     }
     pub fn sensors(&self) -> Sensors {
-        Sensors { light: self.light(), floor: self.floor_at(self.configuration, self.position), position: self.position }
+        Sensors {
+            light: self.light(),
+            floor: self.floor_at(self.configuration, self.position),
+            position: self.position,
+        }
     }
     pub fn state(&self) -> StateId {
         self.layout().state_id(self.sensors())

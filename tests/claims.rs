@@ -142,7 +142,9 @@ fn transfer_from_eq17_learns_eq18_faster_than_from_scratch_and_keeps_find_blue()
         let mut scratch = Simulation::new(&s).unwrap();
         scratch.run(phase);
         let scratch_reward = scratch.stats().reward_sum / phase as f64;
-        println!("seed {seed}: first {phase} steps of eq18: transfer {transfer_reward:.3}, scratch {scratch_reward:.3}");
+        println!(
+            "seed {seed}: first {phase} steps of eq18: transfer {transfer_reward:.3}, scratch {scratch_reward:.3}"
+        );
         faster += (transfer_reward > scratch_reward) as usize;
 
         let s = summary::summarize(&transfer, &before);

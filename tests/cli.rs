@@ -30,7 +30,8 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 fn reproduce(out: &Path, threads: &str) {
-    let o = nestedq(&["reproduce", "--seeds", "2", "--steps-scale", "0.02", "--out", out.to_str().unwrap()], Some(threads));
+    let o =
+        nestedq(&["reproduce", "--seeds", "2", "--steps-scale", "0.02", "--out", out.to_str().unwrap()], Some(threads));
     assert!(o.status.success(), "reproduce failed: {}", String::from_utf8_lossy(&o.stderr));
 }
 
@@ -53,7 +54,12 @@ fn reproduce_writes_every_figure_as_well_formed_svg_with_data_and_lists_every_cl
     let out = scratch("report");
     reproduce(&out, "2");
     let index = std::fs::read_to_string(out.join("index.md")).unwrap();
-    let figures: Vec<&str> = index.lines().filter_map(|l| l.strip_prefix("![")).filter_map(|l| l.split("](").nth(1)).map(|l| l.trim_end_matches(')')).collect();
+    let figures: Vec<&str> = index
+        .lines()
+        .filter_map(|l| l.strip_prefix("!["))
+        .filter_map(|l| l.split("](").nth(1))
+        .map(|l| l.trim_end_matches(')'))
+        .collect();
     for want in ["fig5", "fig6", "fig7", "fig8a", "nested_vs_flat", "transfer"] {
         assert!(figures.iter().any(|f| f.contains(want)), "no {want} figure in {figures:?}");
     }
@@ -80,13 +86,21 @@ fn reproduce_gives_the_same_report_on_one_and_two_threads() {
     reproduce(&a, "1");
     reproduce(&b, "2");
     let strip = |d: &Path| -> String {
-        std::fs::read_to_string(d.join("index.md")).unwrap().lines().filter(|l| !l.contains("reproduce --seeds")).collect()
+        std::fs::read_to_string(d.join("index.md"))
+            .unwrap()
+            .lines()
+            .filter(|l| !l.contains("reproduce --seeds"))
+            .collect()
     };
     assert_eq!(strip(&a), strip(&b));
     for e in std::fs::read_dir(&a).unwrap() {
         let name = e.unwrap().file_name();
         if name.to_string_lossy().ends_with(".svg") || name == "claims.json" {
-            assert_eq!(std::fs::read(a.join(&name)).unwrap(), std::fs::read(b.join(&name)).unwrap(), "{name:?} differs");
+            assert_eq!(
+                std::fs::read(a.join(&name)).unwrap(),
+                std::fs::read(b.join(&name)).unwrap(),
+                "{name:?} differs"
+            );
         }
     }
     let _ = std::fs::remove_dir_all(&a);
@@ -97,7 +111,19 @@ fn reproduce_gives_the_same_report_on_one_and_two_threads() {
 fn sweep_shards_merge_back_into_the_whole_sweep() {
     let d = scratch("sweep");
     let p = |n: &str| d.join(n).to_str().unwrap().to_string();
-    let base = ["sweep", "--preset", "eq16", "--steps", "3000", "--set", "eta_q=0.1,0.2", "--set", "learner.kappa=0.05", "--seeds", "3"];
+    let base = [
+        "sweep",
+        "--preset",
+        "eq16",
+        "--steps",
+        "3000",
+        "--set",
+        "eta_q=0.1,0.2",
+        "--set",
+        "learner.kappa=0.05",
+        "--seeds",
+        "3",
+    ];
     let whole = ok(&[&base[..], &["--out", &p("all.jsonl")]].concat());
     assert!(whole.is_empty());
     for i in 0..2 {
@@ -109,10 +135,13 @@ fn sweep_shards_merge_back_into_the_whole_sweep() {
     assert!(table.contains("learner.eta_q=0.1 learner.kappa=0.05 | 3 |"), "{table}");
     assert!(table.contains("learner.eta_q=0.2 learner.kappa=0.05 | 3 |"), "{table}");
     assert!(!table.contains("missing"), "{table}");
-    let mut all: Vec<String> = std::fs::read_to_string(d.join("all.jsonl")).unwrap().lines().map(String::from).collect();
-    let merged: Vec<String> = std::fs::read_to_string(d.join("merged.jsonl")).unwrap().lines().map(String::from).collect();
+    let mut all: Vec<String> =
+        std::fs::read_to_string(d.join("all.jsonl")).unwrap().lines().map(String::from).collect();
+    let merged: Vec<String> =
+        std::fs::read_to_string(d.join("merged.jsonl")).unwrap().lines().map(String::from).collect();
     all.sort_by_key(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["index"].as_u64());
-    let parse = |v: &[String]| v.iter().map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()).collect::<Vec<_>>();
+    let parse =
+        |v: &[String]| v.iter().map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()).collect::<Vec<_>>();
     assert_eq!(parse(&all), parse(&merged), "sharded and merged = the whole sweep");
     let one = ok(&["merge", &p("runs-0.jsonl")]);
     assert!(one.contains("3 run(s) missing: 1, 3, 5"), "{one}");
@@ -124,7 +153,8 @@ fn run_link_runs_the_experiment_the_link_describes() {
     let link = ok(&["config", "--preset", "eq16", "--link"]);
     let link = link.trim();
     assert!(link.starts_with("v1."));
-    let from_link = ok(&["run", "--link", &format!("http://localhost:8000/#{link}"), "--steps", "5000", "--seed", "3", "--json"]);
+    let from_link =
+        ok(&["run", "--link", &format!("http://localhost:8000/#{link}"), "--steps", "5000", "--seed", "3", "--json"]);
     let from_preset = ok(&["run", "--preset", "eq16", "--steps", "5000", "--seed", "3", "--json"]);
     assert_eq!(from_link, from_preset);
     let bad = nestedq(&["run", "--link", "v1.@@@"], None);

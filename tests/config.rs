@@ -157,7 +157,10 @@ fn partly_given_sections_fill_in_the_rest_from_the_defaults() {
     );
     let r = &config.phases[0].rules;
     assert_eq!(r.completion, Completion::MarkedRules);
-    assert_eq!(r.rules, [Rule { light: Some(Light::Blue), floor: None, position: None, reward: 2.0, completes: false }]);
+    assert_eq!(
+        r.rules,
+        [Rule { light: Some(Light::Blue), floor: None, position: None, reward: 2.0, completes: false }]
+    );
 }
 
 // ---------------------------------------------------------------- validation
@@ -514,16 +517,32 @@ fn hostile_json_is_refused_naming_the_field() {
     };
     let cases: Vec<(String, &str, &str)> = vec![
         (text(&|_| {}).replace("\"eta_q\":0.2", "\"eta_q\":1e999"), "learner.eta_q", ""),
-        (text(&|v| v["world"]["configurations"][0]["panels"][0]["colour"] = "purple".into()), "world.configurations[0].panels[0].colour", "unknown variant"),
-        (text(&|v| v["phases"][0]["rules"]["rules"][0]["floor"] = "red".into()), "phases[0].rules.rules[0].floor", "unknown variant"),
+        (
+            text(&|v| v["world"]["configurations"][0]["panels"][0]["colour"] = "purple".into()),
+            "world.configurations[0].panels[0].colour",
+            "unknown variant",
+        ),
+        (
+            text(&|v| v["phases"][0]["rules"]["rules"][0]["floor"] = "red".into()),
+            "phases[0].rules.rules[0].floor",
+            "unknown variant",
+        ),
         (text(&|v| v["world"]["width"] = (-1).into()), "world.width", ""),
         (text(&|v| v["world"]["width"] = 1000.into()), "world.width", "[1, 8]"),
         (text(&|v| v["world"]["height"] = 0.into()), "world.height", "[1, 8]"),
         (text(&|v| v["phases"][0]["steps"] = serde_json::json!(1e30)), "phases[0].steps", ""),
         (text(&|v| v["seed"] = "<script>".into()), "seed", ""),
-        (text(&|v| v["world"]["lights"] = serde_json::json!(["blue", "ultraviolet"])), "world.lights[1]", "unknown variant"),
+        (
+            text(&|v| v["world"]["lights"] = serde_json::json!(["blue", "ultraviolet"])),
+            "world.lights[1]",
+            "unknown variant",
+        ),
         (text(&|v| v["learner"]["max_depth"] = 100_000.into()), "learner.max_depth", "[0, 16]"),
-        (text(&|v| v["world"]["configurations"][0]["name"] = "x".repeat(33).into()), "world.configurations[0].name", "1 to 32"),
+        (
+            text(&|v| v["world"]["configurations"][0]["name"] = "x".repeat(33).into()),
+            "world.configurations[0].name",
+            "1 to 32",
+        ),
     ];
     for (json, field, message) in cases {
         let e = Config::from_json(&json).unwrap_err();

@@ -22,11 +22,10 @@ fn claims_table_lists_every_claim_with_the_checks_own_counts() {
     }
     let by = |claim: u8| rows.iter().filter(move |x| x.claim == claim).collect::<Vec<_>>();
     let prim = by(1)[0];
-    assert_eq!((prim.passed, prim.total, prim.needed), (
-        r.eq16.iter().filter(|e| e.primitives_exact).count(),
-        2,
-        need::PRIMITIVES.of(2)
-    ));
+    assert_eq!(
+        (prim.passed, prim.total, prim.needed),
+        (r.eq16.iter().filter(|e| e.primitives_exact).count(), 2, need::PRIMITIVES.of(2))
+    );
     let traces = by(3);
     assert_eq!(traces[0].total, 8, "four traces per seed");
     assert_eq!(traces[0].passed, r.eq16.iter().map(|e| paper::functional_count(&e.summary)).sum::<usize>());

@@ -5,15 +5,11 @@
 //! infinity, a snapshot continues exactly as the uninterrupted run, and the
 //! share link decodes to the configuration it encodes.
 
-use nestedq::config::{
-    BottomUpIn, CONFIG_VERSION, Discount, ExternalReward, LearnerConfig, LearnerKind, Phase,
-};
+use nestedq::config::{BottomUpIn, CONFIG_VERSION, Discount, ExternalReward, LearnerConfig, LearnerKind, Phase};
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
 use nestedq::snapshot::Snapshot;
-use nestedq::world::{
-    Colour, Configuration, Floor, Light, Panel, Placement, Switching, WorldConfig,
-};
+use nestedq::world::{Colour, Configuration, Floor, Light, Panel, Placement, Switching, WorldConfig};
 use nestedq::{Config, Simulation, link};
 use proptest::prelude::*;
 
@@ -38,45 +34,32 @@ fn world() -> impl Strategy<Value = WorldConfig> {
         )
             .prop_map(|(name, panels)| Configuration {
                 name,
-                panels: panels
-                    .into_iter()
-                    .map(|(cell, colour)| Panel { cell, colour })
-                    .collect(),
+                panels: panels.into_iter().map(|(cell, colour)| Panel { cell, colour }).collect(),
             });
         (
             0..cells,
             proptest::collection::vec(configuration, 1..=4),
             proptest::collection::vec(light(), 1..=5),
-            prop_oneof![
-                Just(Switching::Random),
-                Just(Switching::Alternate),
-                Just(Switching::Fixed)
-            ],
-            prop_oneof![
-                Just(Placement::Start),
-                Just(Placement::Stay),
-                Just(Placement::Random)
-            ],
+            prop_oneof![Just(Switching::Random), Just(Switching::Alternate), Just(Switching::Fixed)],
+            prop_oneof![Just(Placement::Start), Just(Placement::Stay), Just(Placement::Random)],
             any::<u32>(),
         )
-            .prop_map(
-                move |(start, mut configurations, lights, switching, after_completion, initial)| {
-                    // Names must be unique: keep the generated text, add the index.
-                    for (i, c) in configurations.iter_mut().enumerate() {
-                        c.name.push_str(&i.to_string());
-                    }
-                    WorldConfig {
-                        width,
-                        height,
-                        start,
-                        initial_configuration: initial % configurations.len() as u32,
-                        configurations,
-                        lights,
-                        switching,
-                        after_completion,
-                    }
-                },
-            )
+            .prop_map(move |(start, mut configurations, lights, switching, after_completion, initial)| {
+                // Names must be unique: keep the generated text, add the index.
+                for (i, c) in configurations.iter_mut().enumerate() {
+                    c.name.push_str(&i.to_string());
+                }
+                WorldConfig {
+                    width,
+                    height,
+                    start,
+                    initial_configuration: initial % configurations.len() as u32,
+                    configurations,
+                    lights,
+                    switching,
+                    after_completion,
+                }
+            })
     })
 }
 
@@ -88,36 +71,18 @@ fn rules(cells: u32) -> impl Strategy<Value = RuleSet> {
         -MAX_REWARD..=MAX_REWARD,
         any::<bool>(),
     )
-        .prop_map(|(light, floor, position, reward, completes)| Rule {
-            light,
-            floor,
-            position,
-            reward,
-            completes,
-        });
+        .prop_map(|(light, floor, position, reward, completes)| Rule { light, floor, position, reward, completes });
     (
         proptest::collection::vec(rule, 0..6),
         -MAX_REWARD..=MAX_REWARD,
-        prop_oneof![
-            Just(Completion::FloorMatchesLight),
-            Just(Completion::MarkedRules)
-        ],
+        prop_oneof![Just(Completion::FloorMatchesLight), Just(Completion::MarkedRules)],
     )
-        .prop_map(|(rules, default_reward, completion)| RuleSet {
-            rules,
-            default_reward,
-            completion,
-        })
+        .prop_map(|(rules, default_reward, completion)| RuleSet { rules, default_reward, completion })
 }
 
 fn learner() -> impl Strategy<Value = LearnerConfig> {
     (
-        (
-            prop_oneof![Just(LearnerKind::Nested), Just(LearnerKind::Flat)],
-            0.0..=1.0,
-            0.0..=1.0,
-            0.0..=1.0,
-        ),
+        (prop_oneof![Just(LearnerKind::Nested), Just(LearnerKind::Flat)], 0.0..=1.0, 0.0..=1.0, 0.0..=1.0),
         (0.0..=MAX_REWARD, 0.0..=MAX_REWARD, 0.0..=100.0, 0.0..=10.0),
         (1u32..=200, 0u32..=16, any::<bool>()),
         (
@@ -156,22 +121,18 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
 fn config() -> impl Strategy<Value = Config> {
     world().prop_flat_map(|world| {
         let cells = world.width * world.height;
-        let phase = ("[a-z<>]{0,8}", 0u64..3_000, rules(cells))
-            .prop_map(|(name, steps, rules)| Phase { name, steps, rules });
-        (
-            Just(world),
-            learner(),
-            proptest::collection::vec(phase, 1..=3),
-            0u64..=nestedq::config::MAX_SEED,
-        )
-            .prop_map(|(world, learner, phases, seed)| Config {
+        let phase =
+            ("[a-z<>]{0,8}", 0u64..3_000, rules(cells)).prop_map(|(name, steps, rules)| Phase { name, steps, rules });
+        (Just(world), learner(), proptest::collection::vec(phase, 1..=3), 0u64..=nestedq::config::MAX_SEED).prop_map(
+            |(world, learner, phases, seed)| Config {
                 version: CONFIG_VERSION,
                 preset: None,
                 seed,
                 world,
                 learner,
                 phases,
-            })
+            },
+        )
     })
 }
 

@@ -79,7 +79,10 @@ fn rules_learner_and_world_change_live_without_forgetting() {
     p.set_world(&world.to_string()).unwrap();
     let view = p.world_view();
     let floors = get(&get(&view, "floors"), "0");
-    assert_eq!(get(&floors, "4").as_string().unwrap(), world["configurations"][0]["panels"][0]["colour"].as_str().unwrap());
+    assert_eq!(
+        get(&floors, "4").as_string().unwrap(),
+        world["configurations"][0]["panels"][0]["colour"].as_str().unwrap()
+    );
     world["width"] = 4.into();
     let e = message(p.set_world(&world.to_string()).err().unwrap().into());
     assert!(e.starts_with("world.width"), "{e}");

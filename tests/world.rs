@@ -548,8 +548,11 @@ fn reward_rules_are_judged_on_the_arrival_cell_not_the_departure_cell() {
 fn marked_rules_complete_only_through_rules_marked_completes() {
     let marked = Rule { completes: true, ..rule(None, None, Some(7), 1.0) };
     let unmarked = rule(Some(Light::Blue), Some(Floor::Blue), None, 4.0);
-    let rules =
-        RuleSet { rules: vec![unmarked.clone(), marked.clone()], default_reward: -1.0, completion: Completion::MarkedRules };
+    let rules = RuleSet {
+        rules: vec![unmarked.clone(), marked.clone()],
+        default_reward: -1.0,
+        completion: Completion::MarkedRules,
+    };
     // Blue light on the blue panel matches an unmarked rule: no completion,
     // although the floor matches the light.
     assert_eq!(reward_at(&rules, 0, 1), (4.0, false));
@@ -562,8 +565,7 @@ fn marked_rules_complete_only_through_rules_marked_completes() {
     // Only the first matching rule counts: an unmarked rule shadowing a marked one
     // prevents completion.
     let shadow = rule(None, None, Some(7), 0.5);
-    let shadowed =
-        RuleSet { rules: vec![shadow, marked], default_reward: -1.0, completion: Completion::MarkedRules };
+    let shadowed = RuleSet { rules: vec![shadow, marked], default_reward: -1.0, completion: Completion::MarkedRules };
     assert_eq!(reward_at(&shadowed, 7, 1), (0.5, false));
 }
 
@@ -646,7 +648,11 @@ fn check_table(name: &str, rules: &RuleSet, expected: fn(Light, Floor) -> f64) {
     // Through the world: cell 0 is blue, 1 green, 2 white; lights none, blue, green.
     for (light_index, light) in [Light::None, Light::Blue, Light::Green].into_iter().enumerate() {
         for (cell, floor) in [(0, Floor::Blue), (1, Floor::Green), (2, Floor::White)] {
-            assert_eq!(reward_at(rules, cell, light_index).0, expected(light, floor), "{name} in a world: {light:?} on {floor:?}");
+            assert_eq!(
+                reward_at(rules, cell, light_index).0,
+                expected(light, floor),
+                "{name} in a world: {light:?} on {floor:?}"
+            );
         }
     }
 }

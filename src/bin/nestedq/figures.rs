@@ -31,7 +31,12 @@ fn err<E: std::fmt::Display>(file: &str) -> impl Fn(E) -> String + '_ {
 }
 
 /// Renders with `draw` into an SVG string and writes it to `dir/file`.
-fn render(dir: &Path, file: &str, size: (u32, u32), draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Res<()>) -> Res<()> {
+fn render(
+    dir: &Path,
+    file: &str,
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Res<()>,
+) -> Res<()> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
@@ -249,7 +254,9 @@ fn fig6(dir: &Path, r: &Results) -> Res<Figure> {
     let pick = [(POSITION_0, ORANGE), (POSITION_14, PURPLE), (FIND_BLUE, BLUE), (FIND_GREEN, GREEN)];
     let s: Vec<Series> = pick
         .iter()
-        .map(|&(u, c)| series(format!("Q{u} {}", choices::description(u)), c, experiments::performance_band(&r.eq16, u)))
+        .map(|&(u, c)| {
+            series(format!("Q{u} {}", choices::description(u)), c, experiments::performance_band(&r.eq16, u))
+        })
         .collect();
     band_chart(dir, file, "Fig. 6: selected skills (eq16, mean ± sd over seeds)", "performance", "steps", &s, &[])?;
     Ok(Figure {
@@ -273,13 +280,16 @@ fn fig7(dir: &Path, r: &Results) -> Res<Figure> {
                 let v: Vec<f64> = r
                     .eq16
                     .iter()
-                    .filter_map(|e| e.summary.bottom_up.as_ref().map(|b| if blue { b.blue.values[u] } else { b.green.values[u] }))
+                    .filter_map(|e| {
+                        e.summary.bottom_up.as_ref().map(|b| if blue { b.blue.values[u] } else { b.green.values[u] })
+                    })
                     .collect();
                 Spread::of(&v)
             })
             .collect()
     };
-    let panels = [(true, "(a) blue signal light on", BLUE, FIND_BLUE), (false, "(b) green signal light on", GREEN, FIND_GREEN)];
+    let panels =
+        [(true, "(a) blue signal light on", BLUE, FIND_BLUE), (false, "(b) green signal light on", GREEN, FIND_GREEN)];
     let data: Vec<Vec<Option<Spread>>> = panels.iter().map(|p| values(p.0)).collect();
     let (mut lo, mut hi) = (0.0f64, 0.0f64);
     for s in data.iter().flatten().flatten() {
@@ -312,7 +322,13 @@ fn fig7(dir: &Path, r: &Results) -> Res<Figure> {
             chart
                 .draw_series(vals.iter().enumerate().filter_map(|(u, s)| {
                     let s = (*s)?;
-                    let c = if u == peak { colour } else if u < PRIMITIVES { GREY } else { RGBColor(120, 120, 160) };
+                    let c = if u == peak {
+                        colour
+                    } else if u < PRIMITIVES {
+                        GREY
+                    } else {
+                        RGBColor(120, 120, 160)
+                    };
                     Some(Rectangle::new([(u as f64 + 0.15, 0.0), (u as f64 + 0.85, s.mean)], c.filled()))
                 }))
                 .map_err(err(file))?;
@@ -381,10 +397,7 @@ fn fig8a(dir: &Path, r: &Results, typical: usize) -> Res<Figure> {
     };
     render(dir, file, (960, 620), |root| {
         let mut chart = ChartBuilder::on(root)
-            .caption(
-                format!("Fig. 8a: emergent structure, seed {} (greedy, {} steps)", rec.seed, st.steps),
-                (FONT, 18),
-            )
+            .caption(format!("Fig. 8a: emergent structure, seed {} (greedy, {} steps)", rec.seed, st.steps), (FONT, 18))
             .margin(16)
             .build_cartesian_2d(-0.02..1.02, 0.0..1.0)
             .map_err(err(file))?;
@@ -449,7 +462,15 @@ fn nested_vs_flat(dir: &Path, r: &Results) -> Res<Figure> {
         .map(|o| (format!("optimum {o:.3}"), o))
         .into_iter()
         .collect();
-    band_chart(dir, file, "External reward per step, eq16: nested vs flat (mean ± sd)", "reward per step", "steps", &s, &opt)?;
+    band_chart(
+        dir,
+        file,
+        "External reward per step, eq16: nested vs flat (mean ± sd)",
+        "reward per step",
+        "steps",
+        &s,
+        &opt,
+    )?;
     Ok(Figure {
         file: file.into(),
         title: "Nested vs flat reward over time".into(),
@@ -502,5 +523,12 @@ fn eq18_optimum() -> Vec<(String, f64)> {
 /// Writes every figure into `dir`; `typical` is the index of the seed the
 /// structure graph shows.
 pub fn write_all(dir: &Path, r: &Results, typical: usize) -> Res<Vec<Figure>> {
-    Ok(vec![fig5(dir, r)?, fig6(dir, r)?, fig7(dir, r)?, fig8a(dir, r, typical)?, nested_vs_flat(dir, r)?, transfer(dir, r)?])
+    Ok(vec![
+        fig5(dir, r)?,
+        fig6(dir, r)?,
+        fig7(dir, r)?,
+        fig8a(dir, r, typical)?,
+        nested_vs_flat(dir, r)?,
+        transfer(dir, r)?,
+    ])
 }

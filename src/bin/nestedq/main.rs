@@ -248,7 +248,13 @@ fn run(cli: Cli) -> Result<(), String> {
     }
 }
 
-fn trace_text(sim: &Simulation, skill: usize, world_name: &str, start: Option<u32>, light: Option<LightArg>) -> Result<String, ConfigError> {
+fn trace_text(
+    sim: &Simulation,
+    skill: usize,
+    world_name: &str,
+    start: Option<u32>,
+    light: Option<LightArg>,
+) -> Result<String, ConfigError> {
     let nested = sim.nested().ok_or_else(|| ConfigError::new("learner", "traces need the nested learner"))?;
     let world = sim.world();
     let wc = world.config();
@@ -271,9 +277,8 @@ fn trace_text(sim: &Simulation, skill: usize, world_name: &str, start: Option<u3
                 LightArg::Blue => Light::Blue,
                 LightArg::Green => Light::Green,
             };
-            wc.light_index(l).ok_or_else(|| {
-                ConfigError::new("--light", format!("the light sequence never shows {}", l.name()))
-            })?
+            wc.light_index(l)
+                .ok_or_else(|| ConfigError::new("--light", format!("the light sequence never shows {}", l.name())))?
         }
     };
     let t = inspect::trace(nested, world, sim.rules(), skill, configuration, start.unwrap_or(wc.start), light_index)?;

@@ -102,7 +102,13 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
     s.push_str("| trace | depth-2 sequence | shape | seeds |\n|---|---|---|---|\n");
     for (label, counts) in experiments::shape_counts(&r.eq16) {
         for c in counts {
-            let shape = if c.exact { "exact" } else if c.functional { "functional" } else { "other" };
+            let shape = if c.exact {
+                "exact"
+            } else if c.functional {
+                "functional"
+            } else {
+                "other"
+            };
             let seq = if c.sequence.is_empty() { "(none)".to_string() } else { c.sequence.clone() };
             s.push_str(&format!("| {label} | {seq} | {shape} | {}/{n} |\n", c.seeds));
         }

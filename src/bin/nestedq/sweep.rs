@@ -20,17 +20,23 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), String> {
-    let axes: Vec<Axis> = a.sets.iter().map(|s| sweep::parse_axis(s, &a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let axes: Vec<Axis> =
+        a.sets.iter().map(|s| sweep::parse_axis(s, &a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
     let shard = a.shard.as_deref().map(Shard::parse).transpose().map_err(|e| e.to_string())?.unwrap_or(Shard::ALL);
     let all = sweep::grid(&axes, a.seeds);
     let of = all.len();
     let mine = shard.select(all);
-    let configs: Vec<Config> = mine.iter().map(|r| r.config(&a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let configs: Vec<Config> =
+        mine.iter().map(|r| r.config(&a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
     let bar = ProgressBar::with_draw_target(
         Some(mine.len() as u64),
         if std::io::stderr().is_terminal() { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() },
     )
-    .with_style(ProgressStyle::with_template("sweep [{bar:30}] {pos}/{len} runs {elapsed}").expect("valid").progress_chars("=> "));
+    .with_style(
+        ProgressStyle::with_template("sweep [{bar:30}] {pos}/{len} runs {elapsed}")
+            .expect("valid")
+            .progress_chars("=> "),
+    );
     let lines: Vec<String> = mine
         .par_iter()
         .zip(&configs)
@@ -67,7 +73,8 @@ pub fn merge(files: &[PathBuf], out: Option<&PathBuf>) -> Result<(), String> {
             if line.trim().is_empty() {
                 continue;
             }
-            let v: Value = serde_json::from_str(&line).map_err(|e| format!("{}:{}: not JSON: {e}", f.display(), k + 1))?;
+            let v: Value =
+                serde_json::from_str(&line).map_err(|e| format!("{}:{}: not JSON: {e}", f.display(), k + 1))?;
             lines.push(v);
         }
     }
