@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{ConfigError, check_int, check_range};
-use crate::world::{Floor, Light, Sensors};
+use crate::world::sensors::{Floor, Light, Sensors};
 
 /// Largest |reward| accepted, so no sum of rewards can overflow to infinity.
 pub const MAX_REWARD: f64 = 1000.0;

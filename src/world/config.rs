@@ -1,0 +1,180 @@
+//! What a user can edit about the world (the configuration's `world` object):
+//! the grid, the panel configurations, the light sequence, how the panels
+//! switch and where the animat goes after a completion, with their limits.
+
+use serde::{Deserialize, Serialize};
+
+use super::sensors::{Floor, Light};
+use crate::error::{ConfigError, check_int};
+
+/// Largest grid side accepted: 8 × 8 keeps the nested tables (skills × states ×
+/// choices ≈ 3 M entries) small enough to run at interactive speed in a browser.
+pub const MAX_SIDE: u32 = 8;
+/// Longest light sequence accepted.
+pub const MAX_LIGHTS: usize = 32;
+/// Most panel configurations accepted.
+pub const MAX_CONFIGURATIONS: usize = 16;
+/// Longest configuration name accepted, in characters.
+pub const MAX_NAME_CHARS: usize = 32;
+
+/// The colour of a panel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Colour {
+    Blue,
+    Green,
+}
+
+impl Colour {
+    pub fn floor(self) -> Floor {
+        match self {
+            Colour::Blue => Floor::Blue,
+            Colour::Green => Floor::Green,
+        }
+    }
+}
+
+/// How the panel configuration changes on task completion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Switching {
+    /// Re-drawn uniformly at random (a fair coin for two configurations).
+    #[default]
+    Random,
+    /// The next configuration in the list, cyclically.
+    Alternate,
+    /// Never changes.
+    Fixed,
+}
+
+/// Where the animat goes after a task completion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Placement {
+    /// Back to the start cell (default: the tables' search from cell 10 needs it).
+    #[default]
+    Start,
+    /// Where it is.
+    Stay,
+    /// A uniformly random cell.
+    Random,
+}
+
+/// A coloured panel on one cell.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Panel {
+    pub cell: u32,
+    pub colour: Colour,
+}
+
+/// One placement of the panels (the paper's World1, World2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Configuration {
+    pub name: String,
+    pub panels: Vec<Panel>,
+}
+
+/// Everything a user can edit about the world. The default is the paper's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WorldConfig {
+    pub width: u32,
+    pub height: u32,
+    /// Start cell, numbered row-major from the bottom-left.
+    pub start: u32,
+    pub configurations: Vec<Configuration>,
+    /// Index into `configurations` of the one active at the start.
+    pub initial_configuration: u32,
+    /// The light sequence, advanced on every task completion.
+    pub lights: Vec<Light>,
+    pub switching: Switching,
+    pub after_completion: Placement,
+}
+
+impl Default for WorldConfig {
+    fn default() -> Self {
+        let panel = |cell, colour| Panel { cell, colour };
+        WorldConfig {
+            width: 5,
+            height: 3,
+            start: 10,
+            configurations: vec![
+                Configuration { name: "World1".into(), panels: vec![panel(0, Colour::Green), panel(14, Colour::Blue)] },
+                Configuration { name: "World2".into(), panels: vec![panel(0, Colour::Blue), panel(14, Colour::Green)] },
+            ],
+            initial_configuration: 0,
+            lights: vec![Light::Blue, Light::Green],
+            switching: Switching::Random,
+            after_completion: Placement::Start,
+        }
+    }
+}
+
+impl WorldConfig {
+    pub fn cells(&self) -> usize {
+        (self.width * self.height) as usize
+    }
+
+    /// Where `light` first appears in the light sequence.
+    pub fn light_index(&self, light: Light) -> Option<usize> {
+        self.lights.iter().position(|&l| l == light)
+    }
+
+    /// Index of the configuration with this name.
+    pub fn configuration_index(&self, name: &str) -> Option<usize> {
+        self.configurations.iter().position(|c| c.name == name)
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check_int("world.width", self.width, 1, MAX_SIDE)?;
+        check_int("world.height", self.height, 1, MAX_SIDE)?;
+        let cells = self.width * self.height;
+        check_int("world.start", self.start, 0, cells - 1)?;
+        if self.configurations.is_empty() || self.configurations.len() > MAX_CONFIGURATIONS {
+            return Err(ConfigError::new(
+                "world.configurations",
+                format!("must list 1 to {MAX_CONFIGURATIONS} configurations, got {}", self.configurations.len()),
+            ));
+        }
+        for (i, c) in self.configurations.iter().enumerate() {
+            let field = format!("world.configurations[{i}]");
+            let chars = c.name.chars().count();
+            if chars == 0 || chars > MAX_NAME_CHARS {
+                return Err(ConfigError::new(
+                    format!("{field}.name"),
+                    format!("must be 1 to {MAX_NAME_CHARS} characters, got {chars}"),
+                ));
+            }
+            if self.configurations[..i].iter().any(|o| o.name == c.name) {
+                return Err(ConfigError::new(format!("{field}.name"), format!("\"{}\" is used twice", c.name)));
+            }
+            if c.panels.len() > cells as usize {
+                return Err(ConfigError::new(format!("{field}.panels"), format!("at most {cells} panels fit")));
+            }
+            for (j, p) in c.panels.iter().enumerate() {
+                check_int(&format!("{field}.panels[{j}].cell"), p.cell, 0, cells - 1)?;
+                if c.panels[..j].iter().any(|o| o.cell == p.cell) {
+                    return Err(ConfigError::new(
+                        format!("{field}.panels[{j}].cell"),
+                        format!("cell {} already has a panel", p.cell),
+                    ));
+                }
+            }
+        }
+        check_int(
+            "world.initial_configuration",
+            self.initial_configuration as usize,
+            0,
+            self.configurations.len() - 1,
+        )?;
+        if self.lights.is_empty() || self.lights.len() > MAX_LIGHTS {
+            return Err(ConfigError::new(
+                "world.lights",
+                format!("must list 1 to {MAX_LIGHTS} lights, got {}", self.lights.len()),
+            ));
+        }
+        Ok(())
+    }
+}
