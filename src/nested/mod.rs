@@ -1,0 +1,172 @@
+//! Nested Q-learning (paper §2.3, DESIGN §3): one Q table per skill, one
+//! bottom-up function B per choice, and an explicit call stack of active
+//! skills. Each call of [`Nested::step`] runs exactly one primitive step:
+//! choices descend the stack until a primitive is chosen (Eq. 8), the world
+//! moves, and the decisions that this step finished are credited from the
+//! innermost outward (Eqs. 9–15).
+
+mod model;
+mod runtime;
+mod step;
+
+pub use model::Model;
+pub use runtime::{Frame, Runtime};
+
+use step::{advance, score_into};
+
+use rand_pcg::Pcg64Mcg;
+use serde::{Deserialize, Serialize};
+
+use crate::choices::{Choice, PRIMITIVES};
+use crate::config::LearnerConfig;
+use crate::explore::Recency;
+use crate::rules::RuleSet;
+use crate::select;
+use crate::stats::Stats;
+use crate::world::{Layout, StateId, Transition, World};
+
+/// Learned values: Q^f(x, u) for every skill, B^u(x) for every choice, and the
+/// exploration counts.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Tables {
+    /// `q[(f · states + x) · choices + u]`.
+    pub q: Vec<f64>,
+    /// `b[x · choices + u]`.
+    pub b: Vec<f64>,
+    pub recency: Recency,
+}
+
+/// Hooks a caller can watch a step through (traces, the structure graph).
+pub trait Observer {
+    /// `choice` was invoked at `depth` (1 = by the top level).
+    fn invoke(&mut self, _depth: usize, _parent: Option<Choice>, _choice: Choice) {}
+    /// The skill `choice` ended; `reached` when its feature held.
+    fn ended(&mut self, _choice: Choice, _reached: bool) {}
+    /// The primitive step happened.
+    fn stepped(&mut self, _transition: &Transition) {}
+}
+
+impl Observer for () {}
+
+/// Read access to the tables, and write access when learning. Monomorphised,
+/// so a greedy rollout costs nothing for the learning it does not do.
+trait Access {
+    const LEARN: bool;
+    fn tables(&self) -> &Tables;
+    fn learn(&mut self) -> (&mut Tables, &mut Stats);
+}
+
+struct Learning<'a>(&'a mut Tables, &'a mut Stats);
+struct Frozen<'a>(&'a Tables);
+
+impl Access for Learning<'_> {
+    const LEARN: bool = true;
+    fn tables(&self) -> &Tables {
+        self.0
+    }
+    fn learn(&mut self) -> (&mut Tables, &mut Stats) {
+        (self.0, self.1)
+    }
+}
+
+impl Access for Frozen<'_> {
+    const LEARN: bool = false;
+    fn tables(&self) -> &Tables {
+        self.0
+    }
+    fn learn(&mut self) -> (&mut Tables, &mut Stats) {
+        unreachable!("a frozen rollout never learns")
+    }
+}
+
+/// The nested learner: model, tables, stack and statistics.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Nested {
+    pub model: Model,
+    pub tables: Tables,
+    pub runtime: Runtime,
+    pub stats: Stats,
+}
+
+impl Nested {
+    pub fn new(layout: Layout, params: &LearnerConfig, seed: u64) -> Nested {
+        let model = Model::new(layout, params);
+        let (nc, ns) = (model.choices, layout.states());
+        let tables = Tables {
+            q: vec![0.0; model.skills() * ns * nc],
+            b: vec![0.0; ns * nc],
+            recency: Recency::new(1 + model.skills(), ns, nc),
+        };
+        Nested { stats: Stats::new(nc), model, tables, runtime: Runtime::new(seed) }
+    }
+
+    /// Changes the parameters live. When a cap or the stack masking changes,
+    /// the invocations in progress are dropped, since they may already break
+    /// the new caps.
+    pub fn set_params(&mut self, params: &LearnerConfig) {
+        let old = &self.model.params;
+        let caps = |p: &LearnerConfig| (p.max_skill_steps, p.max_depth, p.mask_stack);
+        if caps(old) != caps(params) {
+            self.runtime.abandon_stack();
+        }
+        self.model.set_params(params);
+    }
+
+    /// Checks a learner loaded from a snapshot against `layout`: the model is
+    /// what its parameters build, tables have their shapes and finite values,
+    /// and the stack is one [`advance`] could have left.
+    pub(crate) fn check(&self, layout: Layout) -> Result<(), crate::ConfigError> {
+        use crate::error::{ConfigError, check_finite, check_len};
+        self.model.params.validate()?;
+        if self.model != Model::new(layout, &self.model.params) {
+            return Err(ConfigError::new("learner.model", "does not match the world and the parameters"));
+        }
+        let (nc, ns, sk) = (self.model.choices, layout.states(), self.model.skills());
+        check_len("learner.tables.q", self.tables.q.len(), sk * ns * nc)?;
+        check_len("learner.tables.b", self.tables.b.len(), ns * nc)?;
+        check_finite("learner.tables.q", &self.tables.q)?;
+        check_finite("learner.tables.b", &self.tables.b)?;
+        self.tables.recency.check("learner.tables.recency", 1 + sk, ns, nc)?;
+        self.stats.check("learner.stats", nc)?;
+        self.runtime.check(&self.model)
+    }
+
+    /// One primitive step, learning.
+    pub fn step(&mut self, world: &mut World, rules: &RuleSet) -> Transition {
+        let mut access = Learning(&mut self.tables, &mut self.stats);
+        advance(&self.model, &mut access, &mut self.runtime, world, rules, &mut ())
+    }
+
+    /// One primitive step of the greedy policy (exploration off, tables
+    /// frozen) on a caller's runtime and world.
+    pub fn greedy_step<O: Observer>(
+        &self,
+        rt: &mut Runtime,
+        world: &mut World,
+        rules: &RuleSet,
+        obs: &mut O,
+    ) -> Transition {
+        advance(&self.model, &mut Frozen(&self.tables), rt, world, rules, obs)
+    }
+
+    /// Q^f(x, ·) for skill choice `skill`.
+    pub fn q_row(&self, skill: Choice, x: StateId) -> &[f64] {
+        &self.tables.q[self.model.q_index(skill, x)..][..self.model.choices]
+    }
+
+    /// B^u(x) for every choice u (Fig. 7).
+    pub fn b_row(&self, x: StateId) -> &[f64] {
+        &self.tables.b[x as usize * self.model.choices..][..self.model.choices]
+    }
+
+    /// The greedy choice of skill `skill` in `x` when it is the only skill on
+    /// the stack, and its value max_u Q^f(x, u) over the available choices.
+    pub fn greedy_choice(&self, skill: Choice, x: StateId, rng: &mut Pcg64Mcg) -> (Choice, f64) {
+        let m = &self.model;
+        let avail = m.available(x, 1, 1 << skill);
+        let mut scores = [0.0; select::MAX_CHOICES];
+        let scores = &mut scores[..m.choices];
+        score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, scores);
+        (select::argmax(scores, avail, rng), select::max(self.q_row(skill, x), avail))
+    }
+}

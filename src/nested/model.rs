@@ -1,0 +1,91 @@
+//! What the world and the learner's parameters fix for a whole run: the
+//! choice count, γ^k, which features hold where, the weight of B in each
+//! choice, and the choices open to a chooser (DESIGN §3 rule 4).
+
+use serde::{Deserialize, Serialize};
+
+use crate::choices::{Choice, PRIMITIVES, choice_count, is_primitive};
+use crate::config::{BottomUpIn, LearnerConfig};
+use crate::select::low_bits;
+use crate::world::{Layout, StateId};
+
+/// What the world and the parameters fix for the whole run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Model {
+    pub layout: Layout,
+    pub choices: usize,
+    pub params: LearnerConfig,
+    /// γ^k for k = 0..=max_skill_steps, by repeated multiplication (portable).
+    pub(super) gamma_pow: Vec<f64>,
+    /// Per state: the skill choices whose feature holds there.
+    pub(super) holding: Vec<u128>,
+    pub(super) skills_mask: u128,
+    /// Per choice: the weight of B^u in a skill's choice (w_B or 0).
+    pub(super) bottom_up_weight: Vec<f64>,
+}
+
+impl Model {
+    pub fn new(layout: Layout, params: &LearnerConfig) -> Model {
+        let choices = choice_count(layout);
+        let holding = (0..layout.states() as StateId)
+            .map(|x| layout.features_of(x).iter().fold(0u128, |m, &f| m | 1 << (PRIMITIVES + f)))
+            .collect();
+        let mut m = Model {
+            layout,
+            choices,
+            params: params.clone(),
+            gamma_pow: Vec::new(),
+            holding,
+            skills_mask: low_bits(choices) & !low_bits(PRIMITIVES),
+            bottom_up_weight: Vec::new(),
+        };
+        m.set_params(params);
+        m
+    }
+
+    pub fn set_params(&mut self, params: &LearnerConfig) {
+        self.params = params.clone();
+        let mut g = Vec::with_capacity(params.max_skill_steps as usize + 1);
+        let mut p = 1.0;
+        for _ in 0..=params.max_skill_steps {
+            g.push(p);
+            p *= params.gamma;
+        }
+        self.gamma_pow = g;
+        self.bottom_up_weight = (0..self.choices)
+            .map(|u| match params.bottom_up_in {
+                BottomUpIn::Skills if is_primitive(u) => 0.0,
+                _ => params.bottom_up_weight,
+            })
+            .collect();
+    }
+
+    pub fn skills(&self) -> usize {
+        self.choices - PRIMITIVES
+    }
+
+    /// Whether skill choice `u`'s feature holds in `x`.
+    #[inline]
+    pub fn holds(&self, u: Choice, x: StateId) -> bool {
+        self.holding[x as usize] >> u & 1 == 1
+    }
+
+    /// The choices open to a chooser with `depth` skills on the stack
+    /// (DESIGN §3 rule 4): primitives always; skills below the depth cap whose
+    /// feature does not already hold, and (by default) not already on the stack.
+    #[inline]
+    pub fn available(&self, x: StateId, depth: usize, stack_mask: u128) -> u128 {
+        let mut skills = 0;
+        if depth < self.params.max_depth as usize {
+            skills = self.skills_mask & !self.holding[x as usize];
+            if self.params.mask_stack {
+                skills &= !stack_mask;
+            }
+        }
+        low_bits(PRIMITIVES) | skills
+    }
+
+    pub(super) fn q_index(&self, skill: Choice, x: StateId) -> usize {
+        ((skill - PRIMITIVES) * self.layout.states() + x as usize) * self.choices
+    }
+}

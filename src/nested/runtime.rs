@@ -1,0 +1,108 @@
+//! The executing part of the learner: the call stack of active skill
+//! invocations (DESIGN §3 rule 1) and the tie-breaking RNG.
+
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+use serde::{Deserialize, Serialize};
+
+use super::Model;
+use crate::choices::{Choice, PRIMITIVES};
+use crate::world::StateId;
+
+/// One active skill invocation on the call stack.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct Frame {
+    /// The skill's choice index (≥ PRIMITIVES).
+    pub skill: Choice,
+    /// x_invoked (Eq. 14): where its chooser invoked it.
+    pub invoked: StateId,
+    /// Primitive steps this invocation has run (its K so far).
+    pub steps: u32,
+    /// Σ r_TOTAL of its decisions: the performance it will return (Eq. 9).
+    pub(super) sum: f64,
+    /// The same, discounted from the invocation's start (SMDP return).
+    pub(super) disc: f64,
+    /// The decision it is waiting on: made in `dec_state`, choosing
+    /// `dec_choice`, after `dec_start` of its steps.
+    pub(super) dec_state: StateId,
+    pub(super) dec_choice: Choice,
+    pub(super) dec_start: u32,
+}
+
+/// The executing part of a learner: the call stack and the tie-breaking RNG.
+/// Greedy rollouts run on a copy of it against frozen tables.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Runtime {
+    pub stack: Vec<Frame>,
+    /// Bit u set when skill choice u is on the stack.
+    pub(super) stack_mask: u128,
+    #[serde(with = "crate::rng_text")]
+    pub(super) rng: Pcg64Mcg,
+    /// Makes the next top-level choice this one (traces).
+    pub forced_top: Option<Choice>,
+    /// The primitive executed by the last step.
+    pub last_primitive: Option<Choice>,
+}
+
+impl Runtime {
+    pub fn new(seed: u64) -> Runtime {
+        Runtime {
+            stack: Vec::new(),
+            stack_mask: 0,
+            rng: Pcg64Mcg::seed_from_u64(seed),
+            forced_top: None,
+            last_primitive: None,
+        }
+    }
+
+    /// Drops every invocation in progress, uncredited (caps changed live).
+    pub fn abandon_stack(&mut self) {
+        self.stack.clear();
+        self.stack_mask = 0;
+    }
+
+    /// Checks a stack loaded from a snapshot: every index in range, every
+    /// invocation under its step cap, the mask matching the frames, each frame
+    /// waiting on the one above it.
+    pub(super) fn check(&self, m: &Model) -> Result<(), crate::ConfigError> {
+        use crate::error::{ConfigError, check_finite, check_int};
+        let (nc, ns) = (m.choices, m.layout.states() as StateId);
+        let p = &m.params;
+        check_int("learner.runtime.stack", self.stack.len(), 0, p.max_depth as usize)?;
+        let mut mask = 0u128;
+        for (i, f) in self.stack.iter().enumerate() {
+            let at = format!("learner.runtime.stack[{i}]");
+            check_int(&format!("{at}.skill"), f.skill, PRIMITIVES, nc - 1)?;
+            check_int(&format!("{at}.invoked"), f.invoked, 0, ns - 1)?;
+            check_int(&format!("{at}.dec_state"), f.dec_state, 0, ns - 1)?;
+            check_int(&format!("{at}.dec_choice"), f.dec_choice, 0, nc - 1)?;
+            check_int(&format!("{at}.steps"), f.steps, 0, p.max_skill_steps - 1)?;
+            check_int(&format!("{at}.dec_start"), f.dec_start, 0, f.steps)?;
+            check_finite(&format!("{at}.sum"), &[f.sum, f.disc])?;
+            if p.mask_stack && mask >> f.skill & 1 == 1 {
+                return Err(ConfigError::new(format!("{at}.skill"), "is already on the stack"));
+            }
+            if let Some(next) = self.stack.get(i + 1) {
+                if f.dec_choice != next.skill {
+                    return Err(ConfigError::new(format!("{at}.dec_choice"), "must be the skill invoked above it"));
+                }
+            }
+            mask |= 1 << f.skill;
+        }
+        if mask != self.stack_mask {
+            return Err(ConfigError::new("learner.runtime.stack_mask", "does not match the stack"));
+        }
+        if self.forced_top.is_some() {
+            return Err(ConfigError::new("learner.runtime.forced_top", "must be null"));
+        }
+        if let Some(u) = self.last_primitive {
+            check_int("learner.runtime.last_primitive", u, 0, PRIMITIVES - 1)?;
+        }
+        Ok(())
+    }
+
+    /// An empty stack with the same RNG state.
+    pub fn fresh_copy(&self) -> Runtime {
+        Runtime { stack: Vec::new(), stack_mask: 0, rng: self.rng.clone(), forced_top: None, last_primitive: None }
+    }
+}

@@ -1,0 +1,234 @@
+//! One primitive step of Nested Q-learning (paper §2.3): the descent, where
+//! each chooser on the stack picks its choice until a primitive is chosen
+//! (Eq. 8), the world's move, the cut of the stack (DESIGN §3 rules 5–6), and
+//! the crediting of every decision the step finished, from the innermost
+//! chooser outward (Eqs. 7, 9–15). Every equation of the learner is here.
+
+use super::{Access, Frame, Model, Observer, Runtime, Tables};
+use crate::choices::{Choice, PRIMITIVES, is_primitive};
+use crate::config::{Discount, ExternalReward};
+use crate::rules::RuleSet;
+use crate::select;
+use crate::world::{Action, StateId, Transition, World};
+
+/// What a finished choice hands back to its chooser.
+struct Returned {
+    choice: Choice,
+    /// K: primitive steps it took.
+    steps: u32,
+    /// r_LOW (Eq. 9): −C for a primitive, the child's Σ r_TOTAL for a skill.
+    sum: f64,
+    /// r_LOW discounted inside the call (SMDP).
+    disc: f64,
+    /// Where it was chosen.
+    invoked: StateId,
+    /// Whether it updates B: a primitive, a skill that reached its feature, or
+    /// one aborted by the step cap (not one cut off because an outer skill ended).
+    updates_b: bool,
+    reached: bool,
+}
+
+/// Eq. 8's argument for each choice: B^u(x) at the top level; Q^f(x, u) +
+/// w_B·B^u(x) for skill f; plus the exploration bonus E when exploring.
+#[inline]
+pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, explore: bool, scores: &mut [f64]) {
+    let nc = m.choices;
+    let b = &t.b[x as usize * nc..][..nc];
+    if chooser == 0 {
+        scores.copy_from_slice(b);
+    } else {
+        let q = &t.q[((chooser - 1) * m.layout.states() + x as usize) * nc..][..nc];
+        for (((s, &q), &b), &w) in scores.iter_mut().zip(q).zip(b).zip(&m.bottom_up_weight) {
+            *s = q + w * b;
+        }
+    }
+    if explore {
+        t.recency.add_bonus(chooser, x as usize, m.params.kappa, scores);
+    }
+}
+
+/// The chooser index of the stack's top: 0 for the top level, 1 + skill number.
+fn chooser_of(stack: &[Frame]) -> usize {
+    stack.last().map_or(0, |f| 1 + f.skill - PRIMITIVES)
+}
+
+/// One primitive step: descend (Eq. 8), move, cut the stack, credit (Eqs. 9–15).
+pub(super) fn advance<A: Access, O: Observer>(
+    m: &Model,
+    acc: &mut A,
+    rt: &mut Runtime,
+    world: &mut World,
+    rules: &RuleSet,
+    obs: &mut O,
+) -> Transition {
+    let x = world.state();
+    // One buffer of choice scores for the whole step: Eq. 8's arguments in
+    // the descent, scratch for Eq. 11's masked max in the crediting.
+    let mut scores = [0.0; select::MAX_CHOICES];
+    let scores = &mut scores[..m.choices];
+
+    let primitive = descend(m, acc, rt, x, obs, scores);
+    let tr = world.step(Action::from_index(primitive), rules);
+    rt.last_primitive = Some(primitive);
+    obs.stepped(&tr);
+    for f in &mut rt.stack {
+        f.steps += 1;
+    }
+    let cut = cut_at(m, &rt.stack, tr.arrival);
+    credit(m, acc, rt, x, primitive, &tr, cut, obs, scores);
+    if A::LEARN {
+        acc.learn().1.tick(tr.reward);
+    }
+    tr
+}
+
+/// The descent: each chooser, from the top of the stack down, picks u* (Eq. 8)
+/// among the choices open to it, pushing every skill it picks, until a
+/// primitive is chosen, which is returned. The depth cap makes only primitives
+/// available at the bottom, so this loop runs at most max_depth + 1 times.
+#[inline]
+fn descend<A: Access, O: Observer>(
+    m: &Model,
+    acc: &mut A,
+    rt: &mut Runtime,
+    x: StateId,
+    obs: &mut O,
+    scores: &mut [f64],
+) -> Choice {
+    loop {
+        let depth = rt.stack.len();
+        let chooser = chooser_of(&rt.stack);
+        let avail = m.available(x, depth, rt.stack_mask);
+        let u = match rt.forced_top.take() {
+            Some(u) if depth == 0 => u,
+            forced => {
+                rt.forced_top = forced;
+                score_into(m, acc.tables(), chooser, x, A::LEARN, scores);
+                select::argmax(scores, avail, &mut rt.rng) // Eq. 8
+            }
+        };
+        if A::LEARN {
+            acc.learn().0.recency.note(chooser, x as usize, u);
+        }
+        obs.invoke(depth + 1, rt.stack.last().map(|f| f.skill), u);
+        if let Some(f) = rt.stack.last_mut() {
+            f.dec_state = x;
+            f.dec_choice = u;
+            f.dec_start = f.steps;
+        }
+        if is_primitive(u) {
+            return u;
+        }
+        rt.stack.push(Frame {
+            skill: u,
+            invoked: x,
+            steps: 0,
+            sum: 0.0,
+            disc: 0.0,
+            dec_state: x,
+            dec_choice: u,
+            dec_start: 0,
+        });
+        rt.stack_mask |= 1 << u;
+    }
+}
+
+/// Where the stack is cut after a move (DESIGN §3 rules 5–6): at the outermost
+/// skill whose feature holds on arrival, or that has used up its steps; it
+/// ends, and so does everything it invoked. `stack.len()` when none ends.
+#[inline]
+fn cut_at(m: &Model, stack: &[Frame], arrival: StateId) -> usize {
+    stack.iter().position(|f| m.holds(f.skill, arrival) || f.steps >= m.params.max_skill_steps).unwrap_or(stack.len())
+}
+
+/// The crediting: the decision each chooser was waiting on is finished by this
+/// step for the innermost chooser, and for each outer one whose child ended.
+/// From the innermost outward: record the returned choice's performance, update
+/// its B (Eqs. 14–15), update the chooser's Q (Eqs. 7, 10–12), add the step to
+/// the chooser's return (Eq. 9), and pop the chooser if the cut reaches it.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn credit<A: Access, O: Observer>(
+    m: &Model,
+    acc: &mut A,
+    rt: &mut Runtime,
+    x: StateId,
+    primitive: Choice,
+    tr: &Transition,
+    cut: usize,
+    obs: &mut O,
+    scores: &mut [f64],
+) {
+    let p = &m.params;
+    let mut ret = Returned {
+        choice: primitive,
+        steps: 1,
+        sum: -p.cost, // Eq. 9, primitive: r_LOW = −C
+        disc: -p.cost,
+        invoked: x,
+        updates_b: true,
+        reached: true,
+    };
+    loop {
+        if A::LEARN {
+            let (t, stats) = acc.learn();
+            stats.record(ret.choice, ret.sum, ret.reached);
+            if ret.updates_b {
+                // Eqs. 14–15: r_EVT is the reinforcement of the arrival step,
+                // not a sum over the path, so B does not depend on distance.
+                let b = &mut t.b[ret.invoked as usize * m.choices + ret.choice];
+                *b += p.eta_b * (tr.reward - *b);
+            }
+        }
+        let level = rt.stack.len();
+        let Some(f) = rt.stack.last_mut() else { break };
+        let holds = m.holds(f.skill, tr.arrival);
+        let r_feat = if holds { 0.0 } else { -p.r_feat }; // Eq. 7
+        // r_EXT is counted once, where the primitive was issued (variant: at every level).
+        let r_ext =
+            if is_primitive(ret.choice) || p.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
+        let k = ret.steps as usize;
+        let total = r_ext + r_feat + ret.sum; // Eq. 10, r_INT = 0
+        let disc = ret.disc + m.gamma_pow[k - 1] * (r_ext + r_feat);
+        if A::LEARN {
+            let (t, _) = acc.learn();
+            // Eq. 11: the max is over the choices f may make next, and 0 when
+            // f's feature holds on arrival (arrival is terminal for f).
+            let next = if holds {
+                0.0
+            } else {
+                let qi = m.q_index(f.skill, tr.next);
+                select::max_with(&t.q[qi..][..m.choices], m.available(tr.next, level, rt.stack_mask), scores)
+            };
+            let (r, g) = match p.discount {
+                Discount::Smdp => (disc, m.gamma_pow[k]),
+                Discount::PerDecision => (total, p.gamma),
+            };
+            let q = &mut t.q[m.q_index(f.skill, f.dec_state) + f.dec_choice];
+            let e_q = g * next - *q + r; // Eq. 11
+            *q += p.eta_q * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
+        }
+        f.sum += total; // Eq. 9: the skill's r_LOW to its own chooser
+        f.disc += m.gamma_pow[f.dec_start as usize] * disc;
+        if level - 1 < cut {
+            break;
+        }
+        // This invocation ends and returns to its chooser.
+        let f = rt.stack.pop().expect("the frame just credited");
+        if p.mask_stack {
+            rt.stack_mask &= !(1 << f.skill);
+        } else {
+            rt.stack_mask = rt.stack.iter().fold(0, |mk, g| mk | 1 << g.skill);
+        }
+        obs.ended(f.skill, holds);
+        ret = Returned {
+            choice: f.skill,
+            steps: f.steps,
+            sum: f.sum,
+            disc: f.disc,
+            invoked: f.invoked,
+            updates_b: holds || level - 1 == cut,
+            reached: holds,
+        };
+    }
+}
