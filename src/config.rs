@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ConfigError, check_int, check_range, deserialize_at};
+use crate::error::{ConfigError, check_int, check_range, deserialize_at, from_json_at};
 use crate::rules::{MAX_REWARD, RuleSet};
 use crate::world::WorldConfig;
 
@@ -212,7 +212,7 @@ impl Config {
                 format!("configuration is {} bytes; at most {MAX_CONFIG_BYTES} are accepted", text.len()),
             ));
         }
-        let config: Config = deserialize_at("", &mut serde_json::Deserializer::from_str(text))?;
+        let config: Config = from_json_at("", text)?;
         config.validate()?;
         Ok(config)
     }

@@ -57,6 +57,16 @@ where
     })
 }
 
+/// Parses one JSON document from `text` as a `T`, as [`deserialize_at`]
+/// names faults; text after the document (`{…} junk`) is refused, naming
+/// `prefix` (the whole text), rather than silently ignored.
+pub(crate) fn from_json_at<T: serde::de::DeserializeOwned>(prefix: &str, text: &str) -> Result<T, ConfigError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let value = deserialize_at(prefix, &mut de)?;
+    de.end().map_err(|e| ConfigError::new(prefix, format!("unexpected text after the JSON document ({e})")))?;
+    Ok(value)
+}
+
 /// Checks that every number in `values` is finite (loaded snapshots).
 pub(crate) fn check_finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
     match values.iter().position(|v| !v.is_finite()) {

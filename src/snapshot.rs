@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ConfigError, deserialize_at};
+use crate::error::{ConfigError, from_json_at};
 use crate::sim::Simulation;
 
 pub const SNAPSHOT_FORMAT: &str = "nestedq-snapshot";
@@ -41,7 +41,7 @@ impl Snapshot {
                 format!("is {} bytes; at most {MAX_SNAPSHOT_BYTES} are accepted", text.len()),
             ));
         }
-        let snap: Snapshot = deserialize_at("snapshot", &mut serde_json::Deserializer::from_str(text))?;
+        let snap: Snapshot = from_json_at("snapshot", text)?;
         if snap.format != SNAPSHOT_FORMAT {
             return Err(ConfigError::new(
                 "snapshot.format",

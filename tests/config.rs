@@ -313,6 +313,29 @@ fn truncated_json_is_an_error() {
     assert!(Config::from_json("").is_err());
 }
 
+#[test]
+fn text_after_a_valid_configuration_is_refused() {
+    let good = eq16().to_json();
+    assert!(Config::from_json(&format!("{good}\n  \n")).is_ok(), "trailing white space is fine");
+    for junk in [" junk", "}", "{}", " 1", "\n[]"] {
+        let e =
+            Config::from_json(&format!("{good}{junk}")).expect_err(&format!("{junk:?} after the JSON was accepted"));
+        assert_eq!(e.field, "", "{e:?}");
+        assert!(e.message.contains("after the JSON document"), "{e:?}");
+    }
+}
+
+#[test]
+fn text_after_a_valid_snapshot_is_refused() {
+    let mut sim = Simulation::new(&eq16()).unwrap();
+    sim.run(100);
+    let good = nestedq::snapshot::Snapshot::new(sim, None).to_json();
+    assert!(nestedq::snapshot::Snapshot::from_json(&good).is_ok());
+    let e = nestedq::snapshot::Snapshot::from_json(&format!("{good} junk"))
+        .expect_err("junk after a snapshot was accepted");
+    assert_eq!(e.field, "snapshot", "{e:?}");
+}
+
 // ---------------------------------------------------------------- live setters
 
 #[test]
