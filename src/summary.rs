@@ -81,11 +81,32 @@ pub struct RunSummary {
 
 /// Runs `config` for all its phases and summarises it.
 pub fn run(config: &Config) -> Result<(Simulation, RunSummary), crate::ConfigError> {
+    run_reporting(config, |_| {})
+}
+
+/// Steps between two calls of a [`run_reporting`] callback.
+pub const REPORT_EVERY: u64 = 100_000;
+
+/// [`run`], calling `progress` with the number of steps just taken after every
+/// [`REPORT_EVERY`] steps or fewer (the CLI's progress bars). Running in
+/// chunks does not change the run.
+pub fn run_reporting(
+    config: &Config,
+    mut progress: impl FnMut(u64),
+) -> Result<(Simulation, RunSummary), crate::ConfigError> {
     let mut sim = Simulation::new(config)?;
     let total = config.total_steps();
-    sim.run(total - total / 10);
+    let mut run = |sim: &mut Simulation, mut steps: u64| {
+        while steps > 0 {
+            let n = steps.min(REPORT_EVERY);
+            sim.run(n);
+            progress(n);
+            steps -= n;
+        }
+    };
+    run(&mut sim, total - total / 10);
     let window = sim.stats().clone();
-    sim.run(total / 10);
+    run(&mut sim, total / 10);
     let summary = summarize(&sim, &window);
     Ok((sim, summary))
 }

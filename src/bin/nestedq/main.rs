@@ -2,6 +2,7 @@
 //! experiments at scale (`reproduce`, `sweep`, `merge`).
 
 mod figures;
+mod progress;
 mod report;
 mod reproduce;
 mod sweep;
@@ -216,7 +217,7 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Run { experiment, json } => {
             let config = experiment.config()?;
-            let (_, s) = summary::run(&config).map_err(|e| e.to_string())?;
+            let (_, s) = run_with_bar(&config)?;
             if json {
                 println!("{}", serde_json::to_string(&s).expect("summaries serialise"));
             } else {
@@ -226,7 +227,7 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Trace { experiment, skill, world, start, light } => {
             let config = experiment.config()?;
-            let (sim, _) = summary::run(&config).map_err(|e| e.to_string())?;
+            let (sim, _) = run_with_bar(&config)?;
             print!("{}", trace_text(&sim, skill, &world, start, light).map_err(|e| e.to_string())?);
             Ok(())
         }
@@ -246,6 +247,14 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Merge { files, out } => sweep::merge(&files, out.as_ref()),
     }
+}
+
+/// [`summary::run`] with a progress bar of its steps on a terminal.
+fn run_with_bar(config: &Config) -> Result<(Simulation, RunSummary), String> {
+    let bar = progress::steps("run", config.total_steps());
+    let result = summary::run_reporting(config, |n| bar.inc(n)).map_err(|e| e.to_string());
+    bar.finish_and_clear();
+    result
 }
 
 fn trace_text(

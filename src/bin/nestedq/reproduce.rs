@@ -2,11 +2,10 @@
 //! parallel on all cores, with a progress bar per experiment, written out as
 //! a report (index.md, claims.json and the SVG figures).
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use nestedq::experiments::{self, Experiment, Record, Results};
 use rayon::prelude::*;
 
@@ -21,9 +20,7 @@ pub struct Args {
 }
 
 fn progress(seeds: u64) -> (MultiProgress, Vec<(Experiment, ProgressBar)>) {
-    let target =
-        if std::io::stderr().is_terminal() { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() };
-    let multi = MultiProgress::with_draw_target(target);
+    let multi = MultiProgress::with_draw_target(crate::progress::target());
     let style = ProgressStyle::with_template("{prefix:>20} [{bar:30}] {pos}/{len} seeds {elapsed}")
         .expect("the template is valid")
         .progress_chars("=> ");

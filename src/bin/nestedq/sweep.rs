@@ -1,10 +1,9 @@
 //! `nestedq sweep` (settings × seeds, optionally one shard of them, one JSON
 //! line per run) and `nestedq merge` (shards back together, with a summary).
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::PathBuf;
 
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nestedq::Config;
 use nestedq::summary;
 use nestedq::sweep::{self, Axis, Shard};
@@ -28,26 +27,17 @@ pub fn run(a: Args) -> Result<(), String> {
     let mine = shard.select(all);
     let configs: Vec<Config> =
         mine.iter().map(|r| r.config(&a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
-    let bar = ProgressBar::with_draw_target(
-        Some(mine.len() as u64),
-        if std::io::stderr().is_terminal() { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() },
-    )
-    .with_style(
-        ProgressStyle::with_template("sweep [{bar:30}] {pos}/{len} runs {elapsed}")
-            .expect("valid")
-            .progress_chars("=> "),
-    );
+    let bar = crate::progress::steps("sweep", configs.iter().map(Config::total_steps).sum());
     let lines: Vec<String> = mine
         .par_iter()
         .zip(&configs)
         .map(|(spec, c)| {
-            let (_, s) = summary::run(c).map_err(|e| e.to_string())?;
+            let (_, s) = summary::run_reporting(c, |n| bar.inc(n)).map_err(|e| e.to_string())?;
             let mut v = serde_json::to_value(&s).expect("summaries serialise");
             let o = v.as_object_mut().expect("a summary is an object");
             o.insert("index".into(), spec.index.into());
             o.insert("of".into(), of.into());
             o.insert("settings".into(), spec.settings_json());
-            bar.inc(1);
             Ok(serde_json::to_string(&v).expect("values serialise"))
         })
         .collect::<Result<_, String>>()?;
