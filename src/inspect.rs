@@ -224,26 +224,34 @@ pub fn policy(
     configuration: usize,
 ) -> Result<Vec<PolicyCell>, ConfigError> {
     check_int("skill", skill, PRIMITIVES, nested.model.choices - 1)?;
-    check_int("configuration", configuration, 0, world.config().configurations.len() - 1)?;
-    let layout = world.layout();
     let mut rng = Pcg64Mcg::seed_from_u64(0);
-    Ok((0..layout.cells as u32)
+    (0..world.layout().cells as u32)
         .map(|cell| {
-            let x = layout.state_id(Sensors { light, floor: world.floor_at(configuration, cell), position: cell });
-            if nested.model.holds(skill, x) {
+            let x = state_at(world, light as u32, configuration, cell)?;
+            Ok(if nested.model.holds(skill, x) {
                 PolicyCell { cell, choice: None, value: 0.0 }
             } else {
                 let (choice, value) = nested.greedy_choice(skill, x, &mut rng);
                 PolicyCell { cell, choice: Some(choice), value }
-            }
+            })
         })
-        .collect())
+        .collect()
 }
 
-/// The start state under light `light` in configuration `configuration`.
+/// The start state under light `light` in configuration `configuration`
+/// (one of the world's: a caller's invariant).
 pub fn start_state(world: &World, light: Light, configuration: usize) -> StateId {
-    let start = world.config().start;
-    world.layout().state_id(Sensors { light, floor: world.floor_at(configuration, start), position: start })
+    state_at(world, light as u32, configuration, world.config().start).expect("configuration is one of the world's")
+}
+
+/// The state sensed on `cell` of configuration `configuration` under light
+/// `light` (0 none, 1 blue, 2 green); an index out of range is refused by name.
+pub fn state_at(world: &World, light: u32, configuration: usize, cell: u32) -> Result<StateId, ConfigError> {
+    check_int("light", light, 0, Light::ALL.len() as u32 - 1)?;
+    check_int("configuration", configuration, 0, world.config().configurations.len() - 1)?;
+    check_int("cell", cell as usize, 0, world.layout().cells - 1)?;
+    let light = Light::ALL[light as usize];
+    Ok(world.layout().state_id(Sensors { light, floor: world.floor_at(configuration, cell), position: cell }))
 }
 
 /// The floor of `cell` under each configuration, for views.
