@@ -1,8 +1,8 @@
 //! # nestedq — Nested Q-learning (Digney, SAB 1996)
 //!
 //! A pure-Rust engine for the paper's gridworld and learner: no I/O, no
-//! JavaScript bindings. The CLI (`src/bin/nestedq/`) and the browser build are thin
-//! layers over [`Simulation`].
+//! JavaScript bindings. The CLI (`src/bin/nestedq/`) is a thin layer over
+//! [`Simulation`]; the browser build (`src/wasm.rs`) one over [`session::Session`].
 //!
 //! Where each of the paper's equations lives:
 //! - Eqs. 1–3 (features, choices): [`choices`], [`world::Layout::features_of`]
@@ -36,6 +36,7 @@ pub mod presets;
 pub mod rng_text;
 pub mod rules;
 pub mod select;
+pub mod session;
 pub mod sim;
 pub mod snapshot;
 pub mod stats;
