@@ -1,5 +1,5 @@
-// External reward per step over time, sampled from the handle's running sums
-// (nested and, when compared, flat). Each point covers at least `width`
+// External reward per step over time, sampled from the experiment's running
+// sums (nested and, when compared, flat). Each point covers at least `width`
 // steps; when there are too many points, neighbours merge and the width
 // doubles, so memory stays bounded however long the run.
 
@@ -11,20 +11,21 @@ export class Curves {
     this.reset(null);
   }
 
-  reset(handle) {
+  /** Starts over from `experiment`'s current sums (from zero when null). */
+  reset(experiment) {
     this.width = 500;
     this.points = []; // {x0, x1, sum, fsteps, fsum}
     this.recent = []; // [steps, sum] per sample, for the moving average
-    this.last = handle ? this.read(handle) : { steps: 0, sum: 0, fsteps: 0, fsum: 0 };
+    this.last = experiment ? this.read(experiment) : { steps: 0, sum: 0, fsteps: 0, fsum: 0 };
     this.version = (this.version ?? 0) + 1;
   }
 
-  read(h) {
-    return { steps: h.steps(), sum: h.rewardSum(), fsteps: h.flatSteps() ?? NaN, fsum: h.flatRewardSum() ?? NaN };
+  read(e) {
+    return { steps: e.steps(), sum: e.rewardSum(), fsteps: e.flatSteps() ?? NaN, fsum: e.flatRewardSum() ?? NaN };
   }
 
-  sample(handle) {
-    const now = this.read(handle);
+  sample(experiment) {
+    const now = this.read(experiment);
     if (now.steps < this.last.steps) this.reset(null);
     this.recent.push([now.steps, now.sum]);
     if (this.recent.length > 600) this.recent.splice(0, 300);

@@ -1,19 +1,32 @@
 // The experiment the page is running: the configuration as a JS object and
-// the engine's opaque handle. Live edits go through the handle's setters;
-// anything the handle cannot change live (grid size, learner kind, seed)
-// builds a new run. Listeners hear 'rebuild' (new handle) and 'config'
-// (same handle, edited configuration); the URL hash follows both.
+// the engine's opaque handle, and the only page module that holds the handle
+// or imports the engine (besides main.js's init). Every change to the run
+// and every read of it goes through a method here. Live edits go through
+// the handle's setters; what the handle cannot change live (grid size,
+// learner kind, seed) builds a new run. Listeners hear:
+//   'rebuild'  a new run (new handle: loaded, restarted, resized, new kind);
+//   'config'   the configuration was edited live (same handle);
+//   'reset'    the learner or the world was reset (same configuration);
+//   'flat'     the flat comparison was switched on or off;
+//   'placed'   the animat was put somewhere (cell, configuration, light).
+// The URL hash follows 'rebuild' and 'config'.
 import * as nq from '../pkg/nestedq.js';
 
 export const DEFAULT_PRESET = 'eq16';
 
+/** The parts of the configuration `edit` changes. */
+const SECTIONS = ['rules', 'world', 'learner'];
+
 export class Experiment extends EventTarget {
   constructor() {
     super();
+    /** The engine's handle: page code uses the methods below; public for the browser tests and the benchmark. */
     this.handle = null;
     this.config = null;
     this.compareFlat = false;
   }
+
+  // ---- New runs -------------------------------------------------------
 
   /** A fresh run of `config` (a JS object); throws the engine's error. */
   load(config) {
@@ -21,7 +34,7 @@ export class Experiment extends EventTarget {
   }
 
   loadPreset(name) {
-    this.load(JSON.parse(nq.presetJson(name)));
+    this.load(this.presetConfig(name));
   }
 
   /** Opens a share link; throws the engine's message if it is bad. */
@@ -41,7 +54,7 @@ export class Experiment extends EventTarget {
     if (old) old.free();
     if (this.wantFlat && !this.compareFlat && handle.isNested()) this.setCompareFlat(true);
     this.updateHash();
-    this.dispatchEvent(new Event('rebuild'));
+    this.emit('rebuild');
   }
 
   /** Same experiment, from step 0 (a new handle). */
@@ -49,44 +62,118 @@ export class Experiment extends EventTarget {
     this.load(this.config);
   }
 
-  /** The live setters: `what` is 'rules', 'world' or 'learner'. */
-  setRules(rules) {
-    this.handle.setRules(JSON.stringify(rules));
-    this.edited();
+  // ---- Changes to the running experiment -------------------------------
+
+  /**
+   * Edits one `section` of the configuration ('rules' — those in force —,
+   * 'world' or 'learner'): `change` gets a copy to modify. Applied live, or
+   * as a new run when the grid size or the learner kind changed (a new size
+   * moves the start and rule positions into the grid and drops panels
+   * outside it). Throws the engine's error, leaving the run as it was.
+   */
+  edit(section, change) {
+    if (!SECTIONS.includes(section)) throw new Error(`edit: unknown section "${section}" (one of ${SECTIONS.join(', ')})`);
+    const part = structuredClone(section === 'rules' ? this.rules : this.config[section]);
+    change(part);
+    const now = this.config[section];
+    const resized = section === 'world' && (part.width !== now.width || part.height !== now.height);
+    if (resized || (section === 'learner' && part.kind !== now.kind)) {
+      const config = structuredClone(this.config);
+      config[section] = part;
+      if (resized) fitToGrid(config);
+      this.load(config);
+      return;
+    }
+    const json = JSON.stringify(part);
+    if (section === 'rules') this.handle.setRules(json);
+    else if (section === 'world') this.handle.setWorld(json);
+    else this.handle.setLearner(json);
+    this.config = JSON.parse(this.handle.configJson());
+    this.updateHash();
+    this.emit('config');
   }
 
-  setWorld(world) {
-    this.handle.setWorld(JSON.stringify(world));
-    this.edited();
+  /** Puts the animat at `cell` under configuration `configuration` and the `lightIndex`-th light. */
+  place(cell, configuration, lightIndex) {
+    this.handle.place(cell, configuration, lightIndex);
+    this.emit('placed');
   }
 
-  setLearner(learner) {
-    this.handle.setLearner(JSON.stringify(learner));
-    this.edited();
+  /** Forgets everything learned (tables, statistics, step 0, first phase); the world goes on. */
+  resetLearner() {
+    this.handle.resetLearner();
+    this.emit('reset');
   }
 
+  /** The animat back to the start, initial configuration and first light, world RNG reseeded. */
+  resetWorld() {
+    this.handle.resetWorld();
+    this.emit('reset');
+  }
+
+  /** Runs a flat learner beside the nested one (from step 0), or stops it; kept across new runs. */
   setCompareFlat(on) {
     this.wantFlat = on;
     if (!this.handle.isNested()) on = false;
     this.handle.setCompareFlat(on);
     this.compareFlat = on;
-    this.dispatchEvent(new Event('flat'));
+    this.emit('flat');
   }
+
+  /** `n` more primitive steps (the flat twin, if on, catches up). */
+  run(n) {
+    this.handle.run(n);
+  }
+
+  emit(type) {
+    if (type !== 'placed') this.optimumCache = null;
+    this.dispatchEvent(new Event(type));
+  }
+
+  // ---- Reads of the run, for the views ---------------------------------
 
   /** The rules in force (those of the current phase). */
   get rules() {
     return this.config.phases[this.handle.worldView().phase].rules;
   }
 
-  edited() {
-    this.config = JSON.parse(this.handle.configJson());
-    this.updateHash();
-    this.dispatchEvent(new Event('config'));
+  /** The best reward per step under the rules in force (undefined: too big to solve); recomputed after every event but 'placed'. */
+  get optimum() {
+    this.optimumCache ??= { value: this.handle.optimumRewardPerStep() };
+    return this.optimumCache.value;
   }
 
-  link() {
-    return this.handle.link();
-  }
+  /** The grid, the animat, its recent path, the light, the phase and the live call stack. */
+  worldView() { return this.handle.worldView(); }
+  steps() { return this.handle.steps(); }
+  rewardSum() { return this.handle.rewardSum(); }
+  /** The flat twin's steps and reward sum (undefined when not compared). */
+  flatSteps() { return this.handle.flatSteps(); }
+  flatRewardSum() { return this.handle.flatRewardSum(); }
+  isNested() { return this.handle.isNested(); }
+  /** Every choice (primitives, then skills): id, name, description, primitive. */
+  choices() { return this.handle.choices(); }
+  /** Mean performance per choice and time bucket, choice-major (Figs. 5–6). */
+  performance() { return this.handle.performance(); }
+  performanceWidth() { return this.handle.performanceWidth(); }
+  /** B^u for every choice u in state (light, configuration, cell) (Fig. 7). */
+  bottomUp(light, configuration, cell) { return this.handle.bottomUp(light, configuration, cell); }
+  /** Which choices the top level may take in that state (1/0 per choice). */
+  available(light, configuration, cell) { return this.handle.available(light, configuration, cell); }
+  /** Who invokes whom over a greedy rollout of `steps` steps (Figs. 8–10). */
+  structure(steps) { return this.handle.structure(steps); }
+  /** A skill's greedy trace from a start state (Tables 1–4). */
+  trace(skill, configuration, start, lightIndex) { return this.handle.trace(skill, configuration, start, lightIndex); }
+  defaultTraceLight(skill) { return this.handle.defaultTraceLight(skill); }
+  /** A skill's greedy choice in every cell under one light and configuration. */
+  policy(skill, light, configuration) { return this.handle.policy(skill, light, configuration); }
+  greedyRewardPerStep(steps) { return this.handle.greedyRewardPerStep(steps); }
+  /** The whole run as JSON, re-opened exactly by loadSnapshot. */
+  snapshot() { return this.handle.snapshot(); }
+  /** A digest of the whole simulation: equal runs have equal checksums. */
+  checksum() { return this.handle.checksum(); }
+  /** The share link (configuration and seed) without the '#'. */
+  link() { return this.handle.link(); }
 
   /** The page's address with the experiment in its hash. */
   url() {
@@ -96,5 +183,27 @@ export class Experiment extends EventTarget {
   updateHash() {
     const hash = '#' + this.link();
     if (location.hash !== hash) history.replaceState(null, '', hash);
+  }
+
+  // ---- The engine's facts, not tied to this run -------------------------
+
+  presetNames() { return nq.presetNames(); }
+  /** A preset's whole configuration as a JS object. */
+  presetConfig(name) { return JSON.parse(nq.presetJson(name)); }
+  /** A seed from the browser's entropy. */
+  freshSeed() { return nq.freshSeed(); }
+  /** The engine's bounds (max_side, max_seed, …). */
+  limits() { return nq.limits(); }
+}
+
+/** Moves `config`'s start and rule positions into its grid and drops panels outside it (a valid size only: else the engine names the field). */
+function fitToGrid(config) {
+  const w = config.world;
+  const cells = w.width * w.height;
+  if (!Number.isInteger(cells) || cells <= 0) return;
+  if (w.start >= cells) w.start = cells - 1;
+  for (const c of w.configurations) c.panels = c.panels.filter((p) => p.cell < cells);
+  for (const phase of config.phases) {
+    for (const r of phase.rules.rules) if (r.position !== null && r.position >= cells) r.position = cells - 1;
   }
 }

@@ -51,7 +51,7 @@ export class Runner extends EventTarget {
   /** One primitive step now (pauses first). */
   stepOnce() {
     this.pause();
-    this.exp.handle.run(1);
+    this.exp.run(1);
     this.dispatchEvent(new Event('advanced'));
     this.dispatchEvent(new Event('idle'));
   }
@@ -104,7 +104,7 @@ export class Runner extends EventTarget {
         this.owed += (rate * dt) / 1000;
         const n = Math.floor(this.owed);
         this.owed -= n;
-        if (n > 0) this.exp.handle.run(n);
+        if (n > 0) this.exp.run(n);
         ran = n;
       }
     }
@@ -120,7 +120,7 @@ export class Runner extends EventTarget {
     while (ran < limit) {
       const n = Math.min(this.chunk, limit - ran);
       const c0 = performance.now();
-      this.exp.handle.run(n);
+      this.exp.run(n);
       const took = performance.now() - c0;
       ran += n;
       if (n === this.chunk) {

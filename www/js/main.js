@@ -1,7 +1,8 @@
 // The playground's entry module: loads the engine, opens the experiment in
-// the URL hash (or the default eq16), wires the views to the handle and the
-// time-sliced loop. Each view lives in its own module under views/.
-import init, { limits } from '../pkg/nestedq.js';
+// the URL hash (or the default eq16), wires the views to the experiment and
+// the time-sliced loop. Each view lives in its own module under views/ (the
+// contract they share: views/README.md).
+import init from '../pkg/nestedq.js';
 import { $ } from './dom.js';
 import { Experiment, DEFAULT_PRESET } from './experiment.js';
 import { Runner } from './loop.js';
@@ -21,7 +22,6 @@ import { BottomUp } from './views/bottomUp.js';
 import { Structure } from './views/structure.js';
 import { SkillDetail } from './views/skillDetail.js';
 import { ExportImport } from './views/exportImport.js';
-import { cellAt } from './grid.js';
 
 /** Analysis views refresh at most this often while playing. */
 const ANALYSIS_MS = 500;
@@ -48,34 +48,27 @@ try {
 const exp = new Experiment();
 const runner = new Runner(exp);
 const curves = new Curves();
-const worldView = new WorldView($('#world'), {
-  onCellClick: (ev, canvas, view) => report(() => {
-    const cell = cellAt(canvas, ev, view.width, view.height);
-    if (cell === null) return;
-    exp.handle.place(cell, view.configuration, view.light_index);
-    dirty = true;
-  }),
-});
+const worldView = new WorldView($('#world'), { experiment: exp, curves, report });
 const controls = new Controls($('#controls'), { experiment: exp, runner, report });
 new Share($('#share'), { experiment: exp, message });
-const about = new About($('#about'));
+const about = new About($('#about'), { experiment: exp, runner });
 new ExportImport($('#export'), { experiment: exp, runner, report, message });
 const rules = new RulesEditor($('#rules-editor'), { experiment: exp, report });
-const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report, limits: limits() });
+const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report });
 new LearnerPanel($('#learner-panel'), { experiment: exp, report });
-/** Views refreshed every ANALYSIS_MS: objects with render(exp, curves). */
-const detail = new SkillDetail($('#skill-detail'));
-const structure = new Structure($('#structure'), { onSelect: (u) => detail.show(u) });
+/** Views refreshed every ANALYSIS_MS: objects with render(). */
+const detail = new SkillDetail($('#skill-detail'), { experiment: exp });
+const structure = new Structure($('#structure'), { experiment: exp, onSelect: (u) => detail.show(u) });
 detail.onSkill = (u) => structure.select(u);
 const analysis = [
   { render: () => rules.render(false) }, // a new phase brings new rules
   { render: () => worldEditor.refresh() },
-  new RewardPlot($('#reward-plot')),
+  new RewardPlot($('#reward-plot'), { experiment: exp, curves }),
   structure,
   detail,
-  new Heatmap($('#heatmap')),
-  new SkillPlot($('#skill-plot')),
-  new BottomUp($('#bottom-up')),
+  new Heatmap($('#heatmap'), { experiment: exp }),
+  new SkillPlot($('#skill-plot'), { experiment: exp }),
+  new BottomUp($('#bottom-up'), { experiment: exp }),
 ];
 
 let dirty = true;
@@ -83,28 +76,22 @@ let analysisDirty = true;
 let lastAnalysis = 0;
 
 function refreshStatic() {
-  exp.optimum = exp.handle.optimumRewardPerStep();
-  worldView.setOptimum(exp.optimum);
   controls.sync();
   dirty = true;
   analysisDirty = true;
 }
 
-exp.addEventListener('rebuild', () => {
-  curves.reset(exp.handle);
-  refreshStatic();
-});
+// A new run, a reset or a flat twin started or dropped: the curves start over.
+for (const ev of ['rebuild', 'reset', 'flat']) {
+  exp.addEventListener(ev, () => {
+    curves.reset(exp);
+    refreshStatic();
+  });
+}
 exp.addEventListener('config', refreshStatic);
-exp.addEventListener('reset', () => {
-  curves.reset(exp.handle);
-  refreshStatic();
-});
-exp.addEventListener('flat', () => {
-  curves.reset(exp.handle);
-  refreshStatic();
-});
+exp.addEventListener('placed', () => { dirty = true; analysisDirty = true; });
 runner.addEventListener('advanced', () => {
-  curves.sample(exp.handle);
+  curves.sample(exp);
   dirty = true;
   analysisDirty = true;
 });
@@ -113,12 +100,12 @@ runner.addEventListener('frame', (ev) => {
   const now = ev.detail;
   const running = runner.playing || runner.busy;
   if (dirty) {
-    worldView.render(exp.handle.worldView(), curves.movingAverage());
-    about.render(exp, running);
+    worldView.render();
+    about.render();
     dirty = false;
   }
   if (analysisDirty && (!running || now - lastAnalysis > ANALYSIS_MS)) {
-    for (const v of analysis) report(() => v.render(exp, curves));
+    for (const v of analysis) report(() => v.render());
     analysisDirty = false;
     lastAnalysis = now;
   }

@@ -4,7 +4,9 @@
 import { el, int } from '../dom.js';
 
 export class About {
-  constructor(root) {
+  constructor(root, { experiment, runner }) {
+    this.exp = experiment;
+    this.runner = runner;
     this.what = el('span', { id: 'about-what' });
     this.steps = el('span', { id: 'about-steps' });
     this.sum = el('span', { id: 'about-sum' });
@@ -12,12 +14,13 @@ export class About {
     root.append(el('span', { class: 'about-label', text: 'About this run: ' }), this.what, ' · step ', this.steps, ' · reward sum ', this.sum, ' · checksum ', this.checksum);
   }
 
-  render(exp, playing) {
-    const h = exp.handle;
+  render() {
+    const exp = this.exp;
     const c = exp.config;
+    const running = this.runner.playing || this.runner.busy;
     this.what.textContent = `${c.preset ?? 'custom'} · ${c.learner.kind}${exp.compareFlat ? ' + flat' : ''} · seed ${c.seed}`;
-    this.steps.textContent = int(h.steps());
-    this.sum.textContent = int(h.rewardSum());
-    this.checksum.textContent = playing ? '(pause to compute)' : h.checksum();
+    this.steps.textContent = int(exp.steps());
+    this.sum.textContent = int(exp.rewardSum());
+    this.checksum.textContent = running ? '(pause to compute)' : exp.checksum();
   }
 }

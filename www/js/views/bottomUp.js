@@ -6,7 +6,8 @@ const LIGHTS = [['0', 'none'], ['1', 'blue'], ['2', 'green']];
 const LIGHT_INDEX = { none: 0, blue: 1, green: 2 };
 
 export class BottomUp {
-  constructor(root) {
+  constructor(root, { experiment }) {
+    this.exp = experiment;
     this.follow = el('input', { id: 'bu-follow', type: 'checkbox', checked: true, title: 'Show the state the animat is in now.' });
     this.light = select(LIGHTS, '1', { id: 'bu-light', title: 'The signal light of the state.' });
     this.conf = el('select', { id: 'bu-configuration', title: 'The configuration (which decides the floor under the cell).' });
@@ -20,9 +21,9 @@ export class BottomUp {
         el('label', { for: 'bu-configuration', text: 'in' }), this.conf,
         el('label', { for: 'bu-cell', text: 'cell' }), this.cell, atStart),
       this.chart, this.note);
-    const pick = () => { this.follow.checked = false; this.render(this.exp); };
+    const pick = () => { this.follow.checked = false; this.render(); };
     for (const c of [this.light, this.conf, this.cell]) c.addEventListener('change', pick);
-    this.follow.addEventListener('change', () => this.render(this.exp));
+    this.follow.addEventListener('change', () => this.render());
     atStart.addEventListener('click', () => {
       const w = this.exp.config.world;
       this.cell.value = w.start;
@@ -32,31 +33,30 @@ export class BottomUp {
     });
   }
 
-  render(exp) {
-    this.exp = exp;
-    const h = exp.handle;
+  render() {
+    const exp = this.exp;
     const names = exp.config.world.configurations.map((c) => c.name);
     if (this.conf.options.length !== names.length || [...this.conf.options].some((o, i) => o.textContent !== names[i])) {
       const v = this.conf.value;
       this.conf.replaceChildren(...names.map((n, i) => el('option', { value: i, text: n })));
       this.conf.value = v && Number(v) < names.length ? v : '0';
     }
-    if (!h.isNested()) {
+    if (!exp.isNested()) {
       this.chart.replaceChildren();
       this.note.textContent = 'Bottom-up responses belong to the nested learner; this run is flat.';
       return;
     }
     if (this.follow.checked) {
-      const v = h.worldView();
+      const v = exp.worldView();
       this.light.value = String(LIGHT_INDEX[v.light]);
       this.conf.value = String(v.configuration);
       this.cell.value = v.position;
     }
     this.cell.max = exp.config.world.width * exp.config.world.height - 1;
     const args = [Number(this.light.value), Number(this.conf.value), Number(this.cell.value)];
-    const b = h.bottomUp(...args);
-    const avail = h.available(...args);
-    this.choices ??= h.choices();
+    const b = exp.bottomUp(...args);
+    const avail = exp.available(...args);
+    this.choices ??= exp.choices();
     this.draw(b, avail);
     let best = -1;
     for (let u = 0; u < b.length; u++) if (avail[u] && (best < 0 || b[u] > b[best])) best = u;

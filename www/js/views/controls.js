@@ -1,6 +1,5 @@
 // Run controls: preset, play/pause, one step, speed, run N steps, resets,
 // seed. Keyboard: space = play/pause, → = one step (not while typing).
-import * as nq from '../../pkg/nestedq.js';
 import { el, select } from '../dom.js';
 import { SPEEDS } from '../loop.js';
 
@@ -8,7 +7,7 @@ export class Controls {
   constructor(root, { experiment, runner, report }) {
     this.exp = experiment;
     this.runner = runner;
-    const presets = nq.presetNames().map((n) => [n, n]);
+    const presets = experiment.presetNames().map((n) => [n, n]);
     this.preset = select(presets, 'eq16', { id: 'preset', title: 'A preset experiment of the paper: eq16 (§3.1, Tables 1–4, Figs. 5–8), eq17/eq18 (§3.3 tasks), routes (§3.2), transfer (§3.3: eq17 then eq18 on the same learner).' });
     const load = el('button', { id: 'load-preset', text: 'Load preset', title: 'Start a new run of the chosen preset (the seed is kept).' });
     this.playBtn = el('button', { id: 'play', class: 'primary', text: 'Play', title: 'Play / pause learning (space).' });
@@ -31,7 +30,7 @@ export class Controls {
     );
 
     load.addEventListener('click', () => report(() => {
-      const c = JSON.parse(nq.presetJson(this.preset.value));
+      const c = this.exp.presetConfig(this.preset.value);
       c.seed = this.exp.config.seed;
       runner.cancel();
       this.exp.load(c);
@@ -44,10 +43,10 @@ export class Controls {
       if (!Number.isInteger(n) || n < 1 || n > 1e8) throw new Error(`steps: must be an integer in [1, 100000000], got ${this.n.value}`);
       runner.runExactly(n);
     }));
-    resetL.addEventListener('click', () => { runner.cancel(); this.exp.handle.resetLearner(); this.exp.dispatchEvent(new Event('reset')); });
-    resetW.addEventListener('click', () => { this.exp.handle.resetWorld(); this.exp.dispatchEvent(new Event('reset')); });
+    resetL.addEventListener('click', () => { runner.cancel(); this.exp.resetLearner(); });
+    resetW.addEventListener('click', () => this.exp.resetWorld());
     this.seed.addEventListener('change', () => report(() => this.newSeed(this.seed.value)));
-    fresh.addEventListener('click', () => report(() => this.newSeed(nq.freshSeed())));
+    fresh.addEventListener('click', () => report(() => this.newSeed(this.exp.freshSeed())));
     runner.addEventListener('state', () => this.sync());
     document.addEventListener('keydown', (ev) => {
       const t = ev.target;
@@ -59,7 +58,7 @@ export class Controls {
 
   newSeed(value) {
     const s = Number(value);
-    const max = nq.limits().max_seed;
+    const max = this.exp.limits().max_seed;
     if (!Number.isInteger(s) || s < 0 || s > max) throw new Error(`seed: must be an integer in [0, ${max}], got ${value}`);
     this.runner.cancel();
     this.exp.load({ ...this.exp.config, seed: s });
@@ -73,6 +72,6 @@ export class Controls {
     this.runN.textContent = this.runner.busy ? 'Running…' : 'Run';
     const seed = String(this.exp.config.seed);
     if (this.seed.value !== seed && document.activeElement !== this.seed) this.seed.value = seed;
-    if (this.exp.config.preset && nq.presetNames().includes(this.exp.config.preset)) this.preset.value = this.exp.config.preset;
+    if (this.exp.config.preset && this.exp.presetNames().includes(this.exp.config.preset)) this.preset.value = this.exp.config.preset;
   }
 }

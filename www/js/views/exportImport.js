@@ -16,8 +16,7 @@ export class ExportImport {
         el('span', { class: 'hint', text: 'PNG buttons on each plot save that plot.' })),
     );
     snap.addEventListener('click', () => report(() => {
-      const h = this.exp.handle;
-      download(new Blob([h.snapshot()], { type: 'application/json' }), `${this.stem()}.snapshot.json`);
+      download(new Blob([this.exp.snapshot()], { type: 'application/json' }), `${this.stem()}.snapshot.json`);
     }));
     csv.addEventListener('click', () => report(() => download(new Blob([this.csv()], { type: 'text/csv' }), `${this.stem()}.performance.csv`)));
     file.addEventListener('change', async () => {
@@ -33,21 +32,21 @@ export class ExportImport {
         } catch (e) {
           throw new Error(`This snapshot could not be opened: ${e.message}. The current run is unchanged.`);
         }
-        message.info(`Snapshot ${f.name} opened at step ${this.exp.handle.steps()}.`);
+        message.info(`Snapshot ${f.name} opened at step ${this.exp.steps()}.`);
       });
     });
   }
 
   stem() {
     const c = this.exp.config;
-    return `nestedq-${c.preset ?? 'custom'}-seed${c.seed}-step${this.exp.handle.steps()}`;
+    return `nestedq-${c.preset ?? 'custom'}-seed${c.seed}-step${this.exp.steps()}`;
   }
 
   csv() {
-    const h = this.exp.handle;
-    const choices = h.choices();
-    const perf = h.performance();
-    const w = h.performanceWidth();
+    const exp = this.exp;
+    const choices = exp.choices();
+    const perf = exp.performance();
+    const w = exp.performanceWidth();
     const n = choices.length;
     const buckets = perf.length / n;
     const lines = [['step_from', 'step_to', ...choices.map((c) => c.name)].join(',')];

@@ -9,7 +9,8 @@ const ROW = 11; // CSS pixels per choice
 const LABEL = 42; // width of the name column
 
 export class Heatmap {
-  constructor(root) {
+  constructor(root, { experiment }) {
+    this.exp = experiment;
     this.canvas = el('canvas', { id: 'heatmap-canvas', title: 'Rows: choices Q0–Q25; columns: time. Hover for the value.' });
     this.tip = el('div', { class: 'tooltip', id: 'heatmap-tip', text: 'Hover over the map for a choice\'s performance at a time.' });
     this.scale = el('canvas', { width: 140, height: 10 });
@@ -30,15 +31,15 @@ export class Heatmap {
     }
   }
 
-  render(exp) {
-    const h = exp.handle;
-    this.choices ??= h.choices();
-    const data = h.performance();
+  render() {
+    const exp = this.exp;
+    this.choices ??= exp.choices();
+    const data = exp.performance();
     const n = this.choices.length;
     const buckets = data.length / n;
     this.data = data;
     this.buckets = buckets;
-    this.width = h.performanceWidth();
+    this.width = exp.performanceWidth();
     // The scale spans the finite values, the lowest 2% clipped so one bad
     // early invocation does not wash out the rest.
     const finite = Array.from(data).filter(Number.isFinite).sort((a, b) => a - b);

@@ -1,5 +1,5 @@
 // Learner panel: the parameters of Nested Q-learning and DESIGN's variants,
-// applied live with setLearner; nested ↔ flat is a new run; "compare with
+// applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 import { el, select } from '../dom.js';
 
@@ -51,22 +51,17 @@ export class LearnerPanel {
       grid,
       el('div', { class: 'row' }, this.mask, el('label', { for: 'mask-stack', text: 'skills on the stack are unavailable' })),
     );
-    this.kind.addEventListener('change', () => report(() => {
-      const config = structuredClone(this.exp.config);
-      config.learner.kind = this.kind.value;
-      this.exp.load(config);
-    }));
+    this.kind.addEventListener('change', () => report(() => this.exp.edit('learner', (l) => { l.kind = this.kind.value; })));
     this.flat.addEventListener('change', () => report(() => this.exp.setCompareFlat(this.flat.checked)));
     this.mask.addEventListener('change', () => this.edit((l) => { l.mask_stack = this.mask.checked; }));
     for (const ev of ['rebuild', 'config', 'flat']) experiment.addEventListener(ev, () => this.render());
   }
 
+  /** Applies `change` to a copy of the learner's parameters; a refused edit shows those in force again. */
   edit(change) {
     this.report(() => {
-      const learner = structuredClone(this.exp.config.learner);
       try {
-        change(learner);
-        this.exp.setLearner(learner);
+        this.exp.edit('learner', change);
       } catch (e) {
         this.render();
         throw e;

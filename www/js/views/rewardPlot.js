@@ -4,14 +4,17 @@ import { el } from '../dom.js';
 import { ResponsivePlot, pngButton, axes } from './plotTools.js';
 
 export class RewardPlot {
-  constructor(root) {
+  constructor(root, { experiment, curves }) {
+    this.exp = experiment;
+    this.curves = curves;
     const box = el('div', { id: 'reward-uplot' });
     this.plot = new ResponsivePlot(box, 230);
     root.append(el('div', { class: 'plot-tools' }, pngButton(() => this.plot.canvas, 'reward-per-step')), box);
     this.shown = -1;
   }
 
-  render(exp, curves) {
+  render() {
+    const { exp, curves } = this;
     const key = `${curves.version}/${exp.optimum}/${exp.compareFlat}`;
     if (key === this.shown) return;
     this.shown = key;
@@ -26,7 +29,7 @@ export class RewardPlot {
         legend: { live: true },
         series: [
           { label: 'steps' },
-          { label: exp.handle.isNested() ? 'nested' : 'flat (learner)', stroke: '#2f6fd6', width: 2, value: (u, v) => v?.toFixed(3) ?? '–' },
+          { label: exp.isNested() ? 'nested' : 'flat (learner)', stroke: '#2f6fd6', width: 2, value: (u, v) => v?.toFixed(3) ?? '–' },
           { label: 'flat (compare)', stroke: '#c0392b', width: 2, show: exp.compareFlat, value: (u, v) => v?.toFixed(3) ?? '–' },
           { label: 'optimum', stroke: '#555', width: 1, dash: [6, 4], value: (u, v) => v?.toFixed(3) ?? '–' },
         ],

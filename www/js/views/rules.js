@@ -1,8 +1,7 @@
 // Reward rules editor: an ordered table of rules (light, floor and position
 // conditions, reward, completes), the default reward and what completes a
-// task. Every edit goes to the handle at once with setRules, which keeps
-// what was learned (the §3.3 transfer experiment by hand).
-import * as nq from '../../pkg/nestedq.js';
+// task. Every edit applies at once to the rules in force, keeping what was
+// learned (the §3.3 transfer experiment by hand).
 import { el, select } from '../dom.js';
 
 const LIGHTS = [['', 'any'], ['none', 'none'], ['blue', 'blue'], ['green', 'green']];
@@ -17,7 +16,7 @@ export class RulesEditor {
     this.exp = experiment;
     this.report = report;
     this.body = el('tbody');
-    this.preset = select(nq.presetNames().map((n) => [n, n]), 'eq16', { id: 'rules-preset', title: 'Rules of a preset (the first phase\'s rules for transfer).' });
+    this.preset = select(experiment.presetNames().map((n) => [n, n]), 'eq16', { id: 'rules-preset', title: 'Rules of a preset (the first phase\'s rules for transfer).' });
     const usePreset = el('button', { id: 'rules-preset-apply', text: 'Use these rules', title: 'Replace the rules in force by the preset\'s, keeping everything learned.' });
     this.defaultReward = el('input', { id: 'default-reward', type: 'number', step: 'any', class: 'short', title: 'r_EXT when no rule matches (the −1 of Eqs. 16–18).' });
     this.completion = select(COMPLETION, 'floor_matches_light', { id: 'completion', title: 'What counts as completing a task (the light advances, the configuration may be re-drawn, the animat is placed).' });
@@ -34,7 +33,8 @@ export class RulesEditor {
       this.phase,
     );
     usePreset.addEventListener('click', () => report(() => {
-      this.apply(JSON.parse(nq.presetJson(this.preset.value)).phases[0].rules);
+      const preset = this.exp.presetConfig(this.preset.value).phases[0].rules;
+      this.exp.edit('rules', (r) => Object.assign(r, preset)); // every field replaced
     }));
     add.addEventListener('click', () => this.edit((r) => r.rules.push({ light: null, floor: null, position: null, reward: 0, completes: false })));
     this.defaultReward.addEventListener('change', () => this.edit((r) => { r.default_reward = this.number(this.defaultReward, 'rules.default_reward'); }));
@@ -49,22 +49,16 @@ export class RulesEditor {
     return x;
   }
 
-  /** Applies `change` to a copy of the rules in force. */
+  /** Applies `change` to a copy of the rules in force; a refused edit shows the rules in force again. */
   edit(change) {
     this.report(() => {
-      const rules = structuredClone(this.exp.rules);
       try {
-        change(rules);
-        this.apply(rules);
+        this.exp.edit('rules', change);
       } catch (e) {
         this.render();
         throw e;
       }
     });
-  }
-
-  apply(rules) {
-    this.exp.setRules(rules);
   }
 
   /** Re-reads the rules in force when they differ from what is shown (phase changes too). */
@@ -77,7 +71,7 @@ export class RulesEditor {
     this.body.replaceChildren(...rules.rules.map((r, i) => this.row(r, i, rules.rules.length, cells)));
     this.defaultReward.value = rules.default_reward;
     this.completion.value = rules.completion;
-    const view = this.exp.handle.worldView();
+    const view = this.exp.worldView();
     this.phase.textContent = this.exp.config.phases.length > 1
       ? `Editing the rules of phase "${view.phase_name}" (${view.phase + 1} of ${this.exp.config.phases.length}).`
       : '';

@@ -9,7 +9,8 @@ const ARROWS = ['↑', '↓', '←', '→', '·'];
 const LIGHT_INDEX = { none: 0, blue: 1, green: 2 };
 
 export class SkillDetail {
-  constructor(root) {
+  constructor(root, { experiment }) {
+    this.exp = experiment;
     this.skill = el('select', { id: 'detail-skill', title: 'The skill to trace.' });
     this.conf = el('select', { id: 'detail-configuration', title: 'The configuration (World1, World2, …) to trace in.' });
     this.start = el('input', { id: 'detail-start', type: 'number', min: 0, step: 1, class: 'short', title: 'The cell the trace starts from.' });
@@ -29,7 +30,7 @@ export class SkillDetail {
           el('thead', {}, el('tr', {}, el('th', { text: 'Level Down' }), el('th', { text: 'Command' }), el('th', { text: 'Comments' }))),
           this.table),
         this.canvas));
-    for (const c of [this.conf, this.start, this.light]) c.addEventListener('change', () => this.render(this.exp));
+    for (const c of [this.conf, this.start, this.light]) c.addEventListener('change', () => this.render());
     this.skill.addEventListener('change', () => this.show(Number(this.skill.value)));
     this.current = 9;
   }
@@ -39,13 +40,13 @@ export class SkillDetail {
     this.current = skill;
     this.lightFor = null;
     this.onSkill?.(skill);
-    this.render(this.exp);
+    this.render();
   }
 
-  options(exp) {
-    const h = exp.handle;
+  options() {
+    const exp = this.exp;
     const w = exp.config.world;
-    this.choices ??= h.choices();
+    this.choices ??= exp.choices();
     if (this.skill.options.length === 0) {
       this.skill.replaceChildren(...this.choices.filter((c) => !c.primitive).map((c) => el('option', { value: c.id, text: `${c.name} ${c.description}` })));
     }
@@ -61,30 +62,29 @@ export class SkillDetail {
     }
     if (this.lightFor !== this.current) {
       this.lightFor = this.current;
-      this.light.value = String(h.defaultTraceLight(this.current));
+      this.light.value = String(exp.defaultTraceLight(this.current));
     }
   }
 
-  render(exp) {
-    this.exp = exp;
-    const h = exp.handle;
-    if (!h.isNested()) {
+  render() {
+    const exp = this.exp;
+    if (!exp.isNested()) {
       this.summary.textContent = 'Traces belong to the nested learner; this run is flat.';
       this.table.replaceChildren();
       return;
     }
-    this.options(exp);
+    this.options();
     const w = exp.config.world;
     const conf = Number(this.conf.value);
     const lightIndex = Number(this.light.value);
-    const t = h.trace(this.current, conf, Number(this.start.value), lightIndex);
+    const t = exp.trace(this.current, conf, Number(this.start.value), lightIndex);
     this.table.replaceChildren(...t.commands.map((c, i) => el('tr', {},
       el('td', { text: String(c.depth) }),
       el('td', { class: 'cmd', text: `${'-'.repeat(c.depth)}> ${this.choices[c.choice].name}` }),
       el('td', { text: c.comment }))));
     this.summary.textContent = `${this.choices[this.current].name} ${this.choices[this.current].description} (${t.world}, start ${t.start}, ${t.light} light): ${t.reached ? `reached in ${t.steps} primitive steps` : `not reached within ${t.steps} steps`}.`;
-    const policy = h.policy(this.current, LIGHT_INDEX[w.lights[lightIndex]], conf);
-    this.draw(w, h.worldView().floors[conf], policy, t.cells);
+    const policy = exp.policy(this.current, LIGHT_INDEX[w.lights[lightIndex]], conf);
+    this.draw(w, exp.worldView().floors[conf], policy, t.cells);
   }
 
   draw(w, floors, policy, route) {

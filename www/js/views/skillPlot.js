@@ -6,7 +6,8 @@ import { ResponsivePlot, pngButton, axes, SERIES_COLOURS } from './plotTools.js'
 const DEFAULT = [9, 10, 11, 25]; // the paper's Figs. 5–6
 
 export class SkillPlot {
-  constructor(root) {
+  constructor(root, { experiment }) {
+    this.exp = experiment;
     this.selected = new Set(DEFAULT);
     this.picks = el('div', { class: 'skill-picks', id: 'skill-picks', title: 'Choose which choices to plot.' });
     const box = el('div', { id: 'skill-uplot' });
@@ -22,23 +23,22 @@ export class SkillPlot {
         else this.selected.delete(c.id);
         this.plot.plot?.destroy();
         this.plot.plot = null;
-        this.render(this.exp);
+        this.render();
       });
       return el('label', { title: c.description }, box, c.name);
     }));
   }
 
-  render(exp) {
-    this.exp = exp;
-    const h = exp.handle;
+  render() {
+    const exp = this.exp;
     if (!this.choices) {
-      this.choices = h.choices();
+      this.choices = exp.choices();
       this.pickers(this.choices);
     }
-    const perf = h.performance();
+    const perf = exp.performance();
     const n = this.choices.length;
     const buckets = perf.length / n;
-    const w = h.performanceWidth();
+    const w = exp.performanceWidth();
     const ids = [...this.selected].sort((a, b) => a - b);
     const x = Array.from({ length: buckets }, (_, i) => (i + 0.5) * w);
     const ys = ids.map((u) => Array.from(perf.subarray(u * buckets, (u + 1) * buckets), (v) => (Number.isFinite(v) ? v : null)));

@@ -11,7 +11,8 @@ const BOX = [44, 22];
 const FEATURE_CLASS = { 6: 'feature-blue', 9: 'feature-blue', 7: 'feature-green', 10: 'feature-green' };
 
 export class Structure {
-  constructor(root, { onSelect }) {
+  constructor(root, { experiment, onSelect }) {
+    this.exp = experiment;
     this.onSelect = onSelect;
     this.selected = 9;
     this.box = el('div', { class: 'structure', id: 'structure-graph' });
@@ -24,15 +25,15 @@ export class Structure {
     for (const n of this.box.querySelectorAll('.node')) n.classList.toggle('selected', Number(n.dataset.choice) === skill);
   }
 
-  render(exp) {
-    const h = exp.handle;
-    if (!h.isNested()) {
+  render() {
+    const exp = this.exp;
+    if (!exp.isNested()) {
       this.box.replaceChildren();
       this.note.textContent = 'The flat learner has no hierarchy: it chooses among the five primitives only.';
       return;
     }
-    this.choices ??= h.choices();
-    const s = h.structure(ROLLOUT);
+    this.choices ??= exp.choices();
+    const s = exp.structure(ROLLOUT);
     const layers = [[null]];
     s.depth.forEach((d, u) => {
       if (d === null) return;

@@ -1,11 +1,14 @@
 // World view: the grid with the current configuration's floors, the signal
 // light, the animat and its recent path, the live call stack written as in
 // the paper's tables (-> Q9, --> Q25, ---> Q3) and the running figures.
+// Clicking a cell puts the animat there.
 import { el, fmt, int } from '../dom.js';
-import { fit, drawFloors, drawPath, drawAnimat, cellSize } from '../grid.js';
+import { fit, drawFloors, drawPath, drawAnimat, cellSize, cellAt } from '../grid.js';
 
 export class WorldView {
-  constructor(root, { onCellClick } = {}) {
+  constructor(root, { experiment, curves, report }) {
+    this.exp = experiment;
+    this.curves = curves;
     this.canvas = el('canvas', { id: 'world-canvas', title: 'The gridworld. Blue and green squares are the panels of the current configuration; the orange trail is the animat\'s recent path. Click a cell to put the animat there.' });
     this.light = el('span', { class: 'light', id: 'light' });
     this.lightText = el('span', { id: 'light-text' });
@@ -35,14 +38,15 @@ export class WorldView {
       el('h3', { text: 'Call stack' }),
       this.stack,
     );
-    this.canvas.addEventListener('click', (ev) => onCellClick?.(ev, this.canvas, this.view));
+    this.canvas.addEventListener('click', (ev) => report(() => {
+      const view = this.view;
+      const cell = cellAt(this.canvas, ev, view.width, view.height);
+      if (cell !== null) this.exp.place(cell, view.configuration, view.light_index);
+    }));
   }
 
-  setOptimum(v) {
-    this.stats.optimum.value = v === undefined ? 'too big to solve' : fmt(v, 3);
-  }
-
-  render(view, movingAverage) {
+  render() {
+    const view = this.exp.worldView();
     this.view = view;
     const { width, height } = view;
     const size = cellSize(width, height);
@@ -57,7 +61,9 @@ export class WorldView {
     this.stats.steps.value = int(view.steps);
     this.stats.completions.value = int(view.completions);
     this.stats.sum.value = int(view.reward_sum);
-    this.stats.ma.value = fmt(movingAverage, 3);
+    this.stats.ma.value = fmt(this.curves.movingAverage(), 3);
+    const optimum = this.exp.optimum;
+    this.stats.optimum.value = optimum === undefined ? 'too big to solve' : fmt(optimum, 3);
     this.stats.phase.value = view.phase_name;
     this.renderStack(view.stack);
   }

@@ -2,7 +2,7 @@
 // configuration placed by clicking (white → blue → green → white) or
 // dragging (also from one configuration's grid to another's), which
 // configuration is current, the light sequence, switching and placement
-// after a completion. Everything but the grid size applies live (setWorld).
+// after a completion. Everything but the grid size applies live.
 import { el, select } from '../dom.js';
 import { fit, drawFloors, cellAt, cellSize } from '../grid.js';
 
@@ -11,9 +11,10 @@ const SWITCHING = [['random', 'random (fair re-draw)'], ['alternate', 'alternate
 const AFTER = [['start', 'back to the start'], ['stay', 'stays where it is'], ['random', 'a random cell']];
 
 export class WorldEditor {
-  constructor(root, { experiment, report, limits }) {
+  constructor(root, { experiment, report }) {
     this.exp = experiment;
     this.report = report;
+    const limits = experiment.limits();
     const num = (id, attrs) => el('input', { id, type: 'number', step: 1, class: 'short', ...attrs });
     this.width = num('grid-width', { min: 1, max: limits.max_side, title: `Columns (1–${limits.max_side}).` });
     this.height = num('grid-height', { min: 1, max: limits.max_side, title: `Rows (1–${limits.max_side}).` });
@@ -54,14 +55,14 @@ export class WorldEditor {
       w.configurations.push({ name: `World${w.configurations.length + 1}`, panels: [] });
     }));
     for (const ev of ['rebuild', 'config']) experiment.addEventListener(ev, () => this.render());
+    experiment.addEventListener('placed', () => this.refresh());
   }
 
+  /** Applies `change` to a copy of the world; a refused edit shows the world in force again. */
   edit(change) {
     this.report(() => {
-      const world = structuredClone(this.exp.config.world);
       try {
-        change(world);
-        this.exp.setWorld(world);
+        this.exp.edit('world', change);
       } catch (e) {
         this.render();
         throw e;
@@ -69,25 +70,18 @@ export class WorldEditor {
     });
   }
 
+  /** A new run with the size in the inputs (the same size: the same experiment from step 0). */
   newSize() {
-    const config = structuredClone(this.exp.config);
-    const w = config.world;
-    w.width = Number(this.width.value);
-    w.height = Number(this.height.value);
-    const cells = w.width * w.height;
-    if (Number.isInteger(cells) && cells > 0) {
-      if (w.start >= cells) w.start = cells - 1;
-      for (const c of w.configurations) c.panels = c.panels.filter((p) => p.cell < cells);
-      for (const phase of config.phases) {
-        for (const r of phase.rules.rules) if (r.position !== null && r.position >= cells) r.position = cells - 1;
-      }
-    }
-    this.exp.load(config);
+    const width = Number(this.width.value);
+    const height = Number(this.height.value);
+    const w = this.exp.config.world;
+    if (width === w.width && height === w.height) this.exp.restart();
+    else this.exp.edit('world', (x) => { x.width = width; x.height = height; });
   }
 
   /** Re-draws when the world switched configuration by itself (a completion). */
   refresh() {
-    if (this.exp.handle.worldView().configuration !== this.shownConfiguration) this.render();
+    if (this.exp.worldView().configuration !== this.shownConfiguration) this.render();
   }
 
   render() {
@@ -101,7 +95,7 @@ export class WorldEditor {
     this.lights.value = w.lights.join(', ');
     this.switching.value = w.switching;
     this.after.value = w.after_completion;
-    const view = this.exp.handle.worldView();
+    const view = this.exp.worldView();
     this.shownConfiguration = view.configuration;
     this.grids.replaceChildren(...w.configurations.map((c, i) => this.grid(w, c, i, view)));
   }
@@ -114,10 +108,7 @@ export class WorldEditor {
     const name = el('input', { type: 'text', value: conf.name, maxlength: 32, 'aria-label': `configuration ${i + 1} name`, title: 'The configuration\'s name.' });
     name.addEventListener('change', () => this.edit((x) => { x.configurations[i].name = name.value; }));
     const current = el('button', { class: 'small', text: view.configuration === i ? 'current' : 'make current', disabled: view.configuration === i, title: 'Switch the world to this configuration now (the animat stays where it is).' });
-    current.addEventListener('click', () => this.report(() => {
-      this.exp.handle.place(view.position, i, view.light_index);
-      this.exp.dispatchEvent(new Event('config'));
-    }));
+    current.addEventListener('click', () => this.report(() => this.exp.place(view.position, i, view.light_index)));
     const initial = el('input', { type: 'radio', name: 'initial-configuration', checked: w.initial_configuration === i, 'aria-label': `configuration ${i + 1} is the initial one`, title: 'The configuration a run (and "reset world") starts in.' });
     initial.addEventListener('change', () => this.edit((x) => { x.initial_configuration = i; }));
     const remove = el('button', { class: 'small', text: '✕', title: 'Remove this configuration.', disabled: w.configurations.length === 1 });
