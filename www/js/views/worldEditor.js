@@ -108,7 +108,10 @@ export class WorldEditor {
     const name = el('input', { type: 'text', value: conf.name, maxlength: 32, 'aria-label': `configuration ${i + 1} name`, title: 'The configuration\'s name.' });
     name.addEventListener('change', () => this.edit((x) => { x.configurations[i].name = name.value; }));
     const current = el('button', { class: 'small', text: view.configuration === i ? 'current' : 'make current', disabled: view.configuration === i, title: 'Switch the world to this configuration now (the animat stays where it is).' });
-    current.addEventListener('click', () => this.report(() => this.exp.place(view.position, i, view.light_index)));
+    current.addEventListener('click', () => this.report(() => {
+      const now = this.exp.worldView(); // where the animat is now, not when this grid was drawn
+      this.exp.place(now.position, i, now.light_index);
+    }));
     const initial = el('input', { type: 'radio', name: 'initial-configuration', checked: w.initial_configuration === i, 'aria-label': `configuration ${i + 1} is the initial one`, title: 'The configuration a run (and "reset world") starts in.' });
     initial.addEventListener('change', () => this.edit((x) => { x.initial_configuration = i; }));
     const remove = el('button', { class: 'small', text: '✕', title: 'Remove this configuration.', disabled: w.configurations.length === 1 });
