@@ -10,7 +10,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::choices::Choice;
 use crate::config::{Config, LearnerConfig, MAX_SEED};
-use crate::error::{ConfigError, deserialize_at};
+use crate::error::{ConfigError, from_json_at};
 use crate::rules::RuleSet;
 use crate::session::Session;
 use crate::world::WorldConfig;
@@ -28,7 +28,7 @@ fn parse<T: serde::de::DeserializeOwned>(field: &str, json: &str) -> Result<T, J
     if json.len() > crate::config::MAX_CONFIG_BYTES {
         return Err(JsError::new(&format!("{field}: text too long ({} bytes)", json.len())));
     }
-    deserialize_at(field, &mut serde_json::Deserializer::from_str(json)).map_err(js_error)
+    from_json_at(field, json).map_err(js_error)
 }
 
 /// One running experiment ([`Session`]), optionally with a flat learner
