@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ConfigError, check_int, check_range, deserialize_at, from_json_at};
+use crate::error::{ConfigError, check_count, check_int, check_range, deserialize_at, from_json_at};
 use crate::rules::{MAX_REWARD, RuleSet};
 use crate::world::WorldConfig;
 
@@ -179,20 +179,15 @@ impl Config {
                 format!("this build reads version {CONFIG_VERSION}, got {}", self.version),
             ));
         }
-        if let Some(p) = &self.preset {
-            if p.chars().count() > 32 {
-                return Err(ConfigError::new("preset", "must be at most 32 characters"));
-            }
+        if let Some(p) = &self.preset
+            && p.chars().count() > 32
+        {
+            return Err(ConfigError::new("preset", "must be at most 32 characters"));
         }
         check_int("seed", self.seed, 0, MAX_SEED)?;
         self.world.validate()?;
         self.learner.validate()?;
-        if self.phases.is_empty() || self.phases.len() > MAX_PHASES {
-            return Err(ConfigError::new(
-                "phases",
-                format!("must list 1 to {MAX_PHASES} phases, got {}", self.phases.len()),
-            ));
-        }
+        check_count("phases", self.phases.len(), 1, MAX_PHASES, "phases")?;
         for (i, p) in self.phases.iter().enumerate() {
             let field = format!("phases[{i}]");
             if p.name.chars().count() > 32 {
@@ -206,13 +201,7 @@ impl Config {
 
     /// Parses and validates JSON. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
-        if text.len() > MAX_CONFIG_BYTES {
-            return Err(ConfigError::new(
-                "",
-                format!("configuration is {} bytes; at most {MAX_CONFIG_BYTES} are accepted", text.len()),
-            ));
-        }
-        let config: Config = from_json_at("", text)?;
+        let config: Config = from_json_at("", text, MAX_CONFIG_BYTES)?;
         config.validate()?;
         Ok(config)
     }

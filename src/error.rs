@@ -57,14 +57,37 @@ where
     })
 }
 
-/// Parses one JSON document from `text` as a `T`, as [`deserialize_at`]
-/// names faults; text after the document (`{…} junk`) is refused, naming
-/// `prefix` (the whole text), rather than silently ignored.
-pub(crate) fn from_json_at<T: serde::de::DeserializeOwned>(prefix: &str, text: &str) -> Result<T, ConfigError> {
+/// Parses one JSON document of at most `max_bytes` from `text` as a `T`, as
+/// [`deserialize_at`] names faults; a longer text, or text after the document
+/// (`{…} junk`), is refused naming `prefix` (the whole text).
+pub(crate) fn from_json_at<T: serde::de::DeserializeOwned>(
+    prefix: &str,
+    text: &str,
+    max_bytes: usize,
+) -> Result<T, ConfigError> {
+    if text.len() > max_bytes {
+        return Err(ConfigError::new(
+            prefix,
+            format!(
+                "{what}is {} bytes; at most {max_bytes} are accepted",
+                text.len(),
+                what = if prefix.is_empty() { "the configuration " } else { "" }
+            ),
+        ));
+    }
     let mut de = serde_json::Deserializer::from_str(text);
     let value = deserialize_at(prefix, &mut de)?;
     de.end().map_err(|e| ConfigError::new(prefix, format!("unexpected text after the JSON document ({e})")))?;
     Ok(value)
+}
+
+/// Checks that a list of `len` items has `lo` to `hi` of them; `what` names them.
+pub(crate) fn check_count(field: &str, len: usize, lo: usize, hi: usize, what: &str) -> Result<(), ConfigError> {
+    if (lo..=hi).contains(&len) {
+        Ok(())
+    } else {
+        Err(ConfigError::new(field, format!("must list {lo} to {hi} {what}, got {len}")))
+    }
 }
 
 /// Checks that every number in `values` is finite (loaded snapshots).

@@ -35,13 +35,7 @@ impl Snapshot {
 
     /// Parses and checks a snapshot. Errors name the field at fault.
     pub fn from_json(text: &str) -> Result<Snapshot, ConfigError> {
-        if text.len() > MAX_SNAPSHOT_BYTES {
-            return Err(ConfigError::new(
-                "snapshot",
-                format!("is {} bytes; at most {MAX_SNAPSHOT_BYTES} are accepted", text.len()),
-            ));
-        }
-        let snap: Snapshot = from_json_at("snapshot", text)?;
+        let snap: Snapshot = from_json_at("snapshot", text, MAX_SNAPSHOT_BYTES)?;
         if snap.format != SNAPSHOT_FORMAT {
             return Err(ConfigError::new(
                 "snapshot.format",
@@ -96,7 +90,8 @@ mod tests {
     fn tampered_snapshots_are_refused_with_the_field() {
         let text = Snapshot::new(short("eq16", 5_000), None).to_json();
         let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
-        let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>)> = vec![
+        type Tamper = Box<dyn Fn(&mut serde_json::Value)>;
+        let cases: Vec<(&str, Tamper)> = vec![
             ("snapshot.format", Box::new(|v| v["format"] = "other".into())),
             ("snapshot.version", Box::new(|v| v["version"] = 2.into())),
             ("snapshot.simulation.world.position", Box::new(|v| v["simulation"]["world"]["position"] = 99.into())),

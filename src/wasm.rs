@@ -25,10 +25,7 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> JsValue {
 }
 
 fn parse<T: serde::de::DeserializeOwned>(field: &str, json: &str) -> Result<T, JsError> {
-    if json.len() > crate::config::MAX_CONFIG_BYTES {
-        return Err(JsError::new(&format!("{field}: text too long ({} bytes)", json.len())));
-    }
-    from_json_at(field, json).map_err(js_error)
+    from_json_at(field, json, crate::config::MAX_CONFIG_BYTES).map_err(js_error)
 }
 
 /// One running experiment ([`Session`]), optionally with a flat learner

@@ -82,10 +82,10 @@ impl Runtime {
             if p.mask_stack && mask >> f.skill & 1 == 1 {
                 return Err(ConfigError::new(format!("{at}.skill"), "is already on the stack"));
             }
-            if let Some(next) = self.stack.get(i + 1) {
-                if f.dec_choice != next.skill {
-                    return Err(ConfigError::new(format!("{at}.dec_choice"), "must be the skill invoked above it"));
-                }
+            if let Some(next) = self.stack.get(i + 1)
+                && f.dec_choice != next.skill
+            {
+                return Err(ConfigError::new(format!("{at}.dec_choice"), "must be the skill invoked above it"));
             }
             mask |= 1 << f.skill;
         }

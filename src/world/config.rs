@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::sensors::{Floor, Light};
-use crate::error::{ConfigError, check_int};
+use crate::error::{ConfigError, check_count, check_int};
 
 /// Largest grid side accepted: 8 × 8 keeps the nested tables (skills × states ×
 /// choices ≈ 3 M entries) small enough to run at interactive speed in a browser.
@@ -132,12 +132,7 @@ impl WorldConfig {
         check_int("world.height", self.height, 1, MAX_SIDE)?;
         let cells = self.width * self.height;
         check_int("world.start", self.start, 0, cells - 1)?;
-        if self.configurations.is_empty() || self.configurations.len() > MAX_CONFIGURATIONS {
-            return Err(ConfigError::new(
-                "world.configurations",
-                format!("must list 1 to {MAX_CONFIGURATIONS} configurations, got {}", self.configurations.len()),
-            ));
-        }
+        check_count("world.configurations", self.configurations.len(), 1, MAX_CONFIGURATIONS, "configurations")?;
         for (i, c) in self.configurations.iter().enumerate() {
             let field = format!("world.configurations[{i}]");
             let chars = c.name.chars().count();
@@ -169,12 +164,7 @@ impl WorldConfig {
             0,
             self.configurations.len() - 1,
         )?;
-        if self.lights.is_empty() || self.lights.len() > MAX_LIGHTS {
-            return Err(ConfigError::new(
-                "world.lights",
-                format!("must list 1 to {MAX_LIGHTS} lights, got {}", self.lights.len()),
-            ));
-        }
+        check_count("world.lights", self.lights.len(), 1, MAX_LIGHTS, "lights")?;
         Ok(())
     }
 }

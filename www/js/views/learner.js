@@ -2,6 +2,7 @@
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 import { el, select } from '../dom.js';
+import { editSection } from './editing.js';
 
 const NUMBERS = [
   ['eta_q', 'η_Q', 'Learning rate of the Q tables (Eq. 12). Paper: 0.2. Range [0, 1].', 'any'],
@@ -59,14 +60,7 @@ export class LearnerPanel {
 
   /** Applies `change` to a copy of the learner's parameters; a refused edit shows those in force again. */
   edit(change) {
-    this.report(() => {
-      try {
-        this.exp.edit('learner', change);
-      } catch (e) {
-        this.render();
-        throw e;
-      }
-    });
+    editSection(this, 'learner', change);
   }
 
   render() {

@@ -3,6 +3,7 @@
 // task. Every edit applies at once to the rules in force, keeping what was
 // learned (the §3.3 transfer experiment by hand).
 import { el, select } from '../dom.js';
+import { editSection } from './editing.js';
 
 const LIGHTS = [['', 'any'], ['none', 'none'], ['blue', 'blue'], ['green', 'green']];
 const FLOORS = [['', 'any'], ['white', 'white'], ['blue', 'blue'], ['green', 'green']];
@@ -51,14 +52,7 @@ export class RulesEditor {
 
   /** Applies `change` to a copy of the rules in force; a refused edit shows the rules in force again. */
   edit(change) {
-    this.report(() => {
-      try {
-        this.exp.edit('rules', change);
-      } catch (e) {
-        this.render();
-        throw e;
-      }
-    });
+    editSection(this, 'rules', change);
   }
 
   /** Re-reads the rules in force when they differ from what is shown (phase changes too). */

@@ -5,6 +5,7 @@
 // after a completion. Everything but the grid size applies live.
 import { el, select } from '../dom.js';
 import { fit, drawFloors, cellAt, cellSize } from '../grid.js';
+import { editSection } from './editing.js';
 
 const NEXT = { undefined: 'blue', blue: 'green', green: undefined };
 const SWITCHING = [['random', 'random (fair re-draw)'], ['alternate', 'alternate'], ['fixed', 'fixed']];
@@ -60,14 +61,7 @@ export class WorldEditor {
 
   /** Applies `change` to a copy of the world; a refused edit shows the world in force again. */
   edit(change) {
-    this.report(() => {
-      try {
-        this.exp.edit('world', change);
-      } catch (e) {
-        this.render();
-        throw e;
-      }
-    });
+    editSection(this, 'world', change);
   }
 
   /** A new run with the size in the inputs (the same size: the same experiment from step 0). */
