@@ -4,10 +4,14 @@
 //!
 //!     cargo run --release --example fidelity -- 20
 use nestedq::config::{BottomUpIn, Config, Discount, ExternalReward};
+use nestedq::experiments::claims;
 use nestedq::world::Placement;
-use nestedq::{paper, presets, summary};
+use nestedq::{presets, summary};
 
-fn variants() -> Vec<(&'static str, Box<dyn Fn(&mut Config) + Sync>)> {
+/// A change to the default configuration, by name.
+type Variant = (&'static str, Box<dyn Fn(&mut Config) + Sync>);
+
+fn variants() -> Vec<Variant> {
     vec![
         ("defaults (SMDP, mask stack, B of skills in Eq. 8, w_B 2)", Box::new(|_c: &mut Config| {})),
         (
@@ -84,17 +88,17 @@ fn main() {
             .iter()
             .filter(|r| r.bottom_up.as_ref().is_some_and(|b| b.blue.argmax == 9 && b.green.argmax == 10))
             .count();
-        let all4 = results.iter().filter(|r| paper::functional_count(r) == 4).count();
-        let func: usize = results.iter().map(paper::functional_count).sum();
-        let exact: usize = results.iter().map(paper::exact_count).sum();
+        let all4 = results.iter().filter(|r| claims::functional_count(r) == 4).count();
+        let func: usize = results.iter().map(claims::functional_count).sum();
+        let exact: usize = results.iter().map(claims::exact_count).sum();
         let mut seqs = std::collections::BTreeMap::<String, usize>::new();
         for r in &results {
             for t in r.traces.iter().flatten() {
-                *seqs.entry(format!("Q{} {}: {}", t.top, t.world, paper::second_level_text(t))).or_default() += 1;
+                *seqs.entry(format!("Q{} {}: {}", t.top, t.world, claims::second_level_text(t))).or_default() += 1;
             }
         }
         let mut seqs: Vec<_> = seqs.into_iter().collect();
-        seqs.sort_by(|a, b| b.1.cmp(&a.1));
+        seqs.sort_by_key(|s| std::cmp::Reverse(s.1));
         let top: Vec<String> = seqs.iter().take(4).map(|(s, k)| format!("{s} ×{k}")).collect();
         println!(
             "| {name} | {mean:.3}, {min:.3} | {bu}/{} | {all4}/{} | {func}/{} | {exact}/{} | {} |",

@@ -1,6 +1,7 @@
 //! How often §3.2's routes (Q15/Q25 built on Q20) emerge, over seeds:
 //!     NQ_SET=learner.bottom_up_weight=0 cargo run --release --example routes_rate -- 20
-use nestedq::{Simulation, paper, presets};
+use nestedq::experiments::claims;
+use nestedq::{Simulation, presets};
 
 fn main() {
     let seeds: u64 = std::env::args().nth(1).map_or(20, |s| s.parse().expect("seed count"));
@@ -15,7 +16,7 @@ fn main() {
         }
         let mut sim = Simulation::new(&c).unwrap();
         sim.run(c.total_steps());
-        hits += paper::routes_built_on_9(&sim) as usize;
+        hits += claims::routes_built_on_9(&sim) as usize;
     }
     println!("{extra}: {hits}/{seeds} seeds built on Q20");
 }

@@ -51,15 +51,33 @@ impl Trace {
         self.commands.iter().filter(|c| c.depth == 2).map(|c| c.choice).collect()
     }
 
-    /// The table as the paper prints it.
+    /// The table as the paper prints it ([`trace_table`]).
     pub fn table(&self) -> String {
-        let mut s = String::from("Level Down\tCommand\tComments\n");
-        for c in &self.commands {
-            let arrow = format!("{}>", "-".repeat(c.depth));
-            s.push_str(&format!("{}\t{} Q{}\t{}\n", c.depth, arrow, c.choice, c.comment));
-        }
-        s
+        trace_table(self.commands.iter().map(|c| (c.depth, c.choice)), self.reached)
     }
+}
+
+/// The "Comments" column of a trace table: what the choice does, and "and at
+/// goal" on the last line of a trace that reached its feature.
+fn comment(choice: Choice, at_goal: bool) -> String {
+    let mut s = choices::description(choice);
+    if at_goal {
+        s.push_str(" and at goal");
+    }
+    s
+}
+
+/// The paper's trace table (Tables 1–4) as tab-separated lines under a
+/// header, one per command `(depth, choice)`: "2\t--> Q11\tSpatial location
+/// 0"; when `reached`, the last line says "and at goal".
+pub fn trace_table(commands: impl IntoIterator<Item = (usize, Choice)>, reached: bool) -> String {
+    let mut s = String::from("Level Down\tCommand\tComments\n");
+    let mut commands = commands.into_iter().peekable();
+    while let Some((depth, choice)) = commands.next() {
+        let at_goal = reached && commands.peek().is_none();
+        s.push_str(&format!("{depth}\t{}> Q{choice}\t{}\n", "-".repeat(depth), comment(choice, at_goal)));
+    }
+    s
 }
 
 struct TraceRecorder {
@@ -71,7 +89,7 @@ struct TraceRecorder {
 
 impl Observer for TraceRecorder {
     fn invoke(&mut self, depth: usize, _parent: Option<Choice>, choice: Choice) {
-        self.commands.push(Command { depth, choice, comment: choices::description(choice) });
+        self.commands.push(Command { depth, choice, comment: comment(choice, false) });
     }
     fn ended(&mut self, _choice: Choice, reached: bool) {
         self.top_reached = reached;
@@ -121,10 +139,10 @@ pub fn trace(
             break;
         }
     }
-    if rec.top_reached {
-        if let Some(last) = rec.commands.last_mut() {
-            last.comment.push_str(" and at goal");
-        }
+    if rec.top_reached
+        && let Some(last) = rec.commands.last_mut()
+    {
+        last.comment = comment(last.choice, true);
     }
     Ok(Trace {
         top,

@@ -9,7 +9,9 @@
 //! - Eq. 7 (r_FEAT), Eqs. 8–15 (choice, rewards, Q and B learning): [`nested`]
 //! - the recency exploration E of Eq. 8: [`explore`]
 //! - Eqs. 16–18 (the tasks): [`presets`]
-//! - the claims of DESIGN §4 over many seeds: [`experiments`]; sweeps: [`sweep`]
+//! - the experiments over many seeds and the claims of DESIGN §4 checked on
+//!   them, one table of claims: [`experiments`] ([`experiments::claims`]);
+//!   sweeps: [`sweep`]
 //!
 //! ```
 //! use nestedq::{presets, Simulation};
@@ -31,7 +33,6 @@ pub mod inspect;
 pub mod link;
 pub mod nested;
 pub mod optimum;
-pub mod paper;
 pub mod presets;
 pub mod rng_text;
 pub mod rules;

@@ -55,6 +55,13 @@ pub struct TraceSummary {
     pub commands: Vec<TraceCommand>,
 }
 
+impl TraceSummary {
+    /// The table as the paper prints it ([`inspect::trace_table`]).
+    pub fn table(&self) -> String {
+        inspect::trace_table(self.commands.iter().map(|c| (c.depth, c.choice)), self.reached)
+    }
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct RunSummary {
     pub seed: u64,

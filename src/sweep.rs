@@ -10,7 +10,7 @@ use serde_json::Value;
 
 use crate::config::{Config, LearnerConfig};
 use crate::error::ConfigError;
-use crate::experiments::Spread;
+use crate::experiments::aggregate::Spread;
 
 /// One `--set PATH=V1,V2,…` axis of the grid.
 #[derive(Debug, Clone, PartialEq)]

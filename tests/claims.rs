@@ -1,114 +1,144 @@
-//! The paper's claims (DESIGN §4), each checked over several fixed seeds with
-//! the pass rate asserted. Figures measured over 20 seeds are in the README's
-//! "Fidelity notes"; the thresholds here sit below them with room for the
-//! spread, never at a single lucky seed. Each check and its required rate is
-//! defined once in `nestedq::experiments`, which `nestedq reproduce` uses too.
+//! The paper's claims (DESIGN §4), each asserted over fixed seeds with its
+//! pass rate. Every check and rate is one entry of
+//! `nestedq::experiments::claims::CLAIMS`, the table `nestedq reproduce`
+//! prints, and the seeds are trained once, by the report's own runs, into one
+//! shared set of records. Figures measured over 20 seeds are in the README's
+//! "Fidelity notes"; the rates sit below them with room for the spread, never
+//! at a single lucky seed.
 
-use nestedq::config::{Config, LearnerKind};
-use nestedq::experiments::{self, Mastery, Need, need};
-use nestedq::paper;
-use nestedq::summary::{self, RunSummary};
-use nestedq::{Simulation, presets};
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use nestedq::experiments::claims::{self, Claim};
+use nestedq::experiments::runs::{Eq18Span, Experiment, Results};
 
 const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
 
-fn config(preset: &str, seed: u64) -> Config {
-    let mut c = presets::preset(preset).unwrap();
-    c.seed = seed;
-    c
+/// Runs every `(experiment, seed)` job at the presets' default lengths on
+/// all cores, through the compared window of `eq18` (all claim 8 reads).
+fn run_all(jobs: &[(Experiment, u64)]) -> Results {
+    let next = AtomicUsize::new(0);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let records: Vec<_> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut out = Vec::new();
+                    while let Some(&(e, seed)) = jobs.get(next.fetch_add(1, Ordering::Relaxed)) {
+                        out.push(e.run_span(seed, 1.0, Eq18Span::Window).expect("the presets run"));
+                    }
+                    out
+                })
+            })
+            .collect();
+        workers.into_iter().flat_map(|w| w.join().expect("a run panicked")).collect()
+    });
+    Results::collect(records)
 }
 
-fn run(c: &Config) -> (Simulation, RunSummary) {
-    summary::run(c).unwrap()
+/// Seeds 1–10 of §3.1 (`eq16`, nested and flat) and §3.3 (transfer and
+/// scratch), trained once for all the tests below.
+fn results() -> &'static Results {
+    static RESULTS: OnceLock<Results> = OnceLock::new();
+    RESULTS.get_or_init(|| {
+        // The longest runs first, so the last jobs to finish are short.
+        let order = [Experiment::Transfer, Experiment::Eq16, Experiment::Flat, Experiment::Scratch];
+        let jobs: Vec<_> = order.iter().flat_map(|&e| SEEDS.map(move |s| (e, s))).collect();
+        run_all(&jobs)
+    })
 }
 
-/// Asserts that `passed` of `total` meets the rate `need`, printing it.
-fn assert_rate(claim: &str, passed: usize, total: usize, need: Need) {
-    let needed = need.of(total);
-    println!("{claim}: {passed}/{total} (need {needed})");
-    assert!(passed >= needed, "{claim}: only {passed}/{total} passed, need {needed}");
+/// Asserts that `claim` meets its pass rate in `r`, counted over `total`
+/// seeds (or traces), printing the row and the seeds that failed.
+fn assert_claim(claim: &Claim, r: &Results, total: usize) {
+    let row = claim.row(r);
+    let failed: Vec<String> = claim
+        .pass
+        .per_seed(r)
+        .iter()
+        .filter(|(_, passed, of)| passed < of)
+        .map(|(seed, passed, of)| format!("{seed} ({passed}/{of})"))
+        .collect();
+    println!(
+        "claim {}: {}: {}/{} (need {}); {}; seeds short: {}",
+        row.claim,
+        row.check,
+        row.passed,
+        row.total,
+        row.needed,
+        row.measured,
+        if failed.is_empty() { "none".into() } else { failed.join(", ") }
+    );
+    assert_eq!(row.total, total, "claim {}: {}: counted over the wrong records", row.claim, row.check);
+    assert!(
+        row.pass(),
+        "claim {}: {}: only {}/{} passed, need {}",
+        row.claim,
+        row.check,
+        row.passed,
+        row.total,
+        row.needed
+    );
 }
 
 #[test]
 fn primitives_always_perform_minus_one() {
-    let mut passed = 0;
-    for seed in 1..=5 {
-        let mut c = config("eq16", seed);
-        c.phases[0].steps = 200_000;
-        let (sim, _) = run(&c);
-        passed += experiments::primitives_perform_minus_one(sim.stats()) as usize;
-    }
-    assert_rate("primitives perform exactly -1.0", passed, 5, need::PRIMITIVES);
+    assert_claim(&claims::PRIMITIVES_MINUS_ONE, results(), 10);
 }
 
 #[test]
 fn spatial_skills_are_mastered_before_find_panel_skills() {
-    let mut passed = 0;
-    for seed in SEEDS {
-        let mut c = config("eq16", seed);
-        c.phases[0].steps = 200_000;
-        let (sim, _) = run(&c);
-        let m = Mastery::of(sim.stats());
-        println!("seed {seed}: mastered Q11 {:?} Q25 {:?} Q9 {:?} Q10 {:?}", m.q11, m.q25, m.q9, m.q10);
-        passed += m.spatial_first() as usize;
+    let r = results();
+    for x in &r.eq16 {
+        let m = x.mastery;
+        println!("seed {}: mastered Q11 {:?} Q25 {:?} Q9 {:?} Q10 {:?}", x.seed, m.q11, m.q25, m.q9, m.q10);
     }
-    assert_rate("Q11 and Q25 mastered before Q9 and Q10", passed, 10, need::SPATIAL_FIRST);
+    assert_claim(&claims::SPATIAL_FIRST, r, 10);
 }
 
 #[test]
 fn find_panel_skills_search_through_sub_skills_as_in_tables_1_to_4() {
-    let (mut functional, mut exact, mut all_four) = (0, 0, 0);
-    for seed in SEEDS {
-        let (_, s) = run(&config("eq16", seed));
-        let f = paper::functional_count(&s);
-        functional += f;
-        all_four += (f == 4) as usize;
-        exact += paper::exact_count(&s);
-        for t in s.traces.iter().flatten() {
-            println!("seed {seed} Q{} {}: {} ({:?})", t.top, t.world, paper::second_level_text(t), paper::shape(t));
+    let r = results();
+    for x in &r.eq16 {
+        for t in x.summary.traces.iter().flatten() {
+            println!(
+                "seed {} Q{} {}: {} ({:?})",
+                x.seed,
+                t.top,
+                t.world,
+                claims::second_level_text(t),
+                claims::shape(t)
+            );
         }
     }
     // Measured over seeds 1–20 with the defaults: 74/80 functional, 40/80 exact.
-    assert_rate("traces with the functional shape of Tables 1-4", functional, 40, need::FUNCTIONAL_TRACES);
-    assert_rate("seeds with all four traces functional", all_four, 10, need::ALL_FOUR_FUNCTIONAL);
-    assert_rate("traces exactly the paper's (Q11, then Q25)", exact, 40, need::EXACT_TRACES);
+    assert_claim(&claims::FUNCTIONAL_TRACES, r, 40);
+    assert_claim(&claims::ALL_FOUR_FUNCTIONAL, r, 10);
+    assert_claim(&claims::EXACT_TRACES, r, 40);
 }
 
 #[test]
 fn bottom_up_response_peaks_at_find_blue_under_blue_and_find_green_under_green() {
-    let mut passed = 0;
-    for seed in SEEDS {
-        let (_, s) = run(&config("eq16", seed));
-        passed += experiments::bottom_up_peaks(&s) as usize;
-    }
-    assert_rate("argmax B is Q9 (~+2) under blue and Q10 (~+4) under green", passed, 10, need::BOTTOM_UP);
+    assert_claim(&claims::BOTTOM_UP_PEAKS, results(), 10);
 }
 
 #[test]
 fn no_light_skill_is_never_achieved() {
-    let mut passed = 0;
-    for seed in SEEDS {
-        let (_, s) = run(&config("eq16", seed));
-        passed += experiments::no_light_never_achieved(&s) as usize;
-    }
-    assert_rate("Q5 invoked but never achieved", passed, 10, need::NO_LIGHT);
+    assert_claim(&claims::NO_LIGHT_NEVER_ACHIEVED, results(), 10);
 }
 
 #[test]
 fn nested_gets_near_the_optimum_and_flat_does_not() {
-    let (mut nested_ok, mut flat_fails) = (0, 0);
-    for seed in SEEDS {
-        let (_, s) = run(&config("eq16", seed));
-        nested_ok += experiments::near_optimum(&s) as usize;
-        let mut c = config("eq16", seed);
-        c.learner.kind = LearnerKind::Flat;
-        let (_, f) = run(&c);
-        println!("seed {seed}: nested {:.3}, flat {:.3}", s.greedy_reward_per_step, f.greedy_reward_per_step);
-        flat_fails += experiments::flat_fails(&f) as usize;
+    let r = results();
+    for (n, f) in r.eq16.iter().zip(&r.flat) {
+        println!(
+            "seed {}: nested {:.3}, flat {:.3}",
+            n.seed, n.summary.greedy_reward_per_step, f.summary.greedy_reward_per_step
+        );
     }
     // The optimum with the reset to start is -0.200: "near" is >= -0.25.
-    assert_rate("nested greedy reward per step >= optimum - 0.05", nested_ok, 10, need::NEAR_OPTIMUM);
-    assert_rate("flat greedy reward per step < -0.8", flat_fails, 10, need::FLAT_FAILS);
+    assert_claim(&claims::NEAR_OPTIMUM, r, 10);
+    assert_claim(&claims::FLAT_FAILS, r, 10);
 }
 
 /// Claim 7 does not emerge in this engine (0/20 seeds under the defaults and
@@ -117,39 +147,19 @@ fn nested_gets_near_the_optimum_and_flat_does_not() {
 #[test]
 #[ignore = "claim 7 (§3.2) does not emerge: 0/20 seeds, see README Fidelity notes"]
 fn routes_to_positions_4_and_14_are_sometimes_built_on_position_9() {
-    let seeds_with = (1..=20).filter(|&seed| paper::routes_built_on_9(&run(&config("routes", seed)).0)).count();
-    assert_rate("seeds where Q15 or Q25 is built on Q20", seeds_with, 20, need::ROUTES_ON_9);
+    let jobs: Vec<_> = (1..=20).map(|s| (Experiment::Routes, s)).collect();
+    assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs), 20);
 }
 
 #[test]
 fn transfer_from_eq17_learns_eq18_faster_than_from_scratch_and_keeps_find_blue() {
-    // The first tenth of the eq18 phase, as the report compares.
-    let phase = experiments::transfer_window(presets::TRANSFER_PHASE_STEPS);
-    let mut faster = 0;
-    let mut kept = 0;
-    for seed in SEEDS {
-        let mut t = config("transfer", seed);
-        t.phases[0].steps = presets::TRANSFER_PHASE_STEPS;
-        t.phases[1].steps = phase;
-        let mut transfer = Simulation::new(&t).unwrap();
-        transfer.run(t.phases[0].steps);
-        let before = transfer.stats().clone();
-        transfer.run(phase);
-        let transfer_reward = transfer.stats().reward_per_step_since(&before);
-
-        let mut s = config("eq18", seed);
-        s.phases[0].steps = phase;
-        let mut scratch = Simulation::new(&s).unwrap();
-        scratch.run(phase);
-        let scratch_reward = scratch.stats().reward_sum / phase as f64;
+    let r = results();
+    for (t, s) in r.transfer.iter().zip(&r.scratch) {
         println!(
-            "seed {seed}: first {phase} steps of eq18: transfer {transfer_reward:.3}, scratch {scratch_reward:.3}"
+            "seed {}: first tenth of eq18: transfer {:.3}, scratch {:.3}; Q9 kept: {}",
+            t.seed, t.window_reward, s.window_reward, t.keeps_find_blue
         );
-        faster += (transfer_reward > scratch_reward) as usize;
-
-        let s = summary::summarize(&transfer, &before);
-        kept += experiments::finds_blue_optimally(&s) as usize;
     }
-    assert_rate("eq18 after eq17 earns more in its first steps than from scratch", faster, 10, need::TRANSFER_FASTER);
-    assert_rate("Q9 still finds the blue panel optimally after the switch", kept, 10, need::KEEPS_FIND_BLUE);
+    assert_claim(&claims::TRANSFER_FASTER, r, 10);
+    assert_claim(&claims::KEEPS_FIND_BLUE, r, 10);
 }

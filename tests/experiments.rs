@@ -1,16 +1,17 @@
-//! The report's claims table (`nestedq::experiments::claims`) against a small
-//! run: every claim of DESIGN §4 is listed, its counts are the checks' own,
-//! and the table does not depend on the order the records arrived in.
+//! The report's claims table (`nestedq::experiments::claims::rows`) against a
+//! small run: every claim of DESIGN §4 is listed, its counts are the per-run
+//! checks' own, and the table does not depend on the order the records
+//! arrived in.
 
-use nestedq::experiments::{self, Experiment, Results, need};
-use nestedq::paper;
+use nestedq::experiments::claims::{self, PRIMITIVES_MINUS_ONE};
+use nestedq::experiments::runs::{Experiment, Results};
 
 const SCALE: f64 = 0.02;
 
 #[test]
 fn claims_table_lists_every_claim_with_the_checks_own_counts() {
     let r = Results::run_serial(&[1, 2], SCALE).unwrap();
-    let rows = experiments::claims(&r);
+    let rows = claims::rows(&r);
     let claims: Vec<u8> = rows.iter().map(|x| x.claim).collect();
     for c in 1..=8 {
         assert!(claims.contains(&c), "claim {c} missing from {claims:?}");
@@ -24,21 +25,32 @@ fn claims_table_lists_every_claim_with_the_checks_own_counts() {
     let prim = by(1)[0];
     assert_eq!(
         (prim.passed, prim.total, prim.needed),
-        (r.eq16.iter().filter(|e| e.primitives_exact).count(), 2, need::PRIMITIVES.of(2))
+        (r.eq16.iter().filter(|e| e.primitives_exact).count(), 2, PRIMITIVES_MINUS_ONE.need.of(2))
     );
+    let spatial = by(2)[0];
+    assert_eq!(spatial.passed, r.eq16.iter().filter(|e| e.mastery.spatial_first()).count());
     let traces = by(3);
     assert_eq!(traces[0].total, 8, "four traces per seed");
-    assert_eq!(traces[0].passed, r.eq16.iter().map(|e| paper::functional_count(&e.summary)).sum::<usize>());
-    assert_eq!(traces[2].passed, r.eq16.iter().map(|e| paper::exact_count(&e.summary)).sum::<usize>());
+    assert_eq!(traces[0].passed, r.eq16.iter().map(|e| claims::functional_count(&e.summary)).sum::<usize>());
+    assert_eq!(traces[2].passed, r.eq16.iter().map(|e| claims::exact_count(&e.summary)).sum::<usize>());
+    assert_eq!(traces[1].passed, r.eq16.iter().filter(|e| claims::functional_count(&e.summary) == 4).count());
+    assert_eq!(by(4)[0].passed, r.eq16.iter().filter(|e| claims::bottom_up_peaks(&e.summary)).count());
     let q5 = by(5)[0];
-    assert_eq!(q5.passed, r.eq16.iter().filter(|e| experiments::no_light_never_achieved(&e.summary)).count());
+    assert_eq!(q5.passed, r.eq16.iter().filter(|e| claims::no_light_never_achieved(&e.summary)).count());
+    assert_eq!(by(6)[0].passed, r.eq16.iter().filter(|e| claims::near_optimum(&e.summary)).count());
     let flat = by(6)[1];
-    assert_eq!(flat.passed, r.flat.iter().filter(|f| experiments::flat_fails(&f.summary)).count());
+    assert_eq!(flat.passed, r.flat.iter().filter(|f| claims::flat_fails(&f.summary)).count());
     let routes = by(7)[0];
     assert_eq!((routes.passed, routes.total, routes.needed), (r.routes.iter().filter(|x| x.built_on_9).count(), 2, 1));
     let faster = by(8)[0];
     let want = r.transfer.iter().zip(&r.scratch).filter(|(t, s)| t.window_reward > s.window_reward).count();
     assert_eq!(faster.passed, want);
+    assert_eq!(by(8)[1].passed, r.transfer.iter().filter(|t| t.keeps_find_blue).count());
+    for (row, claim) in rows.iter().zip(&claims::CLAIMS) {
+        let per_seed = claim.pass.per_seed(&r);
+        assert_eq!(per_seed.iter().map(|p| p.0).collect::<Vec<_>>(), [1, 2], "{row:?}: one entry per seed, in order");
+        assert_eq!(row.passed, per_seed.iter().map(|p| p.1).sum::<usize>(), "{row:?}");
+    }
 }
 
 #[test]
@@ -50,9 +62,9 @@ fn claims_table_does_not_depend_on_the_order_records_arrive_in() {
             records.push(e.run(s, SCALE).unwrap());
         }
     }
-    let forward = experiments::claims(&Results::collect(records.clone()));
+    let forward = claims::rows(&Results::collect(records.clone()));
     records.reverse();
-    let backward = experiments::claims(&Results::collect(records));
+    let backward = claims::rows(&Results::collect(records));
     assert_eq!(forward, backward);
-    assert_eq!(forward, experiments::claims(&Results::run_serial(&[1, 2], SCALE).unwrap()));
+    assert_eq!(forward, claims::rows(&Results::run_serial(&[1, 2], SCALE).unwrap()));
 }

@@ -5,8 +5,9 @@
 use std::path::Path;
 
 use nestedq::choices::{self, PRIMITIVES};
-use nestedq::experiments::{self, Experiment, Results, Spread};
-use nestedq::paper::{FIND_BLUE, FIND_GREEN, POSITION_0, POSITION_14};
+use nestedq::experiments::aggregate::{self, Spread};
+use nestedq::experiments::claims::{FIND_BLUE, FIND_GREEN, POSITION_0, POSITION_14};
+use nestedq::experiments::runs::{self, Experiment, Results};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -169,7 +170,7 @@ const FIG5_COLUMNS: usize = 64;
 fn fig5(dir: &Path, r: &Results) -> Res<Figure> {
     let file = "fig5_performance_all_choices.svg";
     let nc = r.eq16.first().map_or(0, |e| e.performance.len());
-    let bands: Vec<Vec<(u64, Option<Spread>)>> = (0..nc).map(|u| experiments::performance_band(&r.eq16, u)).collect();
+    let bands: Vec<Vec<(u64, Option<Spread>)>> = (0..nc).map(|u| aggregate::performance_band(&r.eq16, u)).collect();
     let len = bands.iter().map(Vec::len).max().unwrap_or(0);
     let per = len.div_ceil(FIG5_COLUMNS).max(1);
     let end = r.eq16.first().map_or(1, |e| e.summary.steps).max(1) as f64;
@@ -254,9 +255,7 @@ fn fig6(dir: &Path, r: &Results) -> Res<Figure> {
     let pick = [(POSITION_0, ORANGE), (POSITION_14, PURPLE), (FIND_BLUE, BLUE), (FIND_GREEN, GREEN)];
     let s: Vec<Series> = pick
         .iter()
-        .map(|&(u, c)| {
-            series(format!("Q{u} {}", choices::description(u)), c, experiments::performance_band(&r.eq16, u))
-        })
+        .map(|&(u, c)| series(format!("Q{u} {}", choices::description(u)), c, aggregate::performance_band(&r.eq16, u)))
         .collect();
     band_chart(dir, file, "Fig. 6: selected skills (eq16, mean ± sd over seeds)", "performance", "steps", &s, &[])?;
     Ok(Figure {
@@ -452,8 +451,8 @@ fn nested_vs_flat(dir: &Path, r: &Results) -> Res<Figure> {
     let nested: Vec<_> = r.eq16.iter().map(|e| &e.reward).collect();
     let flat: Vec<_> = r.flat.iter().map(|e| &e.reward).collect();
     let s = vec![
-        series("nested", BLUE, experiments::reward_band(&nested)),
-        series("flat Q-learning", ORANGE, experiments::reward_band(&flat)),
+        series("nested", BLUE, aggregate::reward_band(&nested)),
+        series("flat Q-learning", ORANGE, aggregate::reward_band(&flat)),
     ];
     let opt: Vec<(String, f64)> = r
         .eq16
@@ -476,7 +475,7 @@ fn nested_vs_flat(dir: &Path, r: &Results) -> Res<Figure> {
         title: "Nested vs flat reward over time".into(),
         caption: format!(
             "Mean external reward per primitive step in each 1/{} of training, while learning (exploration on), over {} seeds; band ± sd. The grey line is the optimum.",
-            experiments::CURVE_POINTS,
+            runs::CURVE_POINTS,
             r.eq16.len()
         ),
     })
@@ -488,8 +487,8 @@ fn transfer(dir: &Path, r: &Results) -> Res<Figure> {
     let t: Vec<_> = r.transfer.iter().map(|e| &e.reward).collect();
     let s: Vec<_> = r.scratch.iter().map(|e| &e.reward).collect();
     let series = vec![
-        series("eq18 after eq17 (transfer)", GREEN, experiments::reward_band(&t)),
-        series("eq18 from scratch", ORANGE, experiments::reward_band(&s)),
+        series("eq18 after eq17 (transfer)", GREEN, aggregate::reward_band(&t)),
+        series("eq18 from scratch", ORANGE, aggregate::reward_band(&s)),
     ];
     band_chart(
         dir,

@@ -2,8 +2,9 @@
 //! trace tables of a typical seed with the shape counts over all seeds, the
 //! figures, the optimum of each task, and how the report was produced.
 
-use nestedq::experiments::{self, ClaimRow, Experiment, Results};
-use nestedq::paper;
+use nestedq::experiments::claims::{self, ClaimRow};
+use nestedq::experiments::runs::{Experiment, Results};
+use nestedq::experiments::{aggregate, reference};
 
 use crate::figures::Figure;
 
@@ -69,7 +70,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
                 t.seed
             ));
             for tr in t.summary.traces.iter().flatten() {
-                let sh = paper::shape(tr);
+                let sh = claims::shape(tr);
                 s.push_str(&format!(
                     "**Skill Q{}: {} ({}, start {}, {} light)** — {} primitive steps, {}{}\n\n",
                     tr.top,
@@ -88,7 +89,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
                     }
                 ));
                 s.push_str("| Level Down | Command | Comments |\n|---|---|---|\n");
-                for line in experiments::trace_table(tr).lines().skip(1) {
+                for line in tr.table().lines().skip(1) {
                     let f: Vec<&str> = line.split('\t').collect();
                     s.push_str(&format!("| {} | `{}` | {} |\n", f[0], f[1], f.get(2).unwrap_or(&"")));
                 }
@@ -100,7 +101,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
     s.push_str(&format!("### How often each shape occurred ({n} seeds)\n\n"));
     s.push_str("The depth-2 commands of each trace: \"exact\" is the paper's (Q11 to reach 0, then Q25 to reach 14), \"functional\" is optimal through sub-skills with another hierarchy (DESIGN §4.3 lists some).\n\n");
     s.push_str("| trace | depth-2 sequence | shape | seeds |\n|---|---|---|---|\n");
-    for (label, counts) in experiments::shape_counts(&r.eq16) {
+    for (label, counts) in aggregate::shape_counts(&r.eq16) {
         for c in counts {
             let shape = if c.exact {
                 "exact"
@@ -122,7 +123,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
 
     s.push_str("## Optimum reward per step of each task\n\n");
     s.push_str("The best long-run external reward per primitive step an agent that remembers what it has seen can get, by relative value iteration over the belief about which panel configuration is active (`src/optimum.rs`). For reference: the greedy rewards above are measured against these.\n\n| task | optimum reward per step |\n|---|---|\n");
-    for (label, v) in experiments::optimum_table() {
+    for (label, v) in reference::optimum_table() {
         s.push_str(&format!("| {label} | {} |\n", v.map_or("not computed".into(), |v| format!("{v:.3}"))));
     }
     s.push('\n');

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
-use nestedq::experiments::{self, Experiment, Record, Results};
+use nestedq::experiments::runs::{Experiment, Record, Results};
+use nestedq::experiments::{aggregate, claims};
 use rayon::prelude::*;
 
 use crate::{figures, report};
@@ -64,8 +65,8 @@ pub fn run(a: Args) -> Result<(), String> {
         b.finish();
     }
     let results = Results::collect(records);
-    let rows = experiments::claims(&results);
-    let typical = experiments::typical(&results.eq16);
+    let rows = claims::rows(&results);
+    let typical = aggregate::typical(&results.eq16);
 
     std::fs::create_dir_all(&a.out).map_err(|e| format!("--out {}: {e}", a.out.display()))?;
     let figures = figures::write_all(&a.out, &results, typical.unwrap_or(0))?;
