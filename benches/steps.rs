@@ -41,7 +41,7 @@ fn plain_flat_loop(
         *rng ^= *rng << 13;
         *rng ^= *rng >> 7;
         *rng ^= *rng << 17;
-        let a = if *rng % 10 == 0 {
+        let a = if rng.is_multiple_of(10) {
             (*rng >> 8) as usize % 5
         } else {
             let row = &q[x * 5..x * 5 + 5];

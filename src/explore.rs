@@ -1,4 +1,4 @@
-//! Recency-based exploration (paper ref. [13], DESIGN §3):
+//! Recency-based exploration (paper ref. \[13\], DESIGN §3):
 //! E^f(x, u) = κ·√(n^f(x) − n_last^f(x, u)), where n^f(x) counts the choices
 //! chooser f has made in state x and n_last^f(x, u) is that count when f last
 //! chose u there. Counting per (chooser, state) rather than global time keeps

@@ -64,7 +64,7 @@ pub fn merge(files: &[PathBuf], out: Option<&PathBuf>) -> Result<(), String> {
                 continue;
             }
             let v: Value =
-                serde_json::from_str(&line).map_err(|e| format!("{}:{}: not JSON: {e}", f.display(), k + 1))?;
+                serde_json::from_str(line).map_err(|e| format!("{}:{}: not JSON: {e}", f.display(), k + 1))?;
             lines.push(v);
         }
     }
