@@ -13,11 +13,13 @@ WASM_OUT := target/$(WASM_TARGET)/release/nestedq.wasm
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export CHROMEDRIVER ?= /usr/bin/chromedriver
 
-.PHONY: test play wasm run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
+.PHONY: test lint play wasm run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
 
-# The toolchain is the machine's rustup.
+# The toolchain is rustup's, pinned by rust-toolchain.toml (with rustfmt,
+# clippy and the wasm32 target); rustup installs it on first use.
 setup:
 	@command -v $(CARGO) >/dev/null || { echo "cargo not found: install Rust with rustup (https://rustup.rs)"; exit 1; }
+	@rustup show active-toolchain >/dev/null || rustup toolchain install
 
 setup-wasm: setup
 	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
@@ -50,7 +52,17 @@ wasm: setup-wasm
 play: wasm setup-npm
 	node scripts/serve.mjs --port $(PORT)
 
-test: test-native test-wasm test-e2e test-fuzz
+test: lint test-native test-wasm test-e2e test-fuzz
+
+# Formatting and clippy (warnings are errors) over everything that compiles:
+# natively with every target, the wasm build (the only one that compiles
+# src/wasm.rs) and the fuzz targets.
+lint: setup-wasm
+	$(CARGO) fmt --check
+	cd fuzz && $(CARGO) fmt --check
+	$(CARGO) clippy --release --all-targets -- -D warnings
+	$(CARGO) clippy --release --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
+	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
 
 test-native: setup
 	$(CARGO) test --release --all-targets

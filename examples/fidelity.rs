@@ -1,5 +1,5 @@
 //! Measures how often the paper's trace shapes (Tables 1–4) emerge under the
-//! defaults and under each DESIGN variant, over many seeds. Its output is the
+//! defaults and under each learner variant (docs/DESIGN.md §5), over many seeds. Its output is the
 //! table in the README's "Fidelity notes":
 //!
 //!     cargo run --release --example fidelity -- 20
@@ -15,7 +15,7 @@ fn variants() -> Vec<Variant> {
     vec![
         ("defaults (SMDP, mask stack, B of skills in Eq. 8, w_B 2)", Box::new(|_c: &mut Config| {})),
         (
-            "B of every choice in Eq. 8, w_B 1 (DESIGN's first reading)",
+            "B of every choice in Eq. 8, w_B 1 (the first reading of the paper)",
             Box::new(|c: &mut Config| {
                 c.learner.bottom_up_in = BottomUpIn::All;
                 c.learner.bottom_up_weight = 1.0;

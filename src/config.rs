@@ -59,7 +59,7 @@ pub enum ExternalReward {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum BottomUpIn {
-    /// Every choice, primitives too (DESIGN's reading; a variant: a
+    /// Every choice, primitives too (the first reading of the paper, docs/DESIGN.md §5; a variant: a
     /// primitive's B, the reward of one step, lures skills off their routes
     /// into loops — see README "Fidelity notes").
     All,

@@ -1,9 +1,9 @@
-//! Recency-based exploration (paper ref. \[13\], DESIGN §3):
+//! Recency-based exploration (paper ref. \[13\], docs/DESIGN.md §3):
 //! E^f(x, u) = κ·√(n^f(x) − n_last^f(x, u)), where n^f(x) counts the choices
 //! chooser f has made in state x and n_last^f(x, u) is that count when f last
 //! chose u there. Counting per (chooser, state) rather than global time keeps
 //! the bonus from swamping learning in rarely visited states (measured in the
-//! prototype, DESIGN §3). √ is correctly rounded in IEEE 754, so the bonus is
+//! prototype, docs/DESIGN.md §3). √ is correctly rounded in IEEE 754, so the bonus is
 //! bit-identical on every platform.
 
 use serde::{Deserialize, Serialize};

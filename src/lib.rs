@@ -9,7 +9,7 @@
 //! - Eq. 7 (r_FEAT), Eqs. 8–15 (choice, rewards, Q and B learning): [`nested`]
 //! - the recency exploration E of Eq. 8: [`explore`]
 //! - Eqs. 16–18 (the tasks): [`presets`]
-//! - the experiments over many seeds and the claims of DESIGN §4 checked on
+//! - the experiments over many seeds and the claims of docs/DESIGN.md §4 checked on
 //!   them, one table of claims: [`experiments`] ([`experiments::claims`]);
 //!   sweeps: [`sweep`]
 //!

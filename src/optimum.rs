@@ -1,5 +1,5 @@
 //! The best achievable long-run average external reward per primitive step in a
-//! world (DESIGN §1 "Reference optima"), the yardstick a learner's figure is
+//! world (docs/DESIGN.md §1 "Reference optima"), the yardstick a learner's figure is
 //! quoted against.
 //!
 //! The agent senses (light, floor under it, position) and may remember what it

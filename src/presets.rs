@@ -1,4 +1,4 @@
-//! The paper's experiments as named configurations (DESIGN §2).
+//! The paper's experiments as named configurations (docs/DESIGN.md §2).
 
 use crate::config::{CONFIG_VERSION, Config, LearnerConfig, Phase};
 use crate::error::ConfigError;

@@ -1,4 +1,4 @@
-//! Reward rules (DESIGN §2): an ordered list, the first rule whose conditions
+//! Reward rules (docs/DESIGN.md §2): an ordered list, the first rule whose conditions
 //! all hold on the arrival state gives r_EXT; no match gives the default.
 
 use serde::{Deserialize, Serialize};
@@ -40,7 +40,7 @@ impl Rule {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Completion {
-    /// The floor under the animat has the light's colour (DESIGN §1): the same
+    /// The floor under the animat has the light's colour (docs/DESIGN.md §1): the same
     /// world dynamics under Eqs. 16, 17 and 18.
     #[default]
     FloorMatchesLight,

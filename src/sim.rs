@@ -130,7 +130,7 @@ impl Simulation {
         }
     }
 
-    /// Replaces the rules in force, keeping everything learned (DESIGN §2).
+    /// Replaces the rules in force, keeping everything learned (docs/DESIGN.md §2).
     pub fn set_rules(&mut self, rules: RuleSet) -> Result<(), ConfigError> {
         rules.validate("rules", self.world.layout().cells)?;
         self.config.phases[self.phase].rules = rules.clone();

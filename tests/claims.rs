@@ -1,4 +1,4 @@
-//! The paper's claims (DESIGN §4), each asserted over fixed seeds with its
+//! The paper's claims (docs/DESIGN.md §4), each asserted over fixed seeds with its
 //! pass rate. Every check and rate is one entry of
 //! `nestedq::experiments::claims::CLAIMS`, the table `nestedq reproduce`
 //! prints, and the seeds are trained once, by the report's own runs, into one

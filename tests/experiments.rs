@@ -1,5 +1,5 @@
 //! The report's claims table (`nestedq::experiments::claims::rows`) against a
-//! small run: every claim of DESIGN §4 is listed, its counts are the per-run
+//! small run: every claim of docs/DESIGN.md §4 is listed, its counts are the per-run
 //! checks' own, and the table does not depend on the order the records
 //! arrived in.
 

@@ -1,4 +1,4 @@
-//! The world and the reward rules (DESIGN §1–§2), through the public API only.
+//! The world and the reward rules (docs/DESIGN.md §1–§2), through the public API only.
 
 use nestedq::presets::{self, PRESETS};
 use nestedq::rules::{Completion, Rule, RuleSet};

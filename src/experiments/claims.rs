@@ -1,4 +1,4 @@
-//! The claims of DESIGN §4, each defined once: the table [`CLAIMS`] gives every
+//! The claims of docs/DESIGN.md §4, each defined once: the table [`CLAIMS`] gives every
 //! claim its check on the per-seed records, its required pass rate, the paper's
 //! words and what is measured beside it; `tests/claims.rs` asserts these rows
 //! and `nestedq reproduce` prints them. Above the table are the helpers the
@@ -268,11 +268,11 @@ impl Check {
     }
 }
 
-/// One claim of DESIGN §4 (or one of its parts): a row of the report's table
+/// One claim of docs/DESIGN.md §4 (or one of its parts): a row of the report's table
 /// and one assertion of `tests/claims.rs`.
 #[derive(Debug, Clone, Copy)]
 pub struct Claim {
-    /// The claim's number in DESIGN §4.
+    /// The claim's number in docs/DESIGN.md §4.
     pub number: u8,
     /// What is checked, in a line.
     pub check: &'static str,
@@ -483,7 +483,7 @@ pub const KEEPS_FIND_BLUE: Claim = Claim {
     },
 };
 
-/// Every claim of DESIGN §4, in the report's order.
+/// Every claim of docs/DESIGN.md §4, in the report's order.
 pub const CLAIMS: [Claim; 12] = [
     PRIMITIVES_MINUS_ONE,
     SPATIAL_FIRST,
@@ -502,7 +502,7 @@ pub const CLAIMS: [Claim; 12] = [
 /// One row of the claims table: one check of one claim over the seeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClaimRow {
-    /// The claim's number in DESIGN §4.
+    /// The claim's number in docs/DESIGN.md §4.
     pub claim: u8,
     pub check: String,
     pub paper: String,

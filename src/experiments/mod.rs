@@ -1,4 +1,4 @@
-//! The paper's experiments over many seeds and its claims (DESIGN §4) checked
+//! The paper's experiments over many seeds and its claims (docs/DESIGN.md §4) checked
 //! on them. Pure: the CLI owns the threads, the files and the figures; this
 //! module runs one seed of one experiment at a time and aggregates finished
 //! records deterministically (records are sorted by seed first, so any order

@@ -1,4 +1,4 @@
-//! Nested Q-learning (paper §2.3, DESIGN §3): one Q table per skill, one
+//! Nested Q-learning (paper §2.3, docs/DESIGN.md §3): one Q table per skill, one
 //! bottom-up function B per choice, and an explicit call stack of active
 //! skills. Each call of [`Nested::step`] runs exactly one primitive step:
 //! choices descend the stack until a primitive is chosen (Eq. 8), the world

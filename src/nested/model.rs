@@ -1,6 +1,6 @@
 //! What the world and the learner's parameters fix for a whole run: the
 //! choice count, γ^k, which features hold where, the weight of B in each
-//! choice, and the choices open to a chooser (DESIGN §3 rule 4).
+//! choice, and the choices open to a chooser (docs/DESIGN.md §3 rule 4).
 
 use serde::{Deserialize, Serialize};
 
@@ -71,7 +71,7 @@ impl Model {
     }
 
     /// The choices open to a chooser with `depth` skills on the stack
-    /// (DESIGN §3 rule 4): primitives always; skills below the depth cap whose
+    /// (docs/DESIGN.md §3 rule 4): primitives always; skills below the depth cap whose
     /// feature does not already hold, and (by default) not already on the stack.
     #[inline]
     pub fn available(&self, x: StateId, depth: usize, stack_mask: u128) -> u128 {

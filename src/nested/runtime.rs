@@ -1,5 +1,5 @@
 //! The executing part of the learner: the call stack of active skill
-//! invocations (DESIGN §3 rule 1) and the tie-breaking RNG.
+//! invocations (docs/DESIGN.md §3 rule 1) and the tie-breaking RNG.
 
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;

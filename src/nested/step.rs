@@ -1,6 +1,6 @@
 //! One primitive step of Nested Q-learning (paper §2.3): the descent, where
 //! each chooser on the stack picks its choice until a primitive is chosen
-//! (Eq. 8), the world's move, the cut of the stack (DESIGN §3 rules 5–6), and
+//! (Eq. 8), the world's move, the cut of the stack (docs/DESIGN.md §3 rules 5–6), and
 //! the crediting of every decision the step finished, from the innermost
 //! chooser outward (Eqs. 7, 9–15). Every equation of the learner is here.
 
@@ -133,7 +133,7 @@ fn descend<A: Access, O: Observer>(
     }
 }
 
-/// Where the stack is cut after a move (DESIGN §3 rules 5–6): at the outermost
+/// Where the stack is cut after a move (docs/DESIGN.md §3 rules 5–6): at the outermost
 /// skill whose feature holds on arrival, or that has used up its steps; it
 /// ends, and so does everything it invoked. `stack.len()` when none ends.
 #[inline]

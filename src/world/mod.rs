@@ -1,7 +1,7 @@
 //! The gridworld of the paper's §3: a grid of floor cells, coloured panels that
 //! move between configurations, a signal light, and the animat's position.
 //!
-//! One step (DESIGN §1): move, sense the *arrival* state, judge the reward on it,
+//! One step (docs/DESIGN.md §1): move, sense the *arrival* state, judge the reward on it,
 //! and only then apply the completion events (light toggles, configuration is
 //! re-drawn, the animat is placed back), giving the state of the next choice.
 
@@ -214,7 +214,7 @@ impl World {
         self.moves[from as usize][action as usize]
     }
 
-    /// One primitive step under `rules` (DESIGN §1 ordering).
+    /// One primitive step under `rules` (docs/DESIGN.md §1 ordering).
     pub fn step(&mut self, action: Action, rules: &RuleSet) -> Transition {
         self.position = self.target(self.position, action);
         let sensed = self.sensors();

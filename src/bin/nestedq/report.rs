@@ -57,7 +57,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
         ));
     }
 
-    s.push_str("## Claims (DESIGN §4)\n\n");
+    s.push_str("## Claims (docs/DESIGN.md §4)\n\n");
     s.push_str("Each check runs on every seed; \"passed\" counts seeds (or traces, for the trace checks), \"needed\" is the pass rate `tests/claims.rs` asserts, scaled to this many seeds. Spreads are mean ± sample standard deviation over seeds. Nothing is tuned to pass: a failing claim is reported as measured.\n\n");
     s.push_str(&claims_table(rows));
     s.push('\n');
@@ -99,7 +99,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
         None => s.push_str("No eq16 run.\n\n"),
     }
     s.push_str(&format!("### How often each shape occurred ({n} seeds)\n\n"));
-    s.push_str("The depth-2 commands of each trace: \"exact\" is the paper's (Q11 to reach 0, then Q25 to reach 14), \"functional\" is optimal through sub-skills with another hierarchy (DESIGN §4.3 lists some).\n\n");
+    s.push_str("The depth-2 commands of each trace: \"exact\" is the paper's (Q11 to reach 0, then Q25 to reach 14), \"functional\" is optimal through sub-skills with another hierarchy (docs/DESIGN.md §4.3 lists some).\n\n");
     s.push_str("| trace | depth-2 sequence | shape | seeds |\n|---|---|---|---|\n");
     for (label, counts) in aggregate::shape_counts(&r.eq16) {
         for c in counts {

@@ -1,4 +1,4 @@
-// Learner panel: the parameters of Nested Q-learning and DESIGN's variants,
+// Learner panel: the parameters of Nested Q-learning and its variants (docs/DESIGN.md §5),
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 import { el, select } from '../dom.js';
@@ -16,7 +16,7 @@ const NUMBERS = [
   ['max_depth', 'depth cap', 'Deepest call stack allowed.', 1],
 ];
 const CHOICES = [
-  ['bottom_up_in', 'B enters Eq. 8 for', 'Which choices\' B is added to a skill\'s choice: skills only (default, measured) or all choices, primitives included (DESIGN\'s first reading).', [['skills', 'skills'], ['all', 'all choices']]],
+  ['bottom_up_in', 'B enters Eq. 8 for', 'Which choices\' B is added to a skill\'s choice: skills only (default, measured) or all choices, primitives included (the first reading of the paper).', [['skills', 'skills'], ['all', 'all choices']]],
   ['discount', 'discounting', 'smdp: discount inside a skill call and bootstrap with γ^K (default); per_decision: the paper\'s literal one γ per decision (Eq. 11).', [['smdp', 'SMDP (γ^K)'], ['per_decision', 'per decision (literal)']]],
   ['external_reward', 'r_EXT counted', 'once, at the level that issued the primitive (default), or at every level of the stack (literal reading).', [['once', 'once'], ['every_level', 'at every level']]],
 ];
