@@ -1,4 +1,4 @@
-//! The nested learner (paper §2.3, DESIGN §3) on a row of two or three cells,
+//! The nested learner (paper §2.3, docs/DESIGN.md §3) on a row of two or three cells,
 //! through the public API: every expected value is computed by hand in the
 //! comment beside it, with the paper's equation numbers.
 //!
@@ -12,7 +12,7 @@
 //! the argmax of the Q entries a test sets (never a tie, so the RNG is never
 //! drawn), and the top-level choice is forced with `Runtime::forced_top`.
 //!
-//! Where the engine fills a gap in the paper (DESIGN §3), the comments say so:
+//! Where the engine fills a gap in the paper (docs/DESIGN.md §3), the comments say so:
 //! the default semi-Markov discounting, r_EXT counted once, a max of 0 when the
 //! chooser's feature holds, a max over the available choices only, and r_EVT
 //! as the reinforcement of the arrival step.
@@ -220,13 +220,13 @@ fn run_child_call(discount: Discount) -> f64 {
     // B's decision:
     // Eq. 10: r_TOTAL = 0.5 + 0 − 1 = −0.5 (Eq. 7: r_FEAT = 0, B's feature holds).
     // Eq. 11: e_Q = γ·0 − 0.5 − 0.5 = −1: the max is taken as 0 because
-    //   arrival in B's feature is terminal for B (DESIGN §3).
+    //   arrival in B's feature is terminal for B (docs/DESIGN.md §3).
     // Eq. 12: Q^B(0, Right) = 0.5 + 0.5·(−1) = 0.
     // A's decision (B, K = 2 steps):
     // Eq. 9: r_LOW = Σ of B's r_TOTAL = −3 + (−0.5) = −3.5.
     // Eq. 7: r_FEAT = −1 (A's cell 2 not reached in 1).
     // Eq. 10: r_TOTAL = r_FEAT + r_LOW = −4.5; r_EXT is not added again at A's
-    //   level: it was counted once, where the primitive was issued (DESIGN §3;
+    //   level: it was counted once, where the primitive was issued (docs/DESIGN.md §3;
     //   the literal reading, +0.5 here, is the `every_level` variant).
     let q_ab = t.q(a, 0, b);
     assert_changes("step 2", &q1, &t.n.tables.q, &[(t.qi(b, 0, RIGHT), 0.0), (t.qi(a, 0, b), q_ab)]);
@@ -235,7 +235,7 @@ fn run_child_call(discount: Discount) -> f64 {
 
 #[test]
 fn a_child_skill_returning_after_k_steps_is_learned_with_smdp_discounting() {
-    // Eq. 11 as semi-Markov (the default, DESIGN §3): R = Σ_k γ^k r_k over the
+    // Eq. 11 as semi-Markov (the default, docs/DESIGN.md §3): R = Σ_k γ^k r_k over the
     // call, with A's own r_FEAT on its last step, and γ^K on the max:
     //   R = γ^0·(−3) + γ^1·(−0.5) + γ^1·(−1) = −3 − 0.25 − 0.5 = −3.75
     //   e_Q = γ^2·max_u Q^A(1, u) − Q^A(0, B) + R = 0.25·0.75 − 2 − 3.75 = −5.5625
@@ -269,7 +269,7 @@ fn eq_15_moves_b_to_the_arrival_reinforcement_for_a_primitive_and_a_skill_that_r
     assert_eq!(t.step(0, 1), 0.5);
     // Primitive Right from 0, r_EVT = 0.5: B^Right(0) = −1 + 0.5·(0.5 + 1) = −0.25.
     // Skill B, invoked in 0, reached its feature: r_EVT is the reinforcement of
-    // the arrival step, 0.5 (DESIGN §3: not B's return −3.5, nor the r_EXT
+    // the arrival step, 0.5 (docs/DESIGN.md §3: not B's return −3.5, nor the r_EXT
     // summed over its path, −0.5; B must not depend on distance):
     //   B^B(0) = −2 + 0.5·(0.5 + 2) = −0.75.
     // A is still running: B^A(0) stays 3.
@@ -280,7 +280,7 @@ fn eq_15_moves_b_to_the_arrival_reinforcement_for_a_primitive_and_a_skill_that_r
 fn a_skill_stopped_by_its_step_cap_updates_b_and_one_cut_off_because_its_caller_ended_does_not() {
     // 1×3, animat in 0, max_skill_steps = 3. The top level calls A = "position 2";
     // A stays once, then calls B = "position 1", which stays twice. After step 3
-    // A has run 3 steps and is aborted (DESIGN §3 rule 6), and B (2 steps, under
+    // A has run 3 steps and is aborted (docs/DESIGN.md §3 rule 6), and B (2 steps, under
     // its cap) ends with it.
     let mut t = tiny(3, LearnerConfig { max_skill_steps: 3, ..params() });
     let (a, b) = (go(2), go(1));
@@ -317,7 +317,7 @@ fn a_skill_stopped_by_its_step_cap_updates_b_and_one_cut_off_because_its_caller_
     assert_changes("step 3 Q", &q2, &t.n.tables.q, &[(t.qi(b, 0, STAY), 3.0), (t.qi(a, 0, b), 2.5)]);
     // Eq. 15: B^Stay(0) = −0.75 + 0.5·(−1 + 0.75) = −0.875 (primitive);
     // A was aborted by its cap, so it updates B with the reinforcement of its
-    // last step (DESIGN §3): B^A(0) = 1 + 0.5·(−1 − 1) = 0;
+    // last step (docs/DESIGN.md §3): B^A(0) = 1 + 0.5·(−1 − 1) = 0;
     // B was cut off because A ended: B^B(0) stays 1.
     assert_changes("step 3 B", &b2, &t.n.tables.b, &[(t.bi(0, STAY), -0.875), (t.bi(0, a), 0.0)]);
     assert_eq!(t.b(0, b), 1.0);
@@ -327,7 +327,7 @@ fn a_skill_stopped_by_its_step_cap_updates_b_and_one_cut_off_because_its_caller_
 fn a_skill_cut_off_because_its_caller_reached_its_feature_bootstraps_and_leaves_b_alone() {
     // 1×3, animat in 0. The top level calls A = "position 1", A calls
     // B = "position 2", B steps Right into cell 1: A's feature. A ends there,
-    // and so does B, which it invoked (DESIGN §3 rule 5).
+    // and so does B, which it invoked (docs/DESIGN.md §3 rule 5).
     for discount in [Discount::Smdp, Discount::PerDecision] {
         let mut t = tiny(3, LearnerConfig { discount, ..params() });
         let (a, b) = (go(1), go(2));
@@ -344,7 +344,7 @@ fn a_skill_cut_off_because_its_caller_reached_its_feature_bootstraps_and_leaves_
         assert_eq!(t.step(0, 1), 0.5);
         assert_eq!(t.stack(), [], "{discount:?}");
         // B's Right: r_TOTAL = 0.5 − 1 − 1 = −1.5 (Eqs. 7, 9, 10: cell 2 not reached).
-        //   Cut off, not ended in its feature: it bootstraps (DESIGN §3 rule 5),
+        //   Cut off, not ended in its feature: it bootstraps (docs/DESIGN.md §3 rule 5),
         //   e_Q = γ·0.75 − 2 − 1.5 = −3.125 (Eq. 11), Q^B(0, Right) = 2 − 1.5625 = 0.4375.
         // A's call of B (K = 1): r_FEAT = 0, r_LOW = −1.5, r_TOTAL = −1.5; A's
         //   feature holds, so the max is 0, not 9: e_Q = 0 − 2 − 1.5 = −3.5,
@@ -424,7 +424,7 @@ fn at_the_depth_cap_only_primitives_are_available() {
     assert_eq!(t.stack(), [(a, 1), (c, 1)]);
     assert_eq!(t.n.runtime.last_primitive, Some(STAY));
 
-    // max_depth = 0: the top level (choosing by B^u(x), DESIGN §3 rule 1) may
+    // max_depth = 0: the top level (choosing by B^u(x), docs/DESIGN.md §3 rule 1) may
     // only choose primitives, even though B^A(0) = 4 > B^Stay(0) = 1.
     for (max_depth, stack) in [(0, vec![]), (1, vec![(a, 1)])] {
         let mut t = setup(max_depth);
