@@ -18,6 +18,25 @@ pub const LINK_VERSION: u32 = 1;
 /// Longest link payload accepted, in characters (a few hundred is typical).
 pub const MAX_LINK_CHARS: usize = 64 * 1024;
 
+/// The address of the published playground, which `nestedq link` puts in
+/// front of the payload: the one place it is set. Empty while the site is not
+/// published; then `nestedq link` prints the bare payload unless given `--base`.
+pub const PUBLISHED_PAGE: &str = "";
+
+/// A whole share link: the page's address `base` (http or https, without a
+/// fragment; a trailing `#` is dropped) followed by `#` and the payload.
+pub fn with_base(base: &str, config: &Config) -> Result<String, ConfigError> {
+    let base = base.trim().trim_end_matches('#');
+    let err = |message: &str| ConfigError::new("--base", format!("{message}, got \"{base}\""));
+    if !(base.starts_with("https://") || base.starts_with("http://")) {
+        return Err(err("must be the page's http:// or https:// address"));
+    }
+    if base.contains('#') || base.chars().any(char::is_whitespace) {
+        return Err(err("must be an address without a fragment (#…) or spaces"));
+    }
+    Ok(format!("{base}#{}", encode(config)))
+}
+
 /// The link payload (what goes after `#`) for `config`.
 pub fn encode(config: &Config) -> String {
     let json = serde_json::to_string(config).expect("a Config always serialises");

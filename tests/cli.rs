@@ -190,3 +190,37 @@ fn bad_flags_are_refused_naming_the_flag_and_range() {
         }
     }
 }
+
+#[test]
+fn link_prints_a_link_that_run_link_replays_exactly() {
+    let checksum = |out: &str| -> String {
+        let v: serde_json::Value = serde_json::from_str(out).expect("run --json prints JSON");
+        v["checksum"].as_str().expect("a checksum").to_string()
+    };
+    let args = ["--preset", "transfer", "--steps", "30000", "--seed", "7"];
+    let link = ok(&[&["link"][..], &args[..], &["--base", "https://example.org/play/"]].concat());
+    let link = link.trim();
+    assert!(link.starts_with("https://example.org/play/#v1."), "{link}");
+    let direct = ok(&[&["run"][..], &args[..], &["--json"]].concat());
+    let replayed = ok(&["run", "--link", link, "--json"]);
+    assert_eq!(checksum(&replayed), checksum(&direct), "the link replays a different run");
+
+    // Without a base (none is published yet) it prints the bare payload, says
+    // so on stderr, and that payload replays too.
+    let o = nestedq(&[&["link"][..], &args[..]].concat(), None);
+    assert!(o.status.success());
+    let bare = String::from_utf8(o.stdout).unwrap();
+    assert!(bare.starts_with("v1."), "{bare}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--base"));
+    assert_eq!(checksum(&ok(&["run", "--link", bare.trim(), "--json"])), checksum(&direct));
+}
+
+#[test]
+fn link_refuses_a_base_that_is_not_a_page_address() {
+    for base in ["ftp://example.org/", "example.org", "https://example.org/#v1.x", "https://exa mple.org/"] {
+        let o = nestedq(&["link", "--preset", "eq16", "--base", base], None);
+        assert!(!o.status.success(), "--base {base} was accepted");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("--base"), "the error does not name --base: {err}");
+    }
+}

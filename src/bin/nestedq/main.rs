@@ -91,6 +91,17 @@ enum Command {
         #[arg(long)]
         link: bool,
     },
+    /// Print the share link of an experiment: the playground's address (--base,
+    /// or the published page once it is set) followed by `#v1.…`; `run --link`
+    /// replays it.
+    Link {
+        #[command(flatten)]
+        experiment: Experiment,
+        /// The playground's address to link to, e.g. https://user.github.io/repo/
+        /// [default: the published page, when one is set in src/link.rs].
+        #[arg(long)]
+        base: Option<String>,
+    },
     /// Run every experiment of the paper over many seeds, in parallel, and
     /// write a report: claims table, trace tables, figures (SVG).
     Reproduce {
@@ -234,6 +245,20 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Config { preset, link } => {
             let c = presets::preset(&preset).map_err(|e| e.to_string())?;
             println!("{}", if link { link::encode(&c) } else { c.to_json() });
+            Ok(())
+        }
+        Command::Link { experiment, base } => {
+            let config = experiment.config()?;
+            match base.as_deref().or((!link::PUBLISHED_PAGE.is_empty()).then_some(link::PUBLISHED_PAGE)) {
+                Some(base) => println!("{}", link::with_base(base, &config).map_err(|e| e.to_string())?),
+                None => {
+                    println!("{}", link::encode(&config));
+                    eprintln!(
+                        "note: no published page is set, so this is the bare payload (`run --link` takes it); \
+                         pass --base URL, the playground's address, for a link a browser opens"
+                    );
+                }
+            }
             Ok(())
         }
         Command::Reproduce { seeds, out, steps_scale } => {
