@@ -1,8 +1,10 @@
 // A small static server for the playground (www/): the right MIME type for
-// .wasm and a Content-Security-Policy that forbids inline script and eval.
+// .wasm and a Content-Security-Policy that forbids inline script and eval
+// (the page's own meta policy, plus framing protection).
 // `node scripts/serve.mjs [--port 8000]` serves on 127.0.0.1; the browser
 // tests import `serve` and listen on a free port.
 import { createServer } from 'node:http';
+import { readFileSync } from 'node:fs';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -22,17 +24,19 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
-export const CSP = [
-  "default-src 'self'",
-  "script-src 'self' 'wasm-unsafe-eval'",
-  "style-src 'self'",
-  "img-src 'self' data: blob:",
-  "connect-src 'self'",
-  "object-src 'none'",
-  "base-uri 'none'",
-  "form-action 'none'",
-  "frame-ancestors 'none'",
-].join('; ');
+// The page's policy is defined once, in the <meta> first in index.html's head,
+// so it travels with the page to any static host. The header adds what a
+// meta policy cannot carry: frame-ancestors (framing protection).
+const META_CSP = /<meta http-equiv="Content-Security-Policy" content="([^"]+)">/;
+
+/** The meta policy of the page at `root`; throws if the page has none. */
+export function pagePolicy(root = ROOT) {
+  const m = readFileSync(join(root, 'index.html'), 'utf8').match(META_CSP);
+  if (!m) throw new Error(`${join(root, 'index.html')} has no Content-Security-Policy meta`);
+  return m[1];
+}
+
+export const CSP = `${pagePolicy()}; frame-ancestors 'none'`;
 
 export function serve({ port = 8000, host = '127.0.0.1', root = ROOT } = {}) {
   const server = createServer(async (req, res) => {

@@ -91,8 +91,15 @@ test('the page is served with a CSP that forbids inline script and eval', async 
   const csp = response.headers()['content-security-policy'];
   assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
   assert.doesNotMatch(csp, /unsafe-inline|'unsafe-eval'/);
-  const meta = await page.$('meta[http-equiv="Content-Security-Policy"]');
-  if (meta) assert.doesNotMatch(await meta.getAttribute('content'), /unsafe-inline|'unsafe-eval'/);
+  // The page carries the same policy in a meta first in <head> (for static
+  // hosts, which send no header); the header adds only frame-ancestors.
+  const first = await page.evaluate(() => document.head.firstElementChild.outerHTML);
+  assert.match(first, /^<meta http-equiv="Content-Security-Policy"/);
+  const policy = await page.$eval('meta[http-equiv="Content-Security-Policy"]', (m) => m.getAttribute('content'));
+  assert.match(policy, /script-src 'self' 'wasm-unsafe-eval'/);
+  assert.match(policy, /worker-src 'self'/);
+  assert.doesNotMatch(policy, /unsafe-inline|'unsafe-eval'|frame-ancestors/);
+  assert.equal(csp, `${policy}; frame-ancestors 'none'`);
   // A script the page itself adds inline is refused by the policy.
   const ran = await page.evaluate(() => new Promise((ok) => {
     window.__inline = false;
