@@ -41,9 +41,9 @@ fn run_all(jobs: &[(Experiment, u64)]) -> Results {
 fn results() -> &'static Results {
     static RESULTS: OnceLock<Results> = OnceLock::new();
     RESULTS.get_or_init(|| {
-        // The longest runs first, so the last jobs to finish are short.
-        let order = [Experiment::Transfer, Experiment::Eq16, Experiment::Flat, Experiment::Scratch];
-        let jobs: Vec<_> = order.iter().flat_map(|&e| SEEDS.map(move |s| (e, s))).collect();
+        // Routes only feeds claim 7, which has its own (ignored) test.
+        let order = Experiment::HEAVIEST_FIRST.into_iter().filter(|&e| e != Experiment::Routes);
+        let jobs: Vec<_> = order.flat_map(|e| SEEDS.map(move |s| (e, s))).collect();
         run_all(&jobs)
     })
 }

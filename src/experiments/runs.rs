@@ -32,6 +32,11 @@ impl Experiment {
     pub const ALL: [Experiment; 5] =
         [Experiment::Eq16, Experiment::Flat, Experiment::Routes, Experiment::Transfer, Experiment::Scratch];
 
+    /// Every experiment, the longest-running first: jobs scheduled in this
+    /// order on several threads end with short ones.
+    pub const HEAVIEST_FIRST: [Experiment; 5] =
+        [Experiment::Transfer, Experiment::Eq16, Experiment::Flat, Experiment::Scratch, Experiment::Routes];
+
     pub fn name(self) -> &'static str {
         match self {
             Experiment::Eq16 => "eq16 (nested)",

@@ -44,9 +44,8 @@ fn commit() -> Option<String> {
 pub fn run(a: Args) -> Result<(), String> {
     let started = Instant::now();
     let seeds: Vec<u64> = (1..=a.seeds).collect();
-    // The heaviest experiments first, so the last jobs to finish are short.
-    let order = [Experiment::Transfer, Experiment::Eq16, Experiment::Flat, Experiment::Scratch, Experiment::Routes];
-    let jobs: Vec<(Experiment, u64)> = order.iter().flat_map(|&e| seeds.iter().map(move |&s| (e, s))).collect();
+    let jobs: Vec<(Experiment, u64)> =
+        Experiment::HEAVIEST_FIRST.iter().flat_map(|&e| seeds.iter().map(move |&s| (e, s))).collect();
     let (_multi, bars) = progress(a.seeds);
     let bar = |e: Experiment| &bars.iter().find(|(x, _)| *x == e).expect("every experiment has a bar").1;
     let records: Vec<Record> = jobs
