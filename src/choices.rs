@@ -55,3 +55,52 @@ pub fn description(u: Choice) -> String {
 pub fn name(u: Choice) -> String {
     format!("Q{u}")
 }
+
+/// The group of choice `u`, as the page's pickers list them: "primitive",
+/// "light", "floor" or "position" (the sensor whose feature the skill pursues).
+pub fn group(u: Choice) -> &'static str {
+    if is_primitive(u) {
+        return "primitive";
+    }
+    match u - PRIMITIVES {
+        0..3 => "light",
+        3..6 => "floor",
+        _ => "position",
+    }
+}
+
+/// The sensor value skill `u` pursues, for light and floor skills: "none",
+/// "blue", "green" (lights) or "white", "blue", "green" (floors).
+pub fn colour(u: Choice) -> Option<&'static str> {
+    match u.checked_sub(PRIMITIVES)? {
+        f @ 0..3 => Some(Light::ALL[f].name()),
+        f @ 3..6 => Some(Floor::ALL[f - 3].name()),
+        _ => None,
+    }
+}
+
+/// The cell position skill `u` pursues.
+pub fn cell(u: Choice) -> Option<u32> {
+    let f = u.checked_sub(PRIMITIVES)?;
+    (f >= 6).then(|| (f - 6) as u32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn groups_follow_the_numbering() {
+        let groups: Vec<_> = (0..13).map(group).collect();
+        assert_eq!(&groups[..5], ["primitive"; 5]);
+        assert_eq!(&groups[5..8], ["light"; 3]);
+        assert_eq!(&groups[8..11], ["floor"; 3]);
+        assert_eq!(&groups[11..], ["position"; 2]);
+        assert_eq!(
+            (colour(4), colour(6), colour(8), colour(10), colour(11)),
+            (None, Some("blue"), Some("white"), Some("green"), None)
+        );
+        assert_eq!((cell(10), cell(11), cell(25)), (None, Some(0), Some(14)));
+        assert_eq!(feature_label(25), "position 14");
+    }
+}

@@ -43,6 +43,7 @@ pub mod snapshot;
 pub mod stats;
 pub mod summary;
 pub mod sweep;
+pub mod version;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]

@@ -3,20 +3,28 @@
 //! URL hash and by `nestedq run --link`.
 //!
 //! Format: `v1.` followed by the URL-safe, unpadded base64 of the raw-DEFLATE
-//! compressed compact JSON of the configuration. The leading `v1` is the
-//! link format's version; the configuration inside carries its own `version`.
-//! A link may be given whole (`http://…/#v1.…`), as a hash (`#v1.…`) or bare.
+//! compressed compact JSON of the configuration, then `~` and the tag of the
+//! engine that wrote it ([`crate::version::TAG`], `0.1.0+1a2b3c4`). The
+//! leading `v1` is the link format's version; the configuration inside
+//! carries its own `version`. The engine tag sits outside the configuration:
+//! it changes no run and no checksum, and only lets a reader say that the
+//! link was made by another engine (whose run may differ). Links written
+//! before the tag existed have none and open as before. A link may be given
+//! whole (`http://…/#v1.…`), as a hash (`#v1.…`) or bare.
 
 use base64::Engine;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 
 use crate::config::{Config, MAX_CONFIG_BYTES};
 use crate::error::ConfigError;
+use crate::version;
 
 /// The link format this build writes and reads.
 pub const LINK_VERSION: u32 = 1;
 /// Longest link payload accepted, in characters (a few hundred is typical).
 pub const MAX_LINK_CHARS: usize = 64 * 1024;
+/// Longest engine tag accepted after the `~`, in characters.
+pub const MAX_ENGINE_TAG_CHARS: usize = 64;
 
 /// The address of the published playground, which `nestedq link` puts in
 /// front of the payload: the one place it is set. Empty while the site is not
@@ -37,16 +45,23 @@ pub fn with_base(base: &str, config: &Config) -> Result<String, ConfigError> {
     Ok(format!("{base}#{}", encode(config)))
 }
 
-/// The link payload (what goes after `#`) for `config`.
+/// The link payload (what goes after `#`) for `config`, tagged with this
+/// engine's version.
 pub fn encode(config: &Config) -> String {
     let json = serde_json::to_string(config).expect("a Config always serialises");
     let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
-    format!("v{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(packed))
+    format!("v{LINK_VERSION}.{}~{}", URL_SAFE_NO_PAD.encode(packed), version::TAG)
 }
 
-/// The configuration a link describes, validated. Errors say what was wrong
-/// with the link (`link: …`) or name the configuration field at fault.
-pub fn decode(link: &str) -> Result<Config, ConfigError> {
+/// The tag of the engine that made `link` (`0.1.0+1a2b3c4`), or `None` for a
+/// link made before links carried one. Errors as [`decode`] does for what it
+/// checks: the link's length and the tag's characters.
+pub fn engine(link: &str) -> Result<Option<String>, ConfigError> {
+    Ok(split(link)?.1.map(str::to_string))
+}
+
+/// The payload of `link` (after any `#`) and its engine tag, both checked.
+fn split(link: &str) -> Result<(&str, Option<&str>), ConfigError> {
     let err = |message: String| ConfigError::new("link", message);
     let link = link.trim();
     let payload = match link.find('#') {
@@ -59,6 +74,25 @@ pub fn decode(link: &str) -> Result<Config, ConfigError> {
     if payload.len() > MAX_LINK_CHARS {
         return Err(err(format!("is {} characters long; at most {MAX_LINK_CHARS} are accepted", payload.len())));
     }
+    let Some((payload, tag)) = payload.split_once('~') else { return Ok((payload, None)) };
+    let tag_char = |c: char| c.is_ascii_alphanumeric() || matches!(c, '.' | '+' | '-' | '_');
+    if tag.is_empty() || tag.chars().count() > MAX_ENGINE_TAG_CHARS || !tag.chars().all(tag_char) {
+        return Err(err(format!(
+            "has a malformed engine tag after `~`: expected 1–{MAX_ENGINE_TAG_CHARS} letters, digits, `.`, `+`, `-` or `_` \
+             (like `{}`), got `{}`",
+            version::TAG,
+            preview(tag)
+        )));
+    }
+    Ok((payload, Some(tag)))
+}
+
+/// The configuration a link describes, validated. Errors say what was wrong
+/// with the link (`link: …`) or name the configuration field at fault. The
+/// engine tag, if any, is checked but does not change the configuration.
+pub fn decode(link: &str) -> Result<Config, ConfigError> {
+    let err = |message: String| ConfigError::new("link", message);
+    let (payload, _) = split(link)?;
     let (version, body) = payload
         .split_once('.')
         .ok_or_else(|| err("has no version: expected `v1.` followed by the encoded experiment".into()))?;
@@ -117,7 +151,9 @@ mod tests {
 
     #[test]
     fn bad_links_say_what_is_wrong() {
-        let good = encode(&presets::preset("eq16").unwrap());
+        let tagged = encode(&presets::preset("eq16").unwrap());
+        let good = tagged.split_once('~').unwrap().0;
+        let long_tag = format!("{good}~{}", "1".repeat(MAX_ENGINE_TAG_CHARS + 1));
         let cases = [
             ("", "is empty"),
             ("#", "is empty"),
@@ -128,6 +164,10 @@ mod tests {
             ("v1.!!!", "not valid base64"),
             (&good[..good.len() / 2], "truncated"),
             (&good[..good.len() - 3], "truncated"),
+            (&format!("{good}~"), "malformed engine tag"),
+            (&format!("{good}~<b>x</b>"), "malformed engine tag"),
+            (&long_tag, "malformed engine tag"),
+            (&format!("{}~0.1.0", &good[..good.len() - 3]), "truncated"),
         ];
         for (link, want) in cases {
             let e = decode(link).unwrap_err();
@@ -136,6 +176,23 @@ mod tests {
         }
         let huge = format!("v1.{}", "A".repeat(MAX_LINK_CHARS));
         assert!(decode(&huge).unwrap_err().message.contains("at most"));
+    }
+
+    #[test]
+    fn the_engine_tag_rides_beside_the_configuration() {
+        let c = presets::preset("routes").unwrap();
+        let link = encode(&c);
+        assert!(link.ends_with(&format!("~{}", version::TAG)), "{link}");
+        assert_eq!(engine(&link).unwrap().as_deref(), Some(version::TAG));
+        // A link from before the tag existed opens as before, with no tag.
+        let (untagged, _) = link.split_once('~').unwrap();
+        assert_eq!(decode(untagged).unwrap(), c);
+        assert_eq!(engine(&format!("http://127.0.0.1:8000/#{untagged}")).unwrap(), None);
+        // Another engine's tag changes nothing in the configuration.
+        let other = format!("https://example.org/#{untagged}~9.9.9+0000000");
+        assert_eq!(decode(&other).unwrap(), c);
+        assert_eq!(engine(&other).unwrap().as_deref(), Some("9.9.9+0000000"));
+        assert_eq!(engine("v1.x~<i>").unwrap_err().field, "link");
     }
 
     #[test]

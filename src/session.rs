@@ -83,6 +83,14 @@ pub struct ChoiceInfo {
     /// "Find blue panel".
     pub description: String,
     pub primitive: bool,
+    /// "primitive", "light", "floor" or "position" ([`choices::group`]).
+    pub group: &'static str,
+    /// The feature a skill pursues, "blue floor", "position 4"; none for a primitive.
+    pub feature: Option<String>,
+    /// The light's or floor's name for a light or floor skill ([`choices::colour`]).
+    pub colour: Option<&'static str>,
+    /// The cell of a position skill.
+    pub cell: Option<u32>,
 }
 
 /// A greedy trace together with its table in the paper's text format.
@@ -332,6 +340,10 @@ impl Session {
                 name: choices::name(u),
                 description: choices::description(u),
                 primitive: is_primitive(u),
+                group: choices::group(u),
+                feature: (!is_primitive(u)).then(|| choices::feature_label(u)),
+                colour: choices::colour(u),
+                cell: choices::cell(u),
             })
             .collect()
     }

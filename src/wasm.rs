@@ -255,6 +255,26 @@ pub fn encode_link(config_json: &str) -> Result<String, JsError> {
     Ok(link::encode(&Config::from_json(config_json).map_err(js_error)?))
 }
 
+/// The engine tag of a share link (`0.1.0+1a2b3c4`), or `undefined` for a link
+/// made before links carried one; the tag is outside the configuration.
+#[wasm_bindgen(js_name = linkEngine)]
+pub fn link_engine(link: &str) -> Result<Option<String>, JsError> {
+    link::engine(link).map_err(js_error)
+}
+
+/// This engine's version: `{ crate, commit, tag }` ([`crate::version`]).
+#[wasm_bindgen(js_name = engineVersion)]
+pub fn engine_version() -> JsValue {
+    #[derive(Serialize)]
+    struct Version {
+        #[serde(rename = "crate")]
+        krate: &'static str,
+        commit: &'static str,
+        tag: &'static str,
+    }
+    to_js(&Version { krate: crate::version::CRATE, commit: crate::version::COMMIT, tag: crate::version::TAG })
+}
+
 /// Checks a configuration (JSON) without running it; the error names the field.
 #[wasm_bindgen(js_name = validateConfig)]
 pub fn validate_config(config_json: &str) -> Result<(), JsError> {

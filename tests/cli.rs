@@ -216,6 +216,32 @@ fn link_prints_a_link_that_run_link_replays_exactly() {
 }
 
 #[test]
+fn version_names_the_commit_and_links_carry_it_beside_the_configuration() {
+    let v = ok(&["--version"]);
+    assert_eq!(v.trim(), format!("nestedq {}", nestedq::version::TAG));
+    assert!(nestedq::version::TAG.starts_with(&format!("{}+", env!("CARGO_PKG_VERSION"))));
+    let link = ok(&["link", "--preset", "eq16", "--steps", "2000"]);
+    let link = link.trim();
+    assert!(link.ends_with(&format!("~{}", nestedq::version::TAG)), "{link}");
+    let run = |l: &str| {
+        let o = nestedq(&["run", "--link", l, "--json"], None);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (String::from_utf8(o.stdout).unwrap(), String::from_utf8(o.stderr).unwrap())
+    };
+    let (same, quiet) = run(link);
+    assert!(!quiet.contains("made by engine"), "{quiet}");
+    // Another engine's tag, or none (a link from before tags): the same run;
+    // only the other engine is noted.
+    let body = link.split_once('~').unwrap().0;
+    let (other, note) = run(&format!("{body}~0.0.1+0000000"));
+    assert_eq!(other, same);
+    assert!(note.contains("made by engine 0.0.1+0000000"), "{note}");
+    let (old, quiet) = run(body);
+    assert_eq!(old, same);
+    assert!(!quiet.contains("made by engine"), "{quiet}");
+}
+
+#[test]
 fn link_refuses_a_base_that_is_not_a_page_address() {
     for base in ["ftp://example.org/", "example.org", "https://example.org/#v1.x", "https://exa mple.org/"] {
         let o = nestedq(&["link", "--preset", "eq16", "--base", base], None);

@@ -19,7 +19,7 @@ use nestedq::world::Light;
 use nestedq::{ConfigError, Simulation, choices, link};
 
 #[derive(Parser)]
-#[command(name = "nestedq", version, about = "Nested Q-learning (Digney 1996) in the paper's gridworld")]
+#[command(name = "nestedq", version = nestedq::version::TAG, about = "Nested Q-learning (Digney 1996) in the paper's gridworld")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -169,7 +169,18 @@ impl Experiment {
                 let text = read_text(path, nestedq::config::MAX_CONFIG_BYTES)?;
                 Config::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?
             }
-            (None, Some(l)) => link::decode(l).map_err(|e| format!("--link: {e}"))?,
+            (None, Some(l)) => {
+                let config = link::decode(l).map_err(|e| format!("--link: {e}"))?;
+                if let Some(other) =
+                    link::engine(l).map_err(|e| format!("--link: {e}"))?.filter(|t| t != nestedq::version::TAG)
+                {
+                    eprintln!(
+                        "note: --link was made by engine {other}, this is {}: the run may differ from the one it was shared from",
+                        nestedq::version::TAG
+                    );
+                }
+                config
+            }
             (None, None) => presets::preset(&self.preset).map_err(|e| e.to_string())?,
         };
         if let Some(seed) = self.seed {
