@@ -1,6 +1,7 @@
 // Drawing the gridworld on a canvas, shared by the world view, the world
 // editor and the skill detail. Positions are numbered row-major from the
-// bottom-left, as in the paper: 0–4 bottom row, 10–14 top row.
+// bottom-left, as in the paper: cell = row · width + column, row 0 at the
+// bottom.
 
 export const FLOOR = { white: '#f3f1ea', blue: '#2f6fd6', green: '#2e9e4f' };
 export const LIGHT = { none: '#9a9a9a', blue: '#2f6fd6', green: '#2e9e4f' };

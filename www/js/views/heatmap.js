@@ -1,9 +1,13 @@
-// Skill performance as a heatmap, choice × time (Figs. 5–6 for all 26
-// choices at once): each cell is the mean performance r_LOW of a choice's
+// Skill performance as a heatmap, choice × time (Figs. 5–6 for every choice
+// at once): each cell is the mean performance r_LOW of a choice's
 // invocations that ended in that time bucket; blank where it was not used.
+// The rows are the choices picked in the shared picker (all at first), a
+// line between groups.
 import { el, fmt, int } from '../dom.js';
 import { viridis } from './colours.js';
 import { pngButton } from './plotTools.js';
+import { ChoicePicker } from './choicePicker.js';
+import { groupRanges, label } from './worldText.js';
 
 const ROW = 11; // CSS pixels per choice
 const LABEL = 42; // width of the name column
@@ -11,7 +15,13 @@ const LABEL = 42; // width of the name column
 export class Heatmap {
   constructor(root, { experiment }) {
     this.exp = experiment;
-    this.canvas = el('canvas', { id: 'heatmap-canvas', title: 'Rows: choices Q0–Q25; columns: time. Hover for the value.' });
+    this.picker = new ChoicePicker({
+      id: 'heatmap-picks',
+      title: 'Rows',
+      defaults: (choices) => choices.map((c) => c.id),
+      onChange: () => this.render(),
+    });
+    this.canvas = el('canvas', { id: 'heatmap-canvas' });
     this.tip = el('div', { class: 'tooltip', id: 'heatmap-tip', text: 'Hover over the map for a choice\'s performance at a time.' });
     this.scale = el('canvas', { width: 140, height: 10 });
     this.lo = el('span');
@@ -20,6 +30,7 @@ export class Heatmap {
       el('div', { class: 'plot-tools' },
         el('span', { class: 'legend-scale' }, this.lo, this.scale, this.hi),
         pngButton(() => this.canvas, 'skill-performance-heatmap')),
+      this.picker.root,
       el('div', { class: 'heatmap-wrap' }, this.canvas), this.tip);
     this.canvas.addEventListener('mousemove', (ev) => this.hover(ev));
     this.canvas.addEventListener('mouseleave', () => { this.tip.textContent = ' '; });
@@ -33,23 +44,30 @@ export class Heatmap {
 
   render() {
     const exp = this.exp;
-    this.choices ??= exp.choices();
+    const choices = exp.choices();
+    this.choices = choices;
+    this.picker.update(choices, exp.config.world);
+    const rows = this.picker.ids;
+    this.rows = rows;
+    const picked = rows.map((u) => choices[u]);
+    this.canvas.title = `Rows: ${rows.length === choices.length ? `every choice (${groupRanges(choices)})` : `${rows.length} of the ${choices.length} choices`}; columns: time. Hover for the value.`;
+    this.canvas.dataset.rows = rows.join(',');
     const data = exp.performance();
-    const n = this.choices.length;
+    const n = choices.length;
     const buckets = data.length / n;
     this.data = data;
     this.buckets = buckets;
     this.width = exp.performanceWidth();
-    // The scale spans the finite values, the lowest 2% clipped so one bad
-    // early invocation does not wash out the rest.
-    const finite = Array.from(data).filter(Number.isFinite).sort((a, b) => a - b);
+    // The scale spans the finite values of the rows shown, the lowest 2%
+    // clipped so one bad early invocation does not wash out the rest.
+    const finite = rows.flatMap((u) => Array.from(data.subarray(u * buckets, (u + 1) * buckets))).filter(Number.isFinite).sort((a, b) => a - b);
     const lo = finite.length ? finite[Math.floor(finite.length * 0.02)] : -1;
     const hi = finite.length ? finite[finite.length - 1] : 0;
     this.range = [lo, hi > lo ? hi : lo + 1];
     this.lo.textContent = fmt(this.range[0], 1);
     this.hi.textContent = fmt(this.range[1], 1);
     const cssW = Math.max(300, this.canvas.parentElement.clientWidth || 460);
-    const cssH = n * ROW;
+    const cssH = Math.max(1, rows.length) * ROW;
     const dpr = window.devicePixelRatio || 1;
     this.canvas.width = Math.round(cssW * dpr);
     this.canvas.height = Math.round(cssH * dpr);
@@ -61,44 +79,49 @@ export class Heatmap {
     const plotW = cssW - LABEL;
     this.plotW = plotW;
     this.cssW = cssW;
-    const img = ctx.createImageData(Math.max(1, buckets), n);
+    if (rows.length === 0 || buckets === 0) return;
+    const img = ctx.createImageData(buckets, rows.length);
     const [a, b] = this.range;
-    for (let u = 0; u < n; u++) {
+    rows.forEach((u, j) => {
       for (let i = 0; i < buckets; i++) {
         const v = data[u * buckets + i];
-        const k = 4 * (u * buckets + i);
+        const k = 4 * (j * buckets + i);
         if (Number.isFinite(v)) {
           const [r, g, bl] = viridis((v - a) / (b - a));
           img.data.set([r, g, bl, 255], k);
         } else img.data.set([240, 238, 232, 255], k);
       }
-    }
+    });
     // Scale the bucket image up without smoothing: one block per bucket.
-    const off = new OffscreenCanvas(Math.max(1, buckets), n);
+    const off = new OffscreenCanvas(buckets, rows.length);
     off.getContext('2d').putImageData(img, 0, 0);
     ctx.imageSmoothingEnabled = false;
     ctx.drawImage(off, LABEL, 0, plotW, cssH);
     ctx.font = '10px ui-monospace, monospace';
     ctx.textBaseline = 'middle';
     ctx.fillStyle = '#1d2330';
-    for (let u = 0; u < n; u++) ctx.fillText(this.choices[u].name, 2, u * ROW + ROW / 2);
+    picked.forEach((c, j) => ctx.fillText(c.name, 2, j * ROW + ROW / 2));
+    // A line where one group of choices ends and the next begins.
     ctx.strokeStyle = '#1d2330';
     ctx.beginPath();
-    ctx.moveTo(LABEL, 5 * ROW);
-    ctx.lineTo(cssW, 5 * ROW);
+    for (let j = 1; j < picked.length; j++) {
+      if (picked[j].group === picked[j - 1].group) continue;
+      ctx.moveTo(LABEL, j * ROW);
+      ctx.lineTo(cssW, j * ROW);
+    }
     ctx.stroke();
   }
 
   hover(ev) {
-    if (!this.data) return;
+    if (!this.data || !this.rows?.length || !this.buckets) return;
     const r = this.canvas.getBoundingClientRect();
     const x = ((ev.clientX - r.left) / r.width) * this.cssW - LABEL;
-    const u = Math.floor((ev.clientY - r.top) / ROW);
-    if (x < 0 || u < 0 || u >= this.choices.length) return;
+    const j = Math.floor((ev.clientY - r.top) / ROW);
+    if (x < 0 || j < 0 || j >= this.rows.length) return;
+    const u = this.rows[j];
     const i = Math.min(this.buckets - 1, Math.floor((x / this.plotW) * this.buckets));
     const v = this.data[u * this.buckets + i];
-    const c = this.choices[u];
     const from = i * this.width;
-    this.tip.textContent = `${c.name} ${c.description} · steps ${int(from)}–${int(from + this.width)} · ${Number.isFinite(v) ? `performance ${fmt(v, 2)}` : 'not used'}`;
+    this.tip.textContent = `${label(this.choices[u])} · steps ${int(from)}–${int(from + this.width)} · ${Number.isFinite(v) ? `performance ${fmt(v, 2)}` : 'not used'}`;
   }
 }

@@ -1,43 +1,61 @@
 // One skill in detail: its greedy trace from a chosen start cell,
 // configuration and light (Tables 1–4, in the paper's format), its route on
 // the grid (Fig. 8b) and its greedy choice in every cell (arrows for
-// primitives, names for sub-skills).
-import { el, select, fmt } from '../dom.js';
+// primitives, names for sub-skills). The skill comes from the shared picker
+// (or a click in the structure graph); the first is the panel finder of the
+// world's first light.
+import { el, fmt } from '../dom.js';
 import { fit, drawFloors, drawPath, centre, cellSize, INK } from '../grid.js';
+import { ChoicePicker } from './choicePicker.js';
+import { floorSkill, lightNames, label } from './worldText.js';
 
-const ARROWS = ['↑', '↓', '←', '→', '·'];
-const LIGHT_INDEX = { none: 0, blue: 1, green: 2 };
+/** Arrows for the primitives, by the engine's names for them. */
+const ARROWS = { Up: '↑', Down: '↓', Left: '←', Right: '→', Stay: '·' };
+
+/** The skill a newcomer looks at first: the one finding the first light's panel. */
+export function firstSkill(choices, world) {
+  const skill = floorSkill(choices, world.lights[0]) ?? choices.find((c) => !c.primitive);
+  return skill?.id;
+}
 
 export class SkillDetail {
   constructor(root, { experiment }) {
     this.exp = experiment;
-    this.skill = el('select', { id: 'detail-skill', title: 'The skill to trace.' });
+    this.picker = new ChoicePicker({
+      id: 'detail-skill',
+      title: 'Skill',
+      multiple: false,
+      offer: (c) => !c.primitive,
+      defaults: (choices, world) => [firstSkill(choices, world)],
+      onChange: () => this.show(this.picker.value),
+    });
     this.conf = el('select', { id: 'detail-configuration', title: 'The configuration (World1, World2, …) to trace in.' });
     this.start = el('input', { id: 'detail-start', type: 'number', min: 0, step: 1, class: 'short', title: 'The cell the trace starts from.' });
     this.light = el('select', { id: 'detail-light', title: 'The light in force: a position in the light sequence.' });
     this.summary = el('p', { class: 'hint', id: 'trace-summary' });
     this.table = el('tbody');
-    this.canvas = el('canvas', { id: 'policy-canvas', title: 'The skill\'s greedy choice in every cell (arrows: primitives; names: sub-skills), and the traced route in orange.' });
+    this.canvas = el('canvas', { id: 'policy-canvas' });
     root.append(
       el('h3', { text: 'Skill detail' }),
-      el('div', { class: 'row' }, el('label', { for: 'detail-skill', text: 'Skill' }), this.skill,
+      this.picker.root,
+      el('div', { class: 'row' },
         el('label', { for: 'detail-configuration', text: 'in' }), this.conf,
         el('label', { for: 'detail-start', text: 'from cell' }), this.start,
         el('label', { for: 'detail-light', text: 'light' }), this.light),
       this.summary,
       el('div', { class: 'detail-grid' },
-        el('table', { class: 'trace', id: 'trace-table' },
+        el('div', { class: 'trace-wrap' }, el('table', { class: 'trace', id: 'trace-table' },
           el('thead', {}, el('tr', {}, el('th', { text: 'Level Down' }), el('th', { text: 'Command' }), el('th', { text: 'Comments' }))),
-          this.table),
+          this.table)),
         this.canvas));
     for (const c of [this.conf, this.start, this.light]) c.addEventListener('change', () => this.render());
-    this.skill.addEventListener('change', () => this.show(Number(this.skill.value)));
-    this.current = 9;
+    this.current = null;
   }
 
   /** Selects `skill` with its task's light and the start cell. */
   show(skill) {
     this.current = skill;
+    this.picker.set([skill]);
     this.lightFor = null;
     this.onSkill?.(skill);
     this.render();
@@ -46,11 +64,15 @@ export class SkillDetail {
   options() {
     const exp = this.exp;
     const w = exp.config.world;
-    this.choices ??= exp.choices();
-    if (this.skill.options.length === 0) {
-      this.skill.replaceChildren(...this.choices.filter((c) => !c.primitive).map((c) => el('option', { value: c.id, text: `${c.name} ${c.description}` })));
+    const before = this.picker.key;
+    this.picker.update(this.choices, w);
+    if (this.picker.key !== before) {
+      // New choices (a new grid): the first skill again, unless one was
+      // asked for before the first render.
+      if (before === null && this.picker.byId.has(this.current)) this.picker.set([this.current]);
+      else this.current = this.picker.value;
+      this.onSkill?.(this.current);
     }
-    this.skill.value = String(this.current);
     const key = JSON.stringify([w.configurations.map((c) => c.name), w.lights, w.width * w.height, w.start]);
     if (key !== this.worldKey) {
       this.worldKey = key;
@@ -58,6 +80,7 @@ export class SkillDetail {
       this.light.replaceChildren(...w.lights.map((l, i) => el('option', { value: i, text: `${i + 1}. ${l}` })));
       this.start.max = w.width * w.height - 1;
       this.start.value = w.start;
+      this.start.title = `The cell the trace starts from (0–${w.width * w.height - 1}; the world's start cell is ${w.start}).`;
       this.lightFor = null;
     }
     if (this.lightFor !== this.current) {
@@ -68,6 +91,7 @@ export class SkillDetail {
 
   render() {
     const exp = this.exp;
+    this.choices = exp.choices();
     if (!exp.isNested()) {
       this.summary.textContent = 'Traces belong to the nested learner; this run is flat.';
       this.table.replaceChildren();
@@ -78,12 +102,12 @@ export class SkillDetail {
     const conf = Number(this.conf.value);
     const lightIndex = Number(this.light.value);
     const t = exp.trace(this.current, conf, Number(this.start.value), lightIndex);
-    this.table.replaceChildren(...t.commands.map((c, i) => el('tr', {},
+    this.table.replaceChildren(...t.commands.map((c) => el('tr', {},
       el('td', { text: String(c.depth) }),
       el('td', { class: 'cmd', text: `${'-'.repeat(c.depth)}> ${this.choices[c.choice].name}` }),
       el('td', { text: c.comment }))));
-    this.summary.textContent = `${this.choices[this.current].name} ${this.choices[this.current].description} (${t.world}, start ${t.start}, ${t.light} light): ${t.reached ? `reached in ${t.steps} primitive steps` : `not reached within ${t.steps} steps`}.`;
-    const policy = exp.policy(this.current, LIGHT_INDEX[w.lights[lightIndex]], conf);
+    this.summary.textContent = `${label(this.choices[this.current])} (${t.world}, start ${t.start}, ${t.light} light): ${t.reached ? `reached in ${t.steps} primitive steps` : `not reached within ${t.steps} steps`}.`;
+    const policy = exp.policy(this.current, lightNames(this.choices).indexOf(w.lights[lightIndex]), conf);
     this.draw(w, exp.worldView().floors[conf], policy, t.cells);
   }
 
@@ -97,11 +121,12 @@ export class SkillDetail {
     ctx.textBaseline = 'middle';
     for (const p of policy) {
       const [x, y] = centre(p.cell, w.width, w.height, size);
-      const label = p.choice === null ? '★' : p.choice < 5 ? ARROWS[p.choice] : this.choices[p.choice].name;
-      ctx.font = p.choice !== null && p.choice < 5 ? `bold ${Math.round(size * 0.42)}px system-ui` : `bold ${Math.round(size * 0.24)}px ui-monospace, monospace`;
+      const c = p.choice === null ? null : this.choices[p.choice];
+      const label = c === null ? '★' : c.primitive ? ARROWS[c.description] ?? c.name : c.name;
+      ctx.font = c?.primitive ? `bold ${Math.round(size * 0.42)}px system-ui` : `bold ${Math.round(size * 0.24)}px ui-monospace, monospace`;
       ctx.fillStyle = floors[p.cell] === 'white' ? INK : '#fff';
       ctx.fillText(label, x, y + 4);
     }
-    this.canvas.title = `Greedy choice per cell; values: ${policy.map((p) => `${p.cell}: ${fmt(p.value, 1)}`).join(', ')}`;
+    this.canvas.title = `${this.choices[this.current].name}'s greedy choice in each of the ${w.width} × ${w.height} cells (arrows: primitives; names: sub-skills; ★: its feature holds), and the traced route in orange. Values: ${policy.map((p) => `${p.cell}: ${fmt(p.value, 1)}`).join(', ')}`;
   }
 }

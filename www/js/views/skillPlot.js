@@ -1,56 +1,46 @@
 // Line plots of chosen skills' performance over time (Figs. 5–6), from the
 // same buckets as the heatmap; the cursor shows each value and the time.
+// Which choices are plotted comes from the shared picker; at first the
+// world's key skills (its panel finders and the positions of its panels).
 import { el } from '../dom.js';
 import { ResponsivePlot, pngButton, axes, SERIES_COLOURS } from './plotTools.js';
-
-const DEFAULT = [9, 10, 11, 25]; // the paper's Figs. 5–6
+import { ChoicePicker } from './choicePicker.js';
+import { keySkills, label } from './worldText.js';
 
 export class SkillPlot {
   constructor(root, { experiment }) {
     this.exp = experiment;
-    this.selected = new Set(DEFAULT);
-    this.picks = el('div', { class: 'skill-picks', id: 'skill-picks', title: 'Choose which choices to plot.' });
+    this.picker = new ChoicePicker({
+      id: 'skill-picks',
+      title: 'Plotted',
+      defaults: (choices, world) => keySkills(world, choices),
+      onChange: () => this.render(),
+    });
     const box = el('div', { id: 'skill-uplot' });
     this.plot = new ResponsivePlot(box, 220);
-    root.append(el('div', { class: 'plot-tools' }, pngButton(() => this.plot.canvas, 'skill-performance')), this.picks, box);
-  }
-
-  pickers(choices) {
-    this.picks.replaceChildren(...choices.map((c) => {
-      const box = el('input', { type: 'checkbox', checked: this.selected.has(c.id), 'data-choice': c.id });
-      box.addEventListener('change', () => {
-        if (box.checked) this.selected.add(c.id);
-        else this.selected.delete(c.id);
-        this.plot.plot?.destroy();
-        this.plot.plot = null;
-        this.render();
-      });
-      return el('label', { title: c.description }, box, c.name);
-    }));
+    root.append(el('div', { class: 'plot-tools' }, pngButton(() => this.plot.canvas, 'skill-performance')), this.picker.root, box);
   }
 
   render() {
     const exp = this.exp;
-    if (!this.choices) {
-      this.choices = exp.choices();
-      this.pickers(this.choices);
-    }
+    const choices = exp.choices();
+    this.picker.update(choices, exp.config.world);
     const perf = exp.performance();
-    const n = this.choices.length;
+    const n = choices.length;
     const buckets = perf.length / n;
     const w = exp.performanceWidth();
-    const ids = [...this.selected].sort((a, b) => a - b);
+    const ids = this.picker.ids;
     const x = Array.from({ length: buckets }, (_, i) => (i + 0.5) * w);
     const ys = ids.map((u) => Array.from(perf.subarray(u * buckets, (u + 1) * buckets), (v) => (Number.isFinite(v) ? v : null)));
     const data = [x, ...ys];
-    const key = ids.join(',');
+    const key = `${n}:${ids.join(',')}`;
     if (!this.plot.plot || this.key !== key) {
       this.key = key;
       this.plot.create({
         scales: { x: { time: false } },
         axes: axes('steps', 'performance'),
         series: [{ label: 'steps' }, ...ids.map((u, k) => ({
-          label: `${this.choices[u].name} ${this.choices[u].description}`,
+          label: label(choices[u]),
           stroke: SERIES_COLOURS[k % SERIES_COLOURS.length],
           width: 2,
           spanGaps: true,

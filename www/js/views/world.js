@@ -1,15 +1,17 @@
 // World view: the grid with the current configuration's floors, the signal
 // light, the animat and its recent path, the live call stack written as in
-// the paper's tables (-> Q9, --> Q25, ---> Q3) and the running figures.
+// the paper's tables (-> the top level's choice, --> what it called, …,
+// ending with the primitive) and the running figures.
 // Clicking a cell puts the animat there.
 import { el, fmt, int } from '../dom.js';
 import { fit, drawFloors, drawPath, drawAnimat, cellSize, cellAt } from '../grid.js';
+import { numbering } from './worldText.js';
 
 export class WorldView {
   constructor(root, { experiment, curves, report }) {
     this.exp = experiment;
     this.curves = curves;
-    this.canvas = el('canvas', { id: 'world-canvas', title: 'The gridworld. Blue and green squares are the panels of the current configuration; the orange trail is the animat\'s recent path. Click a cell to put the animat there.' });
+    this.canvas = el('canvas', { id: 'world-canvas' });
     this.light = el('span', { class: 'light', id: 'light' });
     this.lightText = el('span', { id: 'light-text' });
     this.confText = el('span', { id: 'configuration-text' });
@@ -49,6 +51,11 @@ export class WorldView {
     const view = this.exp.worldView();
     this.view = view;
     const { width, height } = view;
+    if (this.shape !== `${width}x${height}`) {
+      this.shape = `${width}x${height}`;
+      this.choices = this.exp.choices();
+      this.canvas.title = `The ${width} × ${height} gridworld, cells numbered ${numbering(view)}; the dashed square is the start cell. Blue and green squares are the panels of the current configuration; the orange trail is the animat's recent path. Click a cell to put the animat there.`;
+    }
     const size = cellSize(width, height);
     const ctx = fit(this.canvas, width, height, size);
     const g = { width, height, size };
@@ -79,9 +86,10 @@ export class WorldView {
       }
       const text = `${'-'.repeat(s.depth)}> ${s.name}`;
       if (li.firstChild.textContent !== text) li.firstChild.textContent = text;
-      const desc = s.choice < 5 ? s.description : `${s.description} (${s.steps} step${s.steps === 1 ? '' : 's'})`;
+      const primitive = this.choices[s.choice]?.primitive;
+      const desc = primitive ? s.description : `${s.description} (${s.steps} step${s.steps === 1 ? '' : 's'})`;
       if (li.lastChild.textContent !== desc) li.lastChild.textContent = desc;
-      li.className = s.choice < 5 ? 'primitive' : 'skill';
+      li.className = primitive ? 'primitive' : 'skill';
     });
     if (stack.length === 0 && !this.stack.dataset.empty) this.stack.dataset.empty = '1';
   }
