@@ -3,11 +3,14 @@
 // the steps fill a fixed time budget per frame (measured, in chunks of about
 // 1.5 ms), at the other speeds a fixed rate of steps per second.
 // Slicing never changes a run: run(a) then run(b) equals run(a + b).
+// A "run N steps" request reports its progress (steps done of the total,
+// and an estimate of the time left from the rate so far) and can be
+// cancelled between frames: the steps already taken stay.
 
 export const SPEEDS = {
   slow: 4, // steps per second: every move can be followed
   normal: 30,
-  fast: 20_000, // the hierarchy forms in seconds (Q11/Q25 by ~50k steps, Q9/Q10 by ~60k)
+  fast: 20_000, // the hierarchy forms in seconds (in the paper's world its position skills by ~50k steps, its panel finders by ~60k)
   max: Infinity, // as many as fit in BUDGET_MS per frame
 };
 
@@ -25,6 +28,7 @@ export class Runner extends EventTarget {
     this.chunk = 1000; // steps per chunk at max speed, adapted
     this.pending = 0; // steps left of a "run N steps" request
     this.pendingDone = null;
+    this.request = null; // { total, done, started } of the pending request
     this.last = performance.now();
     this.frames = 0; // animation frames since load (for the benchmark)
     requestAnimationFrame((t) => this.frame(t));
@@ -56,10 +60,12 @@ export class Runner extends EventTarget {
     this.dispatchEvent(new Event('idle'));
   }
 
-  /** Exactly `n` more steps, spread over frames at max speed; resolves when done. */
+  /** Exactly `n` more steps, spread over frames at max speed; resolves when done or cancelled. */
   runExactly(n) {
     this.pause();
+    if (this.pending === 0) this.request = { total: 0, done: 0, started: performance.now() };
     this.pending += n;
+    this.request.total += n;
     this.dispatchEvent(new Event('state'));
     return new Promise((ok) => {
       const prev = this.pendingDone;
@@ -70,16 +76,36 @@ export class Runner extends EventTarget {
     });
   }
 
-  /** Drops a pending "run N" (a new run was built). */
+  /** Stops a pending "run N" between two frames; the steps it took stay. */
   cancel() {
+    const was = this.pending > 0;
     this.pending = 0;
+    this.request = null;
     const done = this.pendingDone;
     this.pendingDone = null;
+    if (was) {
+      this.dispatchEvent(new Event('state'));
+      this.dispatchEvent(new Event('idle'));
+    }
     done?.();
   }
 
   get busy() {
     return this.pending > 0;
+  }
+
+  /**
+   * Where a pending "run N" stands: steps done and total, milliseconds
+   * since it began and the estimated milliseconds left (null until a few
+   * frames have measured the rate); null when none is pending.
+   */
+  get progress() {
+    const r = this.request;
+    if (!r || this.pending === 0) return null;
+    const elapsed = performance.now() - r.started;
+    const left = r.total - r.done;
+    const eta = r.done > 0 && elapsed > 150 ? (left * elapsed) / r.done : null;
+    return { done: r.done, total: r.total, elapsed, eta };
   }
 
   frame(now) {
@@ -90,9 +116,11 @@ export class Runner extends EventTarget {
     if (this.pending > 0) {
       ran = this.fill(now, this.pending);
       this.pending -= ran;
+      this.request.done += ran;
       if (this.pending === 0) {
         const done = this.pendingDone;
         this.pendingDone = null;
+        this.request = null;
         this.dispatchEvent(new Event('state'));
         this.dispatchEvent(new Event('idle'));
         done?.();

@@ -1,6 +1,7 @@
-// Run controls: preset, play/pause, one step, speed, run N steps, resets,
+// Run controls: preset, play/pause, one step, speed, run N steps (with its
+// progress, an estimate of the time left and a cancel button), resets,
 // seed. Keyboard: space = play/pause, → = one step (not while typing).
-import { el, select } from '../dom.js';
+import { el, select, int } from '../dom.js';
 import { SPEEDS } from '../loop.js';
 
 export class Controls {
@@ -15,6 +16,10 @@ export class Controls {
     this.speed = select(Object.keys(SPEEDS).map((s) => [s, s]), runner.speed, { id: 'speed', title: 'slow: 4 steps/s, normal: 30 steps/s, fast: 20 000 steps/s (the default: skills form within seconds), max: as many as fit in each frame.' });
     this.n = el('input', { id: 'run-n', type: 'number', min: 1, max: 100000000, step: 1, value: 10000, title: 'How many primitive steps "Run" takes, exactly.' });
     this.runN = el('button', { id: 'run-n-button', text: 'Run', title: 'Run exactly this many steps, as fast as possible, then pause.' });
+    this.bar = el('progress', { id: 'run-progress', max: 1, value: 0, 'aria-label': 'Steps of "Run" done' });
+    this.barText = el('span', { id: 'run-progress-text', class: 'hint', 'aria-live': 'polite' });
+    this.cancelRun = el('button', { id: 'run-cancel', class: 'small', text: 'Cancel', title: 'Stop "Run" now; the steps already taken stay.' });
+    this.progressRow = el('div', { class: 'row run-progress', id: 'run-progress-row', hidden: true }, this.bar, this.barText, this.cancelRun);
     const resetL = el('button', { id: 'reset-learner', text: 'Reset learner', title: 'Forget everything learned (tables, statistics, step 0, first phase); the world goes on.' });
     const resetW = el('button', { id: 'reset-world', text: 'Reset world', title: 'Animat back to the start, initial configuration and first light, world RNG reseeded; what was learned is kept.' });
     this.seed = el('input', { id: 'seed', type: 'number', min: 0, step: 1, title: 'The seed of the run: the same seed and configuration give the same run, step for step. Changing it starts a new run.' });
@@ -24,6 +29,7 @@ export class Controls {
       el('div', { class: 'row' }, el('label', { for: 'preset', text: 'Preset' }), this.preset, load),
       el('div', { class: 'row' }, this.playBtn, step, el('label', { for: 'speed', text: 'Speed' }), this.speed),
       el('div', { class: 'row' }, el('label', { for: 'run-n', text: 'Steps' }), this.n, this.runN),
+      this.progressRow,
       el('div', { class: 'row' }, resetL, resetW),
       el('div', { class: 'row' }, el('label', { for: 'seed', text: 'Seed' }), this.seed, fresh),
       el('p', { class: 'hint', text: 'Keys: space = play/pause, → = one step.' }),
@@ -43,6 +49,8 @@ export class Controls {
       if (!Number.isInteger(n) || n < 1 || n > 1e8) throw new Error(`steps: must be an integer in [1, 100000000], got ${this.n.value}`);
       runner.runExactly(n);
     }));
+    this.cancelRun.addEventListener('click', () => runner.cancel());
+    runner.addEventListener('advanced', () => this.showProgress());
     resetL.addEventListener('click', () => { runner.cancel(); this.exp.resetLearner(); });
     resetW.addEventListener('click', () => this.exp.resetWorld());
     this.seed.addEventListener('change', () => report(() => this.newSeed(this.seed.value)));
@@ -70,8 +78,29 @@ export class Controls {
     this.playBtn.classList.toggle('playing', this.runner.playing);
     this.runN.disabled = this.runner.busy;
     this.runN.textContent = this.runner.busy ? 'Running…' : 'Run';
+    this.showProgress(true);
     const seed = String(this.exp.config.seed);
     if (this.seed.value !== seed && document.activeElement !== this.seed) this.seed.value = seed;
     if (this.exp.config.preset && this.exp.presetNames().includes(this.exp.config.preset)) this.preset.value = this.exp.config.preset;
   }
+
+  /** The pending "Run"'s progress and time left (at most about 5 times a second). */
+  showProgress(now = false) {
+    const p = this.runner.progress;
+    this.progressRow.hidden = p === null;
+    if (p === null) return;
+    const t = performance.now();
+    if (!now && t - (this.shownAt ?? 0) < 200) return;
+    this.shownAt = t;
+    this.bar.max = p.total;
+    this.bar.value = p.done;
+    const pct = Math.floor((100 * p.done) / p.total);
+    this.barText.textContent = `${int(p.done)} of ${int(p.total)} steps (${pct} %) · ${p.eta === null ? 'estimating the time left…' : `about ${duration(p.eta)} left`}`;
+  }
+}
+
+/** "3 s", "1 min 20 s". */
+function duration(ms) {
+  const s = Math.max(1, Math.round(ms / 1000));
+  return s < 60 ? `${s} s` : `${Math.floor(s / 60)} min ${s % 60} s`;
 }
