@@ -39,7 +39,10 @@ export class Experiment extends EventTarget {
 
   /** Opens a share link; throws the engine's message if it is bad. */
   loadLink(hash) {
-    this.adopt(nq.Playground.fromLink(hash));
+    const handle = nq.Playground.fromLink(hash);
+    /** The tag of the engine that made the link opened last (null: an untagged, older link). */
+    this.linkEngine = nq.linkEngine(hash) ?? null;
+    this.adopt(handle);
   }
 
   loadSnapshot(text) {
@@ -194,6 +197,8 @@ export class Experiment extends EventTarget {
   freshSeed() { return nq.freshSeed(); }
   /** The engine's bounds (max_side, max_seed, …). */
   limits() { return nq.limits(); }
+  /** This engine's version: { crate, commit, tag } (the tag is what links carry). */
+  engineVersion() { return nq.engineVersion(); }
 }
 
 /** Moves `config`'s start and rule positions into its grid and drops panels outside it (a valid size only: else the engine names the field). */

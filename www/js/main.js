@@ -22,6 +22,7 @@ import { BottomUp } from './views/bottomUp.js';
 import { Structure } from './views/structure.js';
 import { SkillDetail } from './views/skillDetail.js';
 import { ExportImport } from './views/exportImport.js';
+import { Captions } from './views/captions.js';
 
 /** Analysis views refresh at most this often while playing. */
 const ANALYSIS_MS = 500;
@@ -51,7 +52,7 @@ const curves = new Curves();
 const worldView = new WorldView($('#world'), { experiment: exp, curves, report });
 const controls = new Controls($('#controls'), { experiment: exp, runner, report });
 new Share($('#share'), { experiment: exp, message });
-const about = new About($('#about'), { experiment: exp, runner });
+const about = new About($('#about'), { experiment: exp, runner, version: $('#engine-version') });
 new ExportImport($('#export'), { experiment: exp, runner, report, message });
 const rules = new RulesEditor($('#rules-editor'), { experiment: exp, report });
 const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report });
@@ -62,6 +63,7 @@ const structure = new Structure($('#structure'), { experiment: exp, onSelect: (u
 detail.onSkill = (u) => structure.select(u);
 const analysis = [
   { render: () => rules.render(false) }, // a new phase brings new rules
+  new Captions(document.body, { experiment: exp, paperWorld: exp.presetConfig(DEFAULT_PRESET).world }),
   { render: () => worldEditor.refresh() },
   new RewardPlot($('#reward-plot'), { experiment: exp, curves }),
   structure,
@@ -89,6 +91,9 @@ for (const ev of ['rebuild', 'reset', 'flat']) {
   });
 }
 exp.addEventListener('config', refreshStatic);
+// A new run (new grid size, learner kind, seed, link, snapshot, …) drops a
+// pending "run N steps": its steps were meant for the run that is gone.
+exp.addEventListener('rebuild', () => runner.cancel());
 exp.addEventListener('placed', () => { dirty = true; analysisDirty = true; });
 runner.addEventListener('advanced', () => {
   curves.sample(exp);
@@ -119,12 +124,20 @@ function openFromHash() {
   if (hash.length > 1) {
     try {
       exp.loadLink(hash);
+      noteOtherEngine(exp.linkEngine);
       return;
     } catch (e) {
       message.error(`This link could not be opened: ${e.message}. Showing the default ${DEFAULT_PRESET} experiment instead.`);
     }
   }
   exp.loadPreset(DEFAULT_PRESET);
+}
+
+/** Says so when the link opened was made by another engine version (its run may differ). */
+function noteOtherEngine(tag) {
+  const mine = exp.engineVersion().tag;
+  if (tag === null || tag === mine) return;
+  message.note(`This link was made by engine ${tag}; this page runs ${mine}. The experiment is the same, but its run (and checksum) may differ from the one that was shared.`);
 }
 
 openFromHash();

@@ -22,6 +22,12 @@ export class Message {
     this.timer = setTimeout(() => { if (this.kind === 'info') this.clear(); }, 4000);
   }
 
+  /** Information that stays until dismissed (or replaced). */
+  note(text) {
+    clearTimeout(this.timer);
+    this.show(text, 'info');
+  }
+
   show(text, kind) {
     this.kind = kind;
     this.text.textContent = text;
