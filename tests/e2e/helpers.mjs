@@ -71,3 +71,39 @@ export async function about(page) {
 export async function shot(page, name) {
   await page.screenshot({ path: `${ARTIFACTS}${name}.png`, fullPage: true });
 }
+
+/** A preset's configuration as the engine writes it (a JS object), read in `page`. */
+export async function presetConfig(page, name) {
+  return JSON.parse(await page.evaluate(async (n) => {
+    const m = await import('/pkg/nestedq.js');
+    await m.default();
+    return m.presetJson(n);
+  }, name));
+}
+
+/** The share-link hash ('#v1.…') the page's own engine makes for `config`. */
+export async function linkFor(page, config) {
+  return page.evaluate(async (json) => {
+    const m = await import('/pkg/nestedq.js');
+    await m.default();
+    return '#' + m.encodeLink(json);
+  }, JSON.stringify(config));
+}
+
+/**
+ * The paper's eq16 experiment on a `width` × `height` grid: start cell and
+ * panels moved into it (the panels in the first and last cell, swapped
+ * between the two configurations; one cell: one panel each).
+ */
+export function worldOf(eq16, width, height, seed = 5) {
+  const c = structuredClone(eq16);
+  const last = width * height - 1;
+  c.seed = seed;
+  c.world.width = width;
+  c.world.height = height;
+  c.world.start = Math.min(c.world.start, last);
+  const [a, b] = c.world.configurations;
+  a.panels = last === 0 ? [{ cell: 0, colour: 'green' }] : [{ cell: 0, colour: 'green' }, { cell: last, colour: 'blue' }];
+  b.panels = last === 0 ? [{ cell: 0, colour: 'blue' }] : [{ cell: 0, colour: 'blue' }, { cell: last, colour: 'green' }];
+  return c;
+}
