@@ -97,8 +97,17 @@ for (const [width, height] of [[8, 8], [7, 2], [1, 1]]) {
     assert.equal(n, 11 + width * height, 'the engine numbers 5 primitives, 6 sensor skills and one per cell');
     assert.deepEqual(choices.map((c) => c.id), [...Array(n).keys()]);
 
-    // The structure graph: boxes never overlap, drawn as used or all of them.
+    // Every view as trained, before the test picks anything (8 × 8 only).
     await page.waitForSelector('#structure [data-choice]');
+    if (name === '8x8') {
+      await shot(page, 'world-8x8');
+      const cards = await page.$$eval('main > section.card', (cs) => cs.map((c) => c.className.split(' ').find((k) => k.endsWith('-card') && k !== 'editor-card') ?? c.querySelector('h2').id));
+      for (let i = 0; i < cards.length; i++) {
+        await page.locator('main > section.card').nth(i).screenshot({ path: `${ARTIFACTS}world-8x8-${cards[i].replace(/-card$|^h-/, '')}.png` });
+      }
+    }
+
+    // The structure graph: boxes never overlap, drawn as used or all of them.
     const used = await boxes(page);
     assert.ok(used.length >= 1, 'the rollout uses some choice');
     assert.deepEqual(overlaps(used), [], 'no two boxes of the used choices overlap');
@@ -167,13 +176,6 @@ for (const [width, height] of [[8, 8], [7, 2], [1, 1]]) {
     assert.ok(words.includes(`${width} × ${height}`), 'the page names its grid');
     assert.deepEqual(wrongWords(words, width, height, n), [], 'no text names another grid, or a choice or cell this one lacks');
 
-    if (name === '8x8') {
-      await shot(page, 'world-8x8');
-      const cards = await page.$$eval('main > section.card', (cs) => cs.map((c) => c.className.split(' ').find((k) => k.endsWith('-card') && k !== 'editor-card') ?? c.querySelector('h2').id));
-      for (let i = 0; i < cards.length; i++) {
-        await page.locator('main > section.card').nth(i).screenshot({ path: `${ARTIFACTS}world-8x8-${cards[i].replace(/-card$|^h-/, '')}.png` });
-      }
-    }
     assert.deepEqual(errors, []);
     await page.context().close();
   });
