@@ -75,7 +75,7 @@ export class WorldEditor {
 
   /** Re-draws when the world switched configuration by itself (a completion). */
   refresh() {
-    if (this.exp.worldView().configuration !== this.shownConfiguration) this.render();
+    if (this.exp.worldView().configuration !== this.shownConfiguration) this.renderGrids();
   }
 
   render() {
@@ -89,6 +89,12 @@ export class WorldEditor {
     this.lights.value = w.lights.join(', ');
     this.switching.value = w.switching;
     this.after.value = w.after_completion;
+    this.renderGrids();
+  }
+
+  /** The configurations' grids only (a completion switched the configuration: what is being typed stays). */
+  renderGrids() {
+    const w = this.exp.config.world;
     const view = this.exp.worldView();
     this.shownConfiguration = view.configuration;
     this.grids.replaceChildren(...w.configurations.map((c, i) => this.grid(w, c, i, view)));
