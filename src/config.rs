@@ -8,8 +8,14 @@ use crate::error::{ConfigError, check_count, check_int, check_range, deserialize
 use crate::rules::{MAX_REWARD, RuleSet};
 use crate::world::WorldConfig;
 
-/// The configuration format this build reads and writes.
-pub const CONFIG_VERSION: u32 = 1;
+/// The configuration format this build writes. It reads every version from
+/// 1: version 1 is the paper-literal learner without walls, exactly as it
+/// ran before version 2; version 2 adds `learner.initial_q`,
+/// `learner.crystallise` and `world.walls`, and a version-2 document that
+/// leaves a learner field out gets [`LearnerConfig::recommended`]'s value.
+pub const CONFIG_VERSION: u32 = 2;
+/// The oldest configuration version this build reads.
+pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
 pub const MAX_PHASE_STEPS: u64 = 1_000_000_000_000;
 /// Most phases accepted.
@@ -22,6 +28,9 @@ pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Caps on the skill caps themselves.
 pub const MAX_SKILL_STEPS: u32 = 10_000;
 pub const MAX_DEPTH: u32 = 16;
+/// Largest |initial Q| accepted: a sum of rewards of at most
+/// [`MAX_REWARD`] discounted by γ ≤ 0.999.
+pub const MAX_INITIAL_Q: f64 = 1e6;
 
 /// Which learner drives the animat.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -99,6 +108,122 @@ pub struct LearnerConfig {
     /// Skills already on the stack may not be chosen (default); `false` allows
     /// self-invocation within the depth cap, as the paper permits.
     pub mask_stack: bool,
+    /// Where every Q^f(x, u) starts (version 2; the paper's is 0).
+    #[serde(skip_serializing_if = "InitialQ::is_zero")]
+    pub initial_q: InitialQ,
+    /// Crystallisation (paper §4; version 2): a skill's exploration fades
+    /// while its returns stop improving and re-opens when they drop. `None`
+    /// (JSON `null`): never, the paper's algorithm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crystallise: Option<Crystallise>,
+}
+
+/// Where the Q values start (docs/DESIGN.md §8). Written in JSON as
+/// `"zero"`, `"diameter"` or a number.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum InitialQ {
+    /// 0, the paper's: above most true values, so every untried choice looks
+    /// best until tried (optimism that 75 choices × 576 states cannot afford).
+    #[default]
+    Zero,
+    /// The discounted cost of crossing the world once by its longest shortest
+    /// path D: −(C + R_FEAT + max(0, −min r_EXT))·(1 − γ^D)/(1 − γ), so it
+    /// scales with the costs, the rewards and the world.
+    Diameter,
+    /// A fixed value.
+    Value(f64),
+}
+
+impl InitialQ {
+    fn is_zero(&self) -> bool {
+        *self == InitialQ::Zero
+    }
+
+    /// The starting value for the experiment `config`: D from its world (a
+    /// breadth-first search past the walls), min r_EXT over all its phases.
+    pub fn value(&self, config: &Config) -> f64 {
+        match *self {
+            InitialQ::Zero => 0.0,
+            InitialQ::Value(v) => v,
+            InitialQ::Diameter => {
+                let p = &config.learner;
+                let min_ext = config
+                    .phases
+                    .iter()
+                    .flat_map(|ph| ph.rules.rules.iter().map(|r| r.reward).chain([ph.rules.default_reward]))
+                    .fold(0.0_f64, f64::min);
+                let d = config.world.diameter() as i32;
+                // The discounted sum of D steps each costing C + R_FEAT − min r_EXT.
+                -(p.cost + p.r_feat - min_ext) * (1.0 - p.gamma.powi(d)) / (1.0 - p.gamma)
+            }
+        }
+    }
+}
+
+impl Serialize for InitialQ {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            InitialQ::Zero => s.serialize_str("zero"),
+            InitialQ::Diameter => s.serialize_str("diameter"),
+            InitialQ::Value(v) => s.serialize_f64(*v),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for InitialQ {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = InitialQ;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("\"zero\", \"diameter\" or a number")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<InitialQ, E> {
+                match v {
+                    "zero" => Ok(InitialQ::Zero),
+                    "diameter" => Ok(InitialQ::Diameter),
+                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
+                }
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<InitialQ, E> {
+                Ok(InitialQ::Value(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<InitialQ, E> {
+                Ok(InitialQ::Value(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<InitialQ, E> {
+                Ok(InitialQ::Value(v as f64))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// The crystallisation rule (paper §4, docs/DESIGN.md §8). After every
+/// `window` returns of a skill (ended by its own feature or step cap, not cut
+/// off from outside), the window's mean return is compared with the previous
+/// window's, in standard errors s of the difference of the two means: below
+/// by more than `reopen`·s, the skill's exploration re-opens (scale 1, and
+/// its recency counts restart so no choice carries a bonus built up while
+/// frozen); not above by `improve`·s, the scale is multiplied by `fade`;
+/// else it is kept. The skill's κ is κ·scale.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Crystallise {
+    /// Returns per window.
+    pub window: u32,
+    /// Improvement, in standard errors, that counts as still learning.
+    pub improve: f64,
+    /// Drop, in standard errors, that re-opens exploration.
+    pub reopen: f64,
+    /// Factor on the exploration scale per window without improvement.
+    pub fade: f64,
+}
+
+impl Default for Crystallise {
+    fn default() -> Self {
+        Crystallise { window: 200, improve: 1.0, reopen: 4.0, fade: 0.7 }
+    }
 }
 
 impl Default for LearnerConfig {
@@ -118,11 +243,35 @@ impl Default for LearnerConfig {
             discount: Discount::Smdp,
             external_reward: ExternalReward::Once,
             mask_stack: true,
+            initial_q: InitialQ::Zero,
+            crystallise: None,
         }
     }
 }
 
 impl LearnerConfig {
+    /// The paper's algorithm as reconstructed (the learner of every version-1
+    /// configuration): Q starts at 0, exploration never fades.
+    pub fn paper_literal() -> LearnerConfig {
+        LearnerConfig::default()
+    }
+
+    /// The version-2 defaults: the paper's learner with Q starting at the
+    /// diameter bound and crystallisation on (measured in README "Learning
+    /// that scales").
+    pub fn recommended() -> LearnerConfig {
+        LearnerConfig {
+            initial_q: InitialQ::Diameter,
+            crystallise: Some(Crystallise::default()),
+            ..LearnerConfig::default()
+        }
+    }
+
+    /// Whether this is the paper-literal learner in every version-2 field.
+    pub fn is_paper_literal(&self) -> bool {
+        self.initial_q == InitialQ::Zero && self.crystallise.is_none()
+    }
+
     pub fn validate(&self) -> Result<(), ConfigError> {
         check_range("learner.eta_q", self.eta_q, 0.0, 1.0)?;
         check_range("learner.eta_b", self.eta_b, 0.0, 1.0)?;
@@ -135,6 +284,15 @@ impl LearnerConfig {
         check_int("learner.max_skill_steps", self.max_skill_steps, 1, MAX_SKILL_STEPS)?;
         check_int("learner.max_depth", self.max_depth, 0, MAX_DEPTH)?;
         check_range("learner.bottom_up_weight", self.bottom_up_weight, 0.0, 10.0)?;
+        if let InitialQ::Value(v) = self.initial_q {
+            check_range("learner.initial_q", v, -MAX_INITIAL_Q, MAX_INITIAL_Q)?;
+        }
+        if let Some(c) = &self.crystallise {
+            check_int("learner.crystallise.window", c.window, 2, 1_000_000)?;
+            check_range("learner.crystallise.improve", c.improve, 0.0, 100.0)?;
+            check_range("learner.crystallise.reopen", c.reopen, 0.0, 100.0)?;
+            check_range("learner.crystallise.fade", c.fade, 0.0, 1.0)?;
+        }
         Ok(())
     }
 }
@@ -173,11 +331,26 @@ impl Config {
     }
 
     pub fn validate(&self) -> Result<(), ConfigError> {
-        if self.version != CONFIG_VERSION {
+        if !(OLDEST_CONFIG_VERSION..=CONFIG_VERSION).contains(&self.version) {
+            let newer = if self.version > CONFIG_VERSION { " (made by a newer playground)" } else { "" };
             return Err(ConfigError::new(
                 "version",
-                format!("this build reads version {CONFIG_VERSION}, got {}", self.version),
+                format!("this build reads versions {OLDEST_CONFIG_VERSION} to {CONFIG_VERSION}, got {}{newer}", self.version),
             ));
+        }
+        if self.version < 2 {
+            let needs = |field: &str| {
+                ConfigError::new(field, format!("needs configuration version 2 (this one is version {})", self.version))
+            };
+            if self.learner.initial_q != InitialQ::Zero {
+                return Err(needs("learner.initial_q"));
+            }
+            if self.learner.crystallise.is_some() {
+                return Err(needs("learner.crystallise"));
+            }
+            if !self.world.walls.is_empty() {
+                return Err(needs("world.walls"));
+            }
         }
         if let Some(p) = &self.preset
             && p.chars().count() > 32
@@ -195,15 +368,65 @@ impl Config {
             }
             check_int(&format!("{field}.steps"), p.steps, 0, MAX_PHASE_STEPS)?;
             p.rules.validate(&format!("{field}.rules"), self.world.cells())?;
+            check_rules_off_walls(&format!("{field}.rules"), &p.rules, &self.world)?;
         }
         Ok(())
     }
 
-    /// Parses and validates JSON. Errors name the offending field.
+    /// Parses and validates a configuration document (a file, a link, the
+    /// page's import) of any version this build reads. A version-2 document
+    /// that leaves a learner field out gets [`LearnerConfig::recommended`]'s
+    /// value; a version-1 document gets the paper's. Errors name the
+    /// offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
-        let config: Config = from_json_at("", text, MAX_CONFIG_BYTES)?;
+        let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
+        let version = match tree.get("version") {
+            None => return Err(ConfigError::new("version", "missing: the configuration format's version (1 or 2)")),
+            Some(v) => v.as_u64(),
+        };
+        if version.is_some_and(|v| v >= 2)
+            && let Some(doc) = tree.as_object_mut()
+        {
+            let learner = doc.entry("learner").or_insert_with(|| serde_json::json!({}));
+            if let (Some(given), serde_json::Value::Object(defaults)) =
+                (learner.as_object_mut(), serde_json::to_value(LearnerConfig::recommended()).expect("serialises"))
+            {
+                for (k, v) in defaults {
+                    given.entry(k).or_insert(v);
+                }
+            }
+        }
+        let config: Config = deserialize_at("", tree)?;
         config.validate()?;
         Ok(config)
+    }
+
+    /// The configuration as a document [`Config::from_json`] reads back to
+    /// the same value: a version-2 document lists every version-2 learner
+    /// field, even at the paper's value, since leaving one out means the
+    /// recommended default.
+    pub fn to_document(&self) -> serde_json::Value {
+        if self.version >= 2 { self.full_tree() } else { serde_json::to_value(self).expect("a Config always serialises") }
+    }
+
+    /// Every field present, version-2 ones too (at their paper values when
+    /// unset), so [`Config::with_setting`] can address each of them.
+    fn full_tree(&self) -> serde_json::Value {
+        let mut tree = serde_json::to_value(self).expect("a Config always serialises");
+        if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
+            learner.entry("initial_q").or_insert(serde_json::json!("zero"));
+            learner.entry("crystallise").or_insert(serde_json::Value::Null);
+        }
+        if let Some(world) = tree.get_mut("world").and_then(|w| w.as_object_mut()) {
+            world.entry("walls").or_insert(serde_json::json!([]));
+        }
+        tree
+    }
+
+    /// The same experiment as a version-2 configuration (lossless: every
+    /// version-1 field means the same in version 2).
+    pub fn upgraded(&self) -> Config {
+        Config { version: self.version.max(2), ..self.clone() }
     }
 
     /// A copy with the value at dotted `path` (`learner.kappa`,
@@ -212,7 +435,7 @@ impl Config {
     pub fn with_setting(&self, path: &str, value: &str) -> Result<Config, ConfigError> {
         let value: serde_json::Value =
             serde_json::from_str(value).map_err(|e| ConfigError::new(path, format!("not a JSON value: {e}")))?;
-        let mut tree = serde_json::to_value(self).expect("a Config always serialises");
+        let mut tree = self.full_tree();
         let mut slot = &mut tree;
         for part in path.split('.') {
             slot = slot.get_mut(part).ok_or_else(|| ConfigError::new(path, "no such setting"))?;
@@ -223,7 +446,28 @@ impl Config {
         Ok(config)
     }
 
+    /// The document, pretty-printed.
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("a Config always serialises")
+        serde_json::to_string_pretty(&self.to_document()).expect("a Config always serialises")
     }
+
+    /// The document, compact (links).
+    pub fn to_json_compact(&self) -> String {
+        self.to_document().to_string()
+    }
+}
+
+/// A rule conditioned on a wall's position could never fire.
+fn check_rules_off_walls(field: &str, rules: &RuleSet, world: &WorldConfig) -> Result<(), ConfigError> {
+    for (i, r) in rules.rules.iter().enumerate() {
+        if let Some(p) = r.position
+            && world.is_wall(p)
+        {
+            return Err(ConfigError::new(
+                format!("{field}.rules[{i}].position"),
+                format!("cell {p} is a wall; the animat can never be there"),
+            ));
+        }
+    }
+    Ok(())
 }

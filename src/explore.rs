@@ -72,6 +72,17 @@ impl Recency {
         Ok(())
     }
 
+    /// Restarts `chooser`'s clock: every choice counts as just tried in every
+    /// state, so no bonus built up while its exploration was off carries over
+    /// (crystallisation's re-open).
+    pub fn restart(&mut self, chooser: usize) {
+        for x in 0..self.states {
+            let cs = chooser * self.states + x;
+            let n = self.visits[cs];
+            self.last[cs * self.choices..][..self.choices].fill(n);
+        }
+    }
+
     /// How many choices `chooser` has made in `x`.
     pub fn visits(&self, chooser: usize, x: usize) -> f64 {
         self.visits[chooser * self.states + x]

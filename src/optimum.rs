@@ -123,7 +123,9 @@ fn build(config: &WorldConfig, rules: &RuleSet, max_states: usize) -> Result<Mod
     for (q, m) in masks.iter_mut().enumerate() {
         (0..n).for_each(|c| m[world.floor_at(c, q as u32) as usize] |= 1 << c);
     }
-    let anywhere: Vec<(f64, u32)> = (0..cells as u32).map(|q| (1.0 / cells as f64, q)).collect();
+    // A random placement draws among the free cells reachable from the start.
+    let free = config.reachable();
+    let anywhere: Vec<(f64, u32)> = free.iter().map(|&q| (1.0 / free.len() as f64, q)).collect();
     let mut m = Model { out_start: vec![0], node_start: vec![0], max_states, ..Model::default() };
     m.state(config.start, 0, 1 << config.initial_configuration)?;
     let mut i = 0;

@@ -61,7 +61,8 @@ fn phase(name: &str, steps: u64, rules: RuleSet) -> Phase {
     Phase { name: name.into(), steps, rules }
 }
 
-/// The configuration of a named preset, with the paper's learner and world.
+/// The configuration of a named preset: the paper's world, the version-2
+/// learner defaults ([`LearnerConfig::recommended`]).
 pub fn preset(name: &str) -> Result<Config, ConfigError> {
     let mut world = WorldConfig::default();
     let phases = match name {
@@ -89,7 +90,7 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
         preset: Some(name.into()),
         seed: 1,
         world,
-        learner: LearnerConfig::default(),
+        learner: LearnerConfig::recommended(),
         phases,
     })
 }

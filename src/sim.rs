@@ -64,7 +64,7 @@ impl Simulation {
     pub fn new(config: &Config) -> Result<Simulation, ConfigError> {
         config.validate()?;
         let world = new_world(config)?;
-        let learner = new_learner(&world, &config.learner, config.seed);
+        let learner = new_learner(&world, config);
         Ok(Simulation {
             rules: config.phases[0].rules.clone(),
             config: config.clone(),
@@ -187,16 +187,23 @@ impl Simulation {
 
     /// Edits the world live, keeping everything learned; the grid size cannot
     /// change ([`World::reconfigure`]).
+    /// Walls make a version-1 experiment version 2 (lossless: every other
+    /// field keeps its meaning); a rule on a cell that became a wall is refused.
     pub fn set_world(&mut self, world: WorldConfig) -> Result<(), ConfigError> {
-        self.world.reconfigure(&world)?;
-        self.config.world = world;
+        let mut config = if world.walls.is_empty() { self.config.clone() } else { self.config.upgraded() };
+        config.world = world;
+        let mut next = self.world.clone();
+        next.reconfigure(&config.world)?;
+        config.validate()?;
+        self.world = next;
+        self.config = config;
         Ok(())
     }
 
     /// Forgets everything learned: fresh tables and statistics, step 0, the
     /// first phase. The world goes on from where it is.
     pub fn reset_learner(&mut self) {
-        self.learner = new_learner(&self.world, &self.config.learner, self.config.seed);
+        self.learner = new_learner(&self.world, &self.config);
         self.phase = 0;
         self.phase_start = 0;
         self.rules = self.config.phases[0].rules.clone();
@@ -245,10 +252,13 @@ fn new_world(config: &Config) -> Result<World, ConfigError> {
     World::new(&config.world, derive_seed(config.seed, WORLD_STREAM))
 }
 
-fn new_learner(world: &World, params: &LearnerConfig, seed: u64) -> Learner {
-    let seed = derive_seed(seed, LEARNER_STREAM);
+/// A fresh learner for `config`; the nested learner's Q values start at
+/// `learner.initial_q` for this world and these rules (the flat learner's at 0).
+fn new_learner(world: &World, config: &Config) -> Learner {
+    let (params, seed) = (&config.learner, derive_seed(config.seed, LEARNER_STREAM));
+    let initial_q = params.initial_q.value(config);
     match params.kind {
-        LearnerKind::Nested => Learner::Nested(Box::new(Nested::new(world.layout(), params, seed))),
+        LearnerKind::Nested => Learner::Nested(Box::new(Nested::new(world.layout(), params, initial_q, seed))),
         LearnerKind::Flat => Learner::Flat(Box::new(Flat::new(world.layout(), params, seed))),
     }
 }

@@ -2,13 +2,24 @@
 //! as well (tests/wasm.rs): the same configuration and seed give a
 //! bit-identical run natively and in WebAssembly.
 
-use nestedq::config::LearnerKind;
+use nestedq::config::{Config, LearnerConfig, LearnerKind};
 use nestedq::{Simulation, presets};
 
 include!("common/checksums.rs");
 
-fn checksum(preset: &str, seed: u64, kind: LearnerKind, steps: u64) -> u64 {
+/// The preset as a version-1 document (the paper-literal learner), read back
+/// the way a version-1 file or link is.
+fn version_1(preset: &str) -> Config {
     let mut c = presets::preset(preset).unwrap();
+    c.version = 1;
+    c.learner = LearnerConfig { kind: c.learner.kind, ..LearnerConfig::paper_literal() };
+    let text = c.to_json();
+    assert!(!text.contains("initial_q") && !text.contains("crystallise"), "{text}");
+    Config::from_json(&text).unwrap()
+}
+
+fn checksum(preset: &str, seed: u64, kind: LearnerKind, steps: u64) -> u64 {
+    let mut c = version_1(preset);
     c.seed = seed;
     c.learner.kind = kind;
     let mut sim = Simulation::new(&c).unwrap();

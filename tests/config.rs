@@ -1,7 +1,7 @@
 //! Configuration (JSON, defaults, validation), the live setters of a
 //! simulation, and determinism — through the public API only.
 
-use nestedq::config::{CONFIG_VERSION, LearnerConfig, LearnerKind};
+use nestedq::config::{CONFIG_VERSION, Crystallise, InitialQ, LearnerConfig, LearnerKind};
 use nestedq::presets::{self, PRESETS};
 use nestedq::rules::{Completion, Rule, RuleSet};
 use nestedq::summary;
@@ -103,7 +103,10 @@ fn a_config_with_every_option_changed_round_trips_through_json() {
         discount: nestedq::config::Discount::PerDecision,
         external_reward: nestedq::config::ExternalReward::EveryLevel,
         mask_stack: false,
+        initial_q: InitialQ::Value(-7.5),
+        crystallise: Some(Crystallise { window: 50, improve: 0.5, reopen: 3.0, fade: 0.25 }),
     };
+    config.world.walls = vec![2, 19];
     config.phases[0].rules.rules.push(Rule {
         light: None,
         floor: Some(nestedq::world::Floor::White),
@@ -279,7 +282,9 @@ fn a_reward_of_a_million_is_refused_naming_the_rule_reward() {
 fn a_wrong_version_is_refused_naming_version() {
     let mut c = eq16();
     c.version = CONFIG_VERSION + 1;
-    assert_refused(&c, "version", &format!("reads version {CONFIG_VERSION}"), true);
+    assert_refused(&c, "version", &format!("reads versions 1 to {CONFIG_VERSION}"), true);
+    c.version = 0;
+    assert_refused(&c, "version", &format!("reads versions 1 to {CONFIG_VERSION}"), true);
 }
 
 #[test]

@@ -70,6 +70,7 @@ fn tiny(width: u32, params: LearnerConfig) -> Tiny {
         lights: vec![Light::None],
         switching: Switching::Fixed,
         after_completion: Placement::Stay,
+        walls: vec![],
     };
     let world = World::new(&config, 1).expect("a valid world");
     let rules = RuleSet {
@@ -78,7 +79,7 @@ fn tiny(width: u32, params: LearnerConfig) -> Tiny {
         completion: Completion::MarkedRules,
     };
     rules.validate("rules", config.cells()).expect("valid rules");
-    let n = Nested::new(world.layout(), &params, 7);
+    let n = Nested::new(world.layout(), &params, 0.0, 7);
     let t = Tiny { world, rules, n };
     for p in 0..width {
         assert_eq!(t.x(p), p, "a state is its cell in this world");

@@ -5,7 +5,10 @@
 //! infinity, a snapshot continues exactly as the uninterrupted run, and the
 //! share link decodes to the configuration it encodes.
 
-use nestedq::config::{BottomUpIn, CONFIG_VERSION, Discount, ExternalReward, LearnerConfig, LearnerKind, Phase};
+use nestedq::config::{
+    BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, InitialQ, LearnerConfig, LearnerKind,
+    MAX_INITIAL_Q, Phase,
+};
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
 use nestedq::snapshot::Snapshot;
@@ -43,13 +46,22 @@ fn world() -> impl Strategy<Value = WorldConfig> {
             prop_oneof![Just(Switching::Random), Just(Switching::Alternate), Just(Switching::Fixed)],
             prop_oneof![Just(Placement::Start), Just(Placement::Stay), Just(Placement::Random)],
             any::<u32>(),
+            proptest::collection::vec(0..cells, 0..=cells.min(12) as usize),
         )
-            .prop_map(move |(start, mut configurations, lights, switching, after_completion, initial)| {
+            .prop_map(move |(start, mut configurations, lights, switching, after_completion, initial, walls)| {
                 // Names must be unique: keep the generated text, add the index.
                 for (i, c) in configurations.iter_mut().enumerate() {
                     c.name.push_str(&i.to_string());
                 }
-                WorldConfig {
+                // Walls: never on the start or a panel, each once; none at
+                // all if they would cut a panel off from the start.
+                let mut walls: Vec<u32> = walls
+                    .into_iter()
+                    .filter(|&c| c != start && !configurations.iter().any(|k| k.panels.iter().any(|p| p.cell == c)))
+                    .collect();
+                walls.sort_unstable();
+                walls.dedup();
+                let mut world = WorldConfig {
                     width,
                     height,
                     start,
@@ -58,7 +70,12 @@ fn world() -> impl Strategy<Value = WorldConfig> {
                     lights,
                     switching,
                     after_completion,
+                    walls,
+                };
+                if world.validate().is_err() {
+                    world.walls.clear();
                 }
+                world
             })
     })
 }
@@ -90,6 +107,16 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
             prop_oneof![Just(Discount::Smdp), Just(Discount::PerDecision)],
             prop_oneof![Just(ExternalReward::Once), Just(ExternalReward::EveryLevel)],
         ),
+        (
+            prop_oneof![
+                Just(InitialQ::Zero),
+                Just(InitialQ::Diameter),
+                (-MAX_INITIAL_Q..=MAX_INITIAL_Q).prop_map(InitialQ::Value)
+            ],
+            proptest::option::of((2u32..=300, 0.0..=100.0, 0.0..=100.0, 0.0..=1.0).prop_map(
+                |(window, improve, reopen, fade)| Crystallise { window, improve, reopen, fade },
+            )),
+        ),
     )
         .prop_map(
             |(
@@ -97,6 +124,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
+                (initial_q, crystallise),
             )| {
                 LearnerConfig {
                     kind,
@@ -113,6 +141,8 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     discount: disc,
                     external_reward: ext,
                     mask_stack,
+                    initial_q,
+                    crystallise,
                 }
             },
         )
@@ -123,6 +153,14 @@ fn config() -> impl Strategy<Value = Config> {
         let cells = world.width * world.height;
         let phase =
             ("[a-z<>]{0,8}", 0u64..3_000, rules(cells)).prop_map(|(name, steps, rules)| Phase { name, steps, rules });
+        let walls = world.walls.clone();
+        // A rule on a wall could never fire and is refused: drop its position.
+        let phase = phase.prop_map(move |mut p| {
+            for r in &mut p.rules.rules {
+                r.position = r.position.filter(|c| !walls.contains(c));
+            }
+            p
+        });
         (Just(world), learner(), proptest::collection::vec(phase, 1..=3), 0u64..=nestedq::config::MAX_SEED).prop_map(
             |(world, learner, phases, seed)| Config {
                 version: CONFIG_VERSION,
@@ -208,6 +246,8 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         discount: Discount::PerDecision,
         external_reward: ExternalReward::EveryLevel,
         mask_stack: false,
+        initial_q: InitialQ::Value(-nestedq::config::MAX_INITIAL_Q),
+        crystallise: Some(Crystallise { window: 2, improve: 100.0, reopen: 0.0, fade: 0.0 }),
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

@@ -5,6 +5,7 @@
 //! moves, and the decisions that this step finished are credited from the
 //! innermost outward (Eqs. 9–15).
 
+pub mod crystal;
 mod model;
 mod runtime;
 mod step;
@@ -18,6 +19,7 @@ use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::choices::{Choice, PRIMITIVES};
+use crystal::Crystal;
 use crate::config::LearnerConfig;
 use crate::explore::Recency;
 use crate::rules::RuleSet;
@@ -34,6 +36,9 @@ pub struct Tables {
     /// `b[x · choices + u]`.
     pub b: Vec<f64>,
     pub recency: Recency,
+    /// Per-skill exploration scales (crystallisation); `None` when off.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crystal: Option<Crystal>,
 }
 
 /// Hooks a caller can watch a step through (traces, the structure graph).
@@ -89,25 +94,36 @@ pub struct Nested {
 }
 
 impl Nested {
-    pub fn new(layout: Layout, params: &LearnerConfig, seed: u64) -> Nested {
+    /// A learner that knows nothing yet: every Q^f(x, u) is `initial_q`
+    /// ([`crate::config::InitialQ::value`]), every B^u(x) 0.
+    pub fn new(layout: Layout, params: &LearnerConfig, initial_q: f64, seed: u64) -> Nested {
         let model = Model::new(layout, params);
         let (nc, ns) = (model.choices, layout.states());
         let tables = Tables {
-            q: vec![0.0; model.skills() * ns * nc],
+            q: vec![initial_q; model.skills() * ns * nc],
             b: vec![0.0; ns * nc],
             recency: Recency::new(1 + model.skills(), ns, nc),
+            crystal: params.crystallise.as_ref().map(|_| Crystal::new(model.skills())),
         };
         Nested { stats: Stats::new(nc), model, tables, runtime: Runtime::new(seed) }
     }
 
     /// Changes the parameters live. When a cap or the stack masking changes,
     /// the invocations in progress are dropped, since they may already break
-    /// the new caps.
+    /// the new caps. Turning crystallisation on starts every skill at full
+    /// exploration; changing its rule keeps the scales and starts new
+    /// windows. A new `initial_q` applies from the next reset.
     pub fn set_params(&mut self, params: &LearnerConfig) {
         let old = &self.model.params;
         let caps = |p: &LearnerConfig| (p.max_skill_steps, p.max_depth, p.mask_stack);
         if caps(old) != caps(params) {
             self.runtime.abandon_stack();
+        }
+        match (&params.crystallise, &mut self.tables.crystal) {
+            (None, c) => *c = None,
+            (Some(_), c @ None) => *c = Some(Crystal::new(self.model.skills())),
+            (Some(new), Some(c)) if old.crystallise.as_ref() != Some(new) => c.new_windows(),
+            _ => {}
         }
         self.model.set_params(params);
     }
@@ -127,6 +143,16 @@ impl Nested {
         check_finite("learner.tables.q", &self.tables.q)?;
         check_finite("learner.tables.b", &self.tables.b)?;
         self.tables.recency.check("learner.tables.recency", 1 + sk, ns, nc)?;
+        match (&self.model.params.crystallise, &self.tables.crystal) {
+            (Some(rule), Some(c)) => c.check("learner.tables.crystal", sk, rule, self.stats.steps)?,
+            (None, None) => {}
+            _ => {
+                return Err(ConfigError::new(
+                    "learner.tables.crystal",
+                    "must be present exactly when learner.crystallise is set",
+                ));
+            }
+        }
         self.stats.check("learner.stats", nc)?;
         self.runtime.check(&self.model)
     }

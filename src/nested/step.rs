@@ -43,7 +43,12 @@ pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, expl
         }
     }
     if explore {
-        t.recency.add_bonus(chooser, x as usize, m.params.kappa, scores);
+        // A crystallising skill's κ is scaled down (paper §4).
+        let scale = match &t.crystal {
+            Some(c) if chooser > 0 => c.scale[chooser - 1],
+            _ => 1.0,
+        };
+        t.recency.add_bonus(chooser, x as usize, m.params.kappa * scale, scores);
     }
 }
 
@@ -221,13 +226,25 @@ fn credit<A: Access, O: Observer>(
             rt.stack_mask = rt.stack.iter().fold(0, |mk, g| mk | 1 << g.skill);
         }
         obs.ended(f.skill, holds);
+        // It ended by its own rule (feature or step cap), not cut off because
+        // an outer skill ended.
+        let own_end = holds || level - 1 == cut;
+        if A::LEARN && own_end {
+            let (t, stats) = acc.learn();
+            if let (Some(c), Some(rule)) = (&mut t.crystal, &p.crystallise) {
+                let skill = f.skill - PRIMITIVES;
+                if c.record(skill, f.sum, stats.steps + 1, rule) {
+                    t.recency.restart(1 + skill);
+                }
+            }
+        }
         ret = Returned {
             choice: f.skill,
             steps: f.steps,
             sum: f.sum,
             disc: f.disc,
             invoked: f.invoked,
-            updates_b: holds || level - 1 == cut,
+            updates_b: own_end,
             reached: holds,
         };
     }

@@ -91,6 +91,12 @@ pub struct WorldConfig {
     pub lights: Vec<Light>,
     pub switching: Switching,
     pub after_completion: Placement,
+    /// Cells that block movement (configuration version 2): a move into a
+    /// wall leaves the animat where it was. A wall keeps its position
+    /// feature, a skill that can never be achieved, so choice numbers stay
+    /// tied to cells.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub walls: Vec<u32>,
 }
 
 impl Default for WorldConfig {
@@ -108,6 +114,7 @@ impl Default for WorldConfig {
             lights: vec![Light::Blue, Light::Green],
             switching: Switching::Random,
             after_completion: Placement::Start,
+            walls: vec![],
         }
     }
 }
@@ -115,6 +122,57 @@ impl Default for WorldConfig {
 impl WorldConfig {
     pub fn cells(&self) -> usize {
         (self.width * self.height) as usize
+    }
+
+    /// Whether `cell` is a wall.
+    pub fn is_wall(&self, cell: u32) -> bool {
+        self.walls.contains(&cell)
+    }
+
+    /// The free cells reachable from the start through free cells, in
+    /// ascending order (every cell when there are no walls).
+    pub fn reachable(&self) -> Vec<u32> {
+        let seen = self.distances_from(self.start);
+        (0..self.width * self.height).filter(|&c| seen[c as usize].is_some()).collect()
+    }
+
+    /// Moves from `from` to every cell through free cells (breadth first);
+    /// `None` for walls and cells that cannot be reached.
+    pub fn distances_from(&self, from: u32) -> Vec<Option<u32>> {
+        let (w, h) = (self.width, self.height);
+        let mut dist = vec![None; (w * h) as usize];
+        if self.is_wall(from) {
+            return dist;
+        }
+        dist[from as usize] = Some(0);
+        let mut queue = std::collections::VecDeque::from([from]);
+        while let Some(c) = queue.pop_front() {
+            let d = dist[c as usize].unwrap_or(0);
+            let (col, row) = (c % w, c / w);
+            let next = [
+                (row + 1 < h).then(|| c + w),
+                (row > 0).then(|| c - w),
+                (col > 0).then(|| c - 1),
+                (col + 1 < w).then(|| c + 1),
+            ];
+            for n in next.into_iter().flatten() {
+                if dist[n as usize].is_none() && !self.is_wall(n) {
+                    dist[n as usize] = Some(d + 1);
+                    queue.push_back(n);
+                }
+            }
+        }
+        dist
+    }
+
+    /// The longest shortest path, in moves, between two cells reachable from
+    /// the start (w + h − 2 without walls).
+    pub fn diameter(&self) -> u32 {
+        self.reachable()
+            .iter()
+            .map(|&c| self.distances_from(c).into_iter().flatten().max().unwrap_or(0))
+            .max()
+            .unwrap_or(0)
     }
 
     /// Where `light` first appears in the light sequence.
@@ -132,6 +190,19 @@ impl WorldConfig {
         check_int("world.height", self.height, 1, MAX_SIDE)?;
         let cells = self.width * self.height;
         check_int("world.start", self.start, 0, cells - 1)?;
+        if self.walls.len() >= cells as usize {
+            return Err(ConfigError::new("world.walls", format!("at most {} walls fit in {cells} cells", cells - 1)));
+        }
+        for (i, &c) in self.walls.iter().enumerate() {
+            let field = format!("world.walls[{i}]");
+            check_int(&field, c, 0, cells - 1)?;
+            if self.walls[..i].contains(&c) {
+                return Err(ConfigError::new(field, format!("cell {c} is listed twice")));
+            }
+            if c == self.start {
+                return Err(ConfigError::new(field, format!("cell {c} is the start cell; a wall cannot be there")));
+            }
+        }
         check_count("world.configurations", self.configurations.len(), 1, MAX_CONFIGURATIONS, "configurations")?;
         for (i, c) in self.configurations.iter().enumerate() {
             let field = format!("world.configurations[{i}]");
@@ -150,11 +221,30 @@ impl WorldConfig {
             }
             for (j, p) in c.panels.iter().enumerate() {
                 check_int(&format!("{field}.panels[{j}].cell"), p.cell, 0, cells - 1)?;
+                if self.is_wall(p.cell) {
+                    return Err(ConfigError::new(
+                        format!("{field}.panels[{j}].cell"),
+                        format!("cell {} is a wall; a panel cannot be there", p.cell),
+                    ));
+                }
                 if c.panels[..j].iter().any(|o| o.cell == p.cell) {
                     return Err(ConfigError::new(
                         format!("{field}.panels[{j}].cell"),
                         format!("cell {} already has a panel", p.cell),
                     ));
+                }
+            }
+        }
+        if !self.walls.is_empty() {
+            let reach = self.distances_from(self.start);
+            for (i, c) in self.configurations.iter().enumerate() {
+                for (j, p) in c.panels.iter().enumerate() {
+                    if reach[p.cell as usize].is_none() {
+                        return Err(ConfigError::new(
+                            format!("world.configurations[{i}].panels[{j}].cell"),
+                            format!("cell {} cannot be reached from the start cell {} past the walls", p.cell, self.start),
+                        ));
+                    }
                 }
             }
         }

@@ -48,17 +48,19 @@ impl Action {
     }
 }
 
-/// Up is row + 1, Down row − 1 (rows count from the bottom); off the edge stays.
+/// Up is row + 1, Down row − 1 (rows count from the bottom); a move off the
+/// edge or into a wall stays.
 fn grid_target(config: &WorldConfig, from: u32, action: Action) -> u32 {
     let (w, h) = (config.width, config.height);
     let (col, row) = (from % w, from / w);
-    match action {
+    let to = match action {
         Action::Up if row + 1 < h => from + w,
         Action::Down if row > 0 => from - w,
         Action::Left if col > 0 => from - 1,
         Action::Right if col + 1 < w => from + 1,
         _ => from,
-    }
+    };
+    if config.is_wall(to) { from } else { to }
 }
 
 /// The result of one primitive step.
@@ -126,7 +128,8 @@ impl World {
 
     /// Edits the world while it runs (the page's editor): panels, start,
     /// lights, switching and placement may change, the grid size may not (the
-    /// learner's tables are sized by it). The animat stays where it is; the
+    /// learner's tables are sized by it). The animat stays where it is (back
+    /// at the start if a wall now covers its cell or cuts it off); the
     /// configuration and light indices are kept when they still exist, else 0.
     /// The RNG goes on where it was.
     pub fn reconfigure(&mut self, config: &WorldConfig) -> Result<(), ConfigError> {
@@ -147,7 +150,8 @@ impl World {
         let (position, configuration, light_index) = (self.position, self.configuration, self.light_index);
         *self = World::new(config, 0)?;
         self.rng = rng;
-        self.position = position;
+        let walled_off = !config.walls.is_empty() && !config.reachable().contains(&position);
+        self.position = if walled_off { config.start } else { position };
         self.configuration = if configuration < self.floors.len() { configuration } else { 0 };
         self.light_index = if light_index < config.lights.len() { light_index } else { 0 };
         Ok(())
@@ -166,6 +170,9 @@ impl World {
             return Err(ConfigError::new("world", "its floors or moves do not match its configuration"));
         }
         check_int("world.position", self.position as usize, 0, self.layout.cells - 1)?;
+        if self.config.is_wall(self.position) {
+            return Err(ConfigError::new("world.position", format!("cell {} is a wall", self.position)));
+        }
         check_int("world.configuration", self.configuration, 0, self.floors.len() - 1)?;
         check_int("world.light_index", self.light_index, 0, self.config.lights.len() - 1)?;
         Ok(())
@@ -200,6 +207,10 @@ impl World {
     /// them (traces, the page's editor). Out-of-range values are refused.
     pub fn place(&mut self, position: u32, configuration: usize, light_index: usize) -> Result<(), ConfigError> {
         check_int("position", position as usize, 0, self.layout.cells - 1)?;
+        if !self.config.walls.is_empty() && !self.config.reachable().contains(&position) {
+            let why = if self.config.is_wall(position) { "is a wall" } else { "cannot be reached from the start" };
+            return Err(ConfigError::new("position", format!("cell {position} {why}; the animat cannot stand there")));
+        }
         check_int("configuration", configuration, 0, self.floors.len() - 1)?;
         check_int("light_index", light_index, 0, self.config.lights.len() - 1)?;
         self.position = position;
@@ -243,7 +254,13 @@ impl World {
         self.position = match self.config.after_completion {
             Placement::Start => self.config.start,
             Placement::Stay => self.position,
-            Placement::Random => self.rng.random_range(0..self.layout.cells as u32),
+            // Without walls every cell (the draw of version 1); with walls a
+            // free cell reachable from the start.
+            Placement::Random if self.config.walls.is_empty() => self.rng.random_range(0..self.layout.cells as u32),
+            Placement::Random => {
+                let free = self.config.reachable();
+                free[self.rng.random_range(0..free.len() as u32) as usize]
+            }
         };
     }
 }
