@@ -118,6 +118,38 @@ pub struct LearnerConfig {
     pub crystallise: Option<Crystallise>,
 }
 
+/// The two named settings of the version-2 learner fields: the paper's
+/// algorithm, and the recommended defaults for larger worlds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Setting {
+    /// Q starts at 0, exploration never fades: the paper's algorithm.
+    PaperLiteral,
+    /// [`LearnerConfig::recommended`]: diameter start values, crystallisation.
+    Recommended,
+}
+
+impl Setting {
+    pub const ALL: [Setting; 2] = [Setting::PaperLiteral, Setting::Recommended];
+
+    /// `learner` with this setting's version-2 fields (every other field kept).
+    pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
+        let from = match self {
+            Setting::PaperLiteral => LearnerConfig::paper_literal(),
+            Setting::Recommended => LearnerConfig::recommended(),
+        };
+        LearnerConfig { initial_q: from.initial_q, crystallise: from.crystallise, ..learner.clone() }
+    }
+
+    /// The name used on the command line and in the page.
+    pub fn name(self) -> &'static str {
+        match self {
+            Setting::PaperLiteral => "paper-literal",
+            Setting::Recommended => "recommended",
+        }
+    }
+}
+
 /// Where the Q values start (docs/DESIGN.md §8). Written in JSON as
 /// `"zero"`, `"diameter"` or a number.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -267,9 +299,9 @@ impl LearnerConfig {
         }
     }
 
-    /// Whether this is the paper-literal learner in every version-2 field.
-    pub fn is_paper_literal(&self) -> bool {
-        self.initial_q == InitialQ::Zero && self.crystallise.is_none()
+    /// Which setting this learner's version-2 fields are, if either.
+    pub fn setting(&self) -> Option<Setting> {
+        Setting::ALL.into_iter().find(|s| s.apply(self) == *self)
     }
 
     pub fn validate(&self) -> Result<(), ConfigError> {
@@ -335,7 +367,10 @@ impl Config {
             let newer = if self.version > CONFIG_VERSION { " (made by a newer playground)" } else { "" };
             return Err(ConfigError::new(
                 "version",
-                format!("this build reads versions {OLDEST_CONFIG_VERSION} to {CONFIG_VERSION}, got {}{newer}", self.version),
+                format!(
+                    "this build reads versions {OLDEST_CONFIG_VERSION} to {CONFIG_VERSION}, got {}{newer}",
+                    self.version
+                ),
             ));
         }
         if self.version < 2 {
@@ -406,7 +441,11 @@ impl Config {
     /// field, even at the paper's value, since leaving one out means the
     /// recommended default.
     pub fn to_document(&self) -> serde_json::Value {
-        if self.version >= 2 { self.full_tree() } else { serde_json::to_value(self).expect("a Config always serialises") }
+        if self.version >= 2 {
+            self.full_tree()
+        } else {
+            serde_json::to_value(self).expect("a Config always serialises")
+        }
     }
 
     /// Every field present, version-2 ones too (at their paper values when

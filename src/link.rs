@@ -39,7 +39,7 @@ pub fn with_base(base: &str, config: &Config) -> Result<String, ConfigError> {
 
 /// The link payload (what goes after `#`) for `config`.
 pub fn encode(config: &Config) -> String {
-    let json = serde_json::to_string(config).expect("a Config always serialises");
+    let json = config.to_json_compact();
     let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
     format!("v{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(packed))
 }

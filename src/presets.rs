@@ -61,8 +61,9 @@ fn phase(name: &str, steps: u64, rules: RuleSet) -> Phase {
     Phase { name: name.into(), steps, rules }
 }
 
-/// The configuration of a named preset: the paper's world, the version-2
-/// learner defaults ([`LearnerConfig::recommended`]).
+/// The configuration of a named preset: the paper's experiments with the
+/// paper's world and its algorithm ([`LearnerConfig::paper_literal`], written
+/// out, so the version-2 document says so).
 pub fn preset(name: &str) -> Result<Config, ConfigError> {
     let mut world = WorldConfig::default();
     let phases = match name {
@@ -90,7 +91,7 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
         preset: Some(name.into()),
         seed: 1,
         world,
-        learner: LearnerConfig::recommended(),
+        learner: LearnerConfig::paper_literal(),
         phases,
     })
 }

@@ -21,9 +21,10 @@ pub struct Axis {
 }
 
 /// The dotted path of a setting: a learner field may be named alone
-/// (`eta_q` → `learner.eta_q`); anything else must be a full path.
+/// (`eta_q` → `learner.eta_q`, `initial_q` too: the recommended learner lists
+/// every field); anything else must be a full path.
 pub fn expand_path(name: &str) -> String {
-    let learner = serde_json::to_value(LearnerConfig::default()).expect("learner settings serialise");
+    let learner = serde_json::to_value(LearnerConfig::recommended()).expect("learner settings serialise");
     if !name.contains('.') && learner.get(name).is_some() { format!("learner.{name}") } else { name.to_string() }
 }
 

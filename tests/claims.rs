@@ -9,14 +9,15 @@
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use nestedq::experiments::claims::{self, Claim};
+use nestedq::config::Setting;
+use nestedq::experiments::claims::{self, CLAIMS, Claim};
 use nestedq::experiments::runs::{Eq18Span, Experiment, Results};
 
 const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
 
 /// Runs every `(experiment, seed)` job at the presets' default lengths on
 /// all cores, through the compared window of `eq18` (all claim 8 reads).
-fn run_all(jobs: &[(Experiment, u64)]) -> Results {
+fn run_all(jobs: &[(Experiment, u64)], setting: Setting) -> Results {
     let next = AtomicUsize::new(0);
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let records: Vec<_> = std::thread::scope(|s| {
@@ -25,7 +26,7 @@ fn run_all(jobs: &[(Experiment, u64)]) -> Results {
                 s.spawn(|| {
                     let mut out = Vec::new();
                     while let Some(&(e, seed)) = jobs.get(next.fetch_add(1, Ordering::Relaxed)) {
-                        out.push(e.run_span(seed, 1.0, Eq18Span::Window).expect("the presets run"));
+                        out.push(e.run_span(seed, 1.0, Eq18Span::Window, setting).expect("the presets run"));
                     }
                     out
                 })
@@ -37,15 +38,17 @@ fn run_all(jobs: &[(Experiment, u64)]) -> Results {
 }
 
 /// Seeds 1–10 of §3.1 (`eq16`, nested and flat) and §3.3 (transfer and
-/// scratch), trained once for all the tests below.
+/// scratch) with the paper's algorithm, trained once for all the tests below.
 fn results() -> &'static Results {
     static RESULTS: OnceLock<Results> = OnceLock::new();
-    RESULTS.get_or_init(|| {
-        // Routes only feeds claim 7, which has its own (ignored) test.
-        let order = Experiment::HEAVIEST_FIRST.into_iter().filter(|&e| e != Experiment::Routes);
-        let jobs: Vec<_> = order.flat_map(|e| SEEDS.map(move |s| (e, s))).collect();
-        run_all(&jobs)
-    })
+    RESULTS.get_or_init(|| train(Setting::PaperLiteral))
+}
+
+fn train(setting: Setting) -> Results {
+    // Routes only feeds claim 7, which has its own (ignored) test.
+    let order = Experiment::HEAVIEST_FIRST.into_iter().filter(|&e| e != Experiment::Routes);
+    let jobs: Vec<_> = order.flat_map(|e| SEEDS.map(move |s| (e, s))).collect();
+    run_all(&jobs, setting)
 }
 
 /// Asserts that `claim` meets its pass rate in `r`, counted over `total`
@@ -148,7 +151,33 @@ fn nested_gets_near_the_optimum_and_flat_does_not() {
 #[ignore = "claim 7 (§3.2) does not emerge: 0/20 seeds, see README Fidelity notes"]
 fn routes_to_positions_4_and_14_are_sometimes_built_on_position_9() {
     let jobs: Vec<_> = (1..=20).map(|s| (Experiment::Routes, s)).collect();
-    assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs), 20);
+    assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs, Setting::PaperLiteral), 20);
+}
+
+/// The recommended learner (diameter start values, crystallisation) on the
+/// paper's experiments: every claim holds at the same rate but claim 2, the
+/// order of mastery, which is an effect of the paper's optimistic start
+/// values (with Q starting below the true values the find-panel skills are
+/// mastered as early as the spatial ones: measured 0–3 of 10 seeds, README
+/// "Learning that scales"). Claim 2's row is printed, not asserted.
+#[test]
+fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
+    let r = train(Setting::Recommended);
+    for claim in &CLAIMS {
+        if claim.check == claims::ROUTES_ON_9.check {
+            continue;
+        }
+        if claim.check == claims::SPATIAL_FIRST.check {
+            let row = claim.row(&r);
+            println!(
+                "claim {} (not asserted): {}: {}/{}; {}",
+                row.claim, row.check, row.passed, row.total, row.measured
+            );
+            continue;
+        }
+        let total = claim.row(results()).total;
+        assert_claim(claim, &r, total);
+    }
 }
 
 #[test]

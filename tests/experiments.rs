@@ -59,7 +59,7 @@ fn claims_table_does_not_depend_on_the_order_records_arrive_in() {
     let mut records = Vec::new();
     for e in Experiment::ALL {
         for &s in &seeds {
-            records.push(e.run(s, SCALE).unwrap());
+            records.push(e.run(s, SCALE, nestedq::config::Setting::PaperLiteral).unwrap());
         }
     }
     let forward = claims::rows(&Results::collect(records.clone()));

@@ -48,35 +48,37 @@ fn world() -> impl Strategy<Value = WorldConfig> {
             any::<u32>(),
             proptest::collection::vec(0..cells, 0..=cells.min(12) as usize),
         )
-            .prop_map(move |(start, mut configurations, lights, switching, after_completion, initial, walls)| {
-                // Names must be unique: keep the generated text, add the index.
-                for (i, c) in configurations.iter_mut().enumerate() {
-                    c.name.push_str(&i.to_string());
-                }
-                // Walls: never on the start or a panel, each once; none at
-                // all if they would cut a panel off from the start.
-                let mut walls: Vec<u32> = walls
-                    .into_iter()
-                    .filter(|&c| c != start && !configurations.iter().any(|k| k.panels.iter().any(|p| p.cell == c)))
-                    .collect();
-                walls.sort_unstable();
-                walls.dedup();
-                let mut world = WorldConfig {
-                    width,
-                    height,
-                    start,
-                    initial_configuration: initial % configurations.len() as u32,
-                    configurations,
-                    lights,
-                    switching,
-                    after_completion,
-                    walls,
-                };
-                if world.validate().is_err() {
-                    world.walls.clear();
-                }
-                world
-            })
+            .prop_map(
+                move |(start, mut configurations, lights, switching, after_completion, initial, walls)| {
+                    // Names must be unique: keep the generated text, add the index.
+                    for (i, c) in configurations.iter_mut().enumerate() {
+                        c.name.push_str(&i.to_string());
+                    }
+                    // Walls: never on the start or a panel, each once; none at
+                    // all if they would cut a panel off from the start.
+                    let mut walls: Vec<u32> = walls
+                        .into_iter()
+                        .filter(|&c| c != start && !configurations.iter().any(|k| k.panels.iter().any(|p| p.cell == c)))
+                        .collect();
+                    walls.sort_unstable();
+                    walls.dedup();
+                    let mut world = WorldConfig {
+                        width,
+                        height,
+                        start,
+                        initial_configuration: initial % configurations.len() as u32,
+                        configurations,
+                        lights,
+                        switching,
+                        after_completion,
+                        walls,
+                    };
+                    if world.validate().is_err() {
+                        world.walls.clear();
+                    }
+                    world
+                },
+            )
     })
 }
 
@@ -113,9 +115,10 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 Just(InitialQ::Diameter),
                 (-MAX_INITIAL_Q..=MAX_INITIAL_Q).prop_map(InitialQ::Value)
             ],
-            proptest::option::of((2u32..=300, 0.0..=100.0, 0.0..=100.0, 0.0..=1.0).prop_map(
-                |(window, improve, reopen, fade)| Crystallise { window, improve, reopen, fade },
-            )),
+            proptest::option::of(
+                (2u32..=300, 0.0..=100.0, 0.0..=100.0, 0.0..=1.0)
+                    .prop_map(|(window, improve, reopen, fade)| Crystallise { window, improve, reopen, fade }),
+            ),
         ),
     )
         .prop_map(

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::claims::{self, Mastery};
-use crate::config::{Config, LearnerKind};
+use crate::config::{Config, LearnerKind, Setting};
 use crate::error::ConfigError;
 use crate::history::Point;
 use crate::inspect::{self, Structure};
@@ -49,7 +49,7 @@ impl Experiment {
 
     /// The experiment's configuration for `seed`, each phase's length scaled
     /// by `scale` (1 = the preset's default, at least one step per phase).
-    pub fn config(self, seed: u64, scale: f64) -> Config {
+    pub fn config(self, seed: u64, scale: f64, setting: Setting) -> Config {
         let preset = match self {
             Experiment::Eq16 | Experiment::Flat => "eq16",
             Experiment::Routes => "routes",
@@ -58,6 +58,7 @@ impl Experiment {
         };
         let mut c = presets::preset(preset).expect("the presets exist");
         c.seed = seed;
+        c.learner = setting.apply(&c.learner);
         if self == Experiment::Flat {
             c.learner.kind = LearnerKind::Flat;
         }
@@ -68,14 +69,14 @@ impl Experiment {
     }
 
     /// Runs one seed as the report does (the whole `eq18` phase).
-    pub fn run(self, seed: u64, scale: f64) -> Result<Record, ConfigError> {
-        self.run_span(seed, scale, Eq18Span::Phase)
+    pub fn run(self, seed: u64, scale: f64, setting: Setting) -> Result<Record, ConfigError> {
+        self.run_span(seed, scale, Eq18Span::Phase, setting)
     }
 
     /// Runs one seed, training `span` of the `eq18` phase in the transfer and
     /// scratch experiments (the others have no such phase).
-    pub fn run_span(self, seed: u64, scale: f64, span: Eq18Span) -> Result<Record, ConfigError> {
-        let c = self.config(seed, scale);
+    pub fn run_span(self, seed: u64, scale: f64, span: Eq18Span, setting: Setting) -> Result<Record, ConfigError> {
+        let c = self.config(seed, scale, setting);
         Ok(match self {
             Experiment::Eq16 => Record::Eq16(Box::new(run_eq16(&c)?)),
             Experiment::Flat => Record::Flat(Box::new(run_flat(&c)?)),
@@ -331,7 +332,7 @@ impl Results {
         let mut records = Vec::new();
         for e in Experiment::ALL {
             for &s in seeds {
-                records.push(e.run(s, scale)?);
+                records.push(e.run(s, scale, Setting::PaperLiteral)?);
             }
         }
         Ok(Results::collect(records))
@@ -344,7 +345,7 @@ mod tests {
 
     #[test]
     fn chunked_runs_cover_every_step_once() {
-        let c = Experiment::Eq16.config(1, 0.001);
+        let c = Experiment::Eq16.config(1, 0.001, Setting::PaperLiteral);
         let mut sim = Simulation::new(&c).unwrap();
         let mut curve = Vec::new();
         run_recording(&mut sim, 1_005, 100, &mut curve);
@@ -355,12 +356,12 @@ mod tests {
 
     #[test]
     fn the_window_alone_measures_what_the_whole_phase_does() {
-        let c = Experiment::Transfer.config(3, 0.01);
+        let c = Experiment::Transfer.config(3, 0.01, Setting::PaperLiteral);
         let (w, p) = (run_transfer(&c, Eq18Span::Window).unwrap(), run_transfer(&c, Eq18Span::Phase).unwrap());
         assert_eq!((w.window_reward, w.keeps_find_blue), (p.window_reward, p.keeps_find_blue));
         assert_eq!(w.reward[..], p.reward[..w.reward.len()]);
         assert!(w.reward.len() < p.reward.len());
-        let c = Experiment::Scratch.config(3, 0.01);
+        let c = Experiment::Scratch.config(3, 0.01, Setting::PaperLiteral);
         let (w, p) = (run_scratch(&c, Eq18Span::Window).unwrap(), run_scratch(&c, Eq18Span::Phase).unwrap());
         assert_eq!(w.window_reward, p.window_reward);
     }

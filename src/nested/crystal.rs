@@ -119,7 +119,13 @@ impl Crystal {
 
     /// Checks state loaded from a snapshot: one entry per skill, scales in
     /// [0, 1], counts within a window, finite sums, a bounded ordered log.
-    pub(crate) fn check(&self, field: &str, skills: usize, rule: &Crystallise, steps: u64) -> Result<(), crate::ConfigError> {
+    pub(crate) fn check(
+        &self,
+        field: &str,
+        skills: usize,
+        rule: &Crystallise,
+        steps: u64,
+    ) -> Result<(), crate::ConfigError> {
         use crate::error::{ConfigError, check_finite, check_int, check_len, check_range};
         for (name, len) in [
             ("scale", self.scale.len()),
@@ -146,7 +152,10 @@ impl Crystal {
         for (i, e) in self.log.iter().enumerate() {
             check_int(&format!("{field}.log[{i}].skill"), e.skill as usize, 0, skills - 1)?;
             if e.step < last || e.step > steps {
-                return Err(ConfigError::new(format!("{field}.log[{i}].step"), "events must be in order, up to the step count"));
+                return Err(ConfigError::new(
+                    format!("{field}.log[{i}].step"),
+                    "events must be in order, up to the step count",
+                ));
             }
             last = e.step;
         }

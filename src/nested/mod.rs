@@ -19,13 +19,13 @@ use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::choices::{Choice, PRIMITIVES};
-use crystal::Crystal;
 use crate::config::LearnerConfig;
 use crate::explore::Recency;
 use crate::rules::RuleSet;
 use crate::select;
 use crate::stats::Stats;
 use crate::world::{Layout, StateId, Transition, World};
+use crystal::Crystal;
 
 /// Learned values: Q^f(x, u) for every skill, B^u(x) for every choice, and the
 /// exploration counts.

@@ -242,7 +242,10 @@ impl WorldConfig {
                     if reach[p.cell as usize].is_none() {
                         return Err(ConfigError::new(
                             format!("world.configurations[{i}].panels[{j}].cell"),
-                            format!("cell {} cannot be reached from the start cell {} past the walls", p.cell, self.start),
+                            format!(
+                                "cell {} cannot be reached from the start cell {} past the walls",
+                                p.cell, self.start
+                            ),
                         ));
                     }
                 }

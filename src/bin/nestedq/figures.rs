@@ -511,7 +511,7 @@ fn transfer(dir: &Path, r: &Results) -> Res<Figure> {
 
 /// The optimum of `eq18` as a reference line.
 fn eq18_optimum() -> Vec<(String, f64)> {
-    let c = Experiment::Scratch.config(1, 1.0);
+    let c = Experiment::Scratch.config(1, 1.0, nestedq::config::Setting::PaperLiteral);
     nestedq::optimum::optimal_reward_per_step(&c.world, &c.phases[0].rules)
         .ok()
         .map(|o| (format!("optimum {o:.3}"), o))

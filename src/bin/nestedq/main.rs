@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use nestedq::config::{Config, LearnerKind};
+use nestedq::config::{Config, LearnerKind, Setting};
 use nestedq::inspect;
 use nestedq::presets::{self, PRESETS};
 use nestedq::summary::{self, RunSummary};
@@ -48,6 +48,26 @@ struct Experiment {
     /// Which learner.
     #[arg(long, value_enum)]
     learner: Option<LearnerArg>,
+    /// The learner's version-2 fields: paper-literal (Q from 0, exploration
+    /// never fades; the presets' setting) or recommended (diameter start
+    /// values, crystallisation) [default: the configuration's].
+    #[arg(long, value_enum)]
+    setting: Option<SettingArg>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SettingArg {
+    PaperLiteral,
+    Recommended,
+}
+
+impl SettingArg {
+    fn setting(self) -> Setting {
+        match self {
+            SettingArg::PaperLiteral => Setting::PaperLiteral,
+            SettingArg::Recommended => Setting::Recommended,
+        }
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -115,6 +135,9 @@ enum Command {
         /// 0.02 = a quick smoke run); recorded in the report. In (0, 10].
         #[arg(long, default_value_t = 1.0, value_parser = parse_scale)]
         steps_scale: f64,
+        /// The learner setting every experiment runs with (recorded in the report).
+        #[arg(long, value_enum, default_value = "paper-literal")]
+        setting: SettingArg,
     },
     /// Run the cross product of settings × seeds, one JSON line per run (the
     /// `run --json` object plus `index`, `of` and `settings`).
@@ -183,6 +206,11 @@ impl Experiment {
         }
         if let Some(steps) = self.steps {
             share_steps(&mut config, steps);
+        }
+        if let Some(s) = self.setting {
+            // The setting's fields need version 2; upgrading is lossless.
+            config = config.upgraded();
+            config.learner = s.setting().apply(&config.learner);
         }
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)
@@ -261,10 +289,10 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Reproduce { seeds, out, steps_scale } => {
+        Command::Reproduce { seeds, out, steps_scale, setting } => {
             let args: Vec<String> = std::env::args().skip(1).collect();
             let command = format!("nestedq {}", args.join(" "));
-            reproduce::run(reproduce::Args { seeds, out, steps_scale, command })
+            reproduce::run(reproduce::Args { seeds, out, steps_scale, setting: setting.setting(), command })
         }
         Command::Sweep { experiment, sets, seeds, shard, out } => {
             let base = experiment.config()?;

@@ -2,6 +2,7 @@
 //! trace tables of a typical seed with the shape counts over all seeds, the
 //! figures, the optimum of each task, and how the report was produced.
 
+use nestedq::config::Setting;
 use nestedq::experiments::claims::{self, ClaimRow};
 use nestedq::experiments::runs::{Experiment, Results};
 use nestedq::experiments::{aggregate, reference};
@@ -15,6 +16,7 @@ pub struct Provenance {
     pub commit: Option<String>,
     pub seeds: u64,
     pub steps_scale: f64,
+    pub setting: Setting,
 }
 
 fn cell(s: &str) -> String {
@@ -131,9 +133,10 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
     s.push_str("## How this report was produced\n\n");
     s.push_str(&format!("```sh\n{}\n```\n\n", p.command));
     s.push_str(&format!(
-        "- nestedq {}{}\n- seeds 1–{}; step counts scaled by {} (`--steps-scale`; 1 = the presets' defaults)\n- every random draw comes from the run's seed; seeds run in parallel and the records are sorted by seed before aggregating, so any thread count gives this same report\n\n",
+        "- nestedq {}{}\n- learner setting: {} (`--setting`)\n- seeds 1–{}; step counts scaled by {} (`--steps-scale`; 1 = the presets' defaults)\n- every random draw comes from the run's seed; seeds run in parallel and the records are sorted by seed before aggregating, so any thread count gives this same report\n\n",
         p.version,
         p.commit.as_deref().map_or(String::new(), |c| format!(", commit {c}")),
+        p.setting.name(),
         p.seeds,
         p.steps_scale
     ));
@@ -142,7 +145,7 @@ pub fn markdown(r: &Results, rows: &[ClaimRow], figures: &[Figure], typical: Opt
         s.push_str(&format!(
             "<details><summary>{}</summary>\n\n```json\n{}\n```\n\n</details>\n\n",
             e.name(),
-            e.config(1, p.steps_scale).to_json()
+            e.config(1, p.steps_scale, p.setting).to_json()
         ));
     }
     s

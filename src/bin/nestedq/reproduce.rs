@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
+use nestedq::config::Setting;
 use nestedq::experiments::runs::{Experiment, Record, Results};
 use nestedq::experiments::{aggregate, claims};
 use rayon::prelude::*;
@@ -16,6 +17,7 @@ pub struct Args {
     pub seeds: u64,
     pub out: PathBuf,
     pub steps_scale: f64,
+    pub setting: Setting,
     /// The command line as typed, for the report.
     pub command: String,
 }
@@ -51,7 +53,7 @@ pub fn run(a: Args) -> Result<(), String> {
     let records: Vec<Record> = jobs
         .par_iter()
         .map(|&(e, seed)| {
-            let r = e.run(seed, a.steps_scale);
+            let r = e.run(seed, a.steps_scale, a.setting);
             bar(e).inc(1);
             r
         })
@@ -72,6 +74,7 @@ pub fn run(a: Args) -> Result<(), String> {
         commit: commit(),
         seeds: a.seeds,
         steps_scale: a.steps_scale,
+        setting: a.setting,
     };
     let md = report::markdown(&results, &rows, &figures, typical, &prov);
     let index = a.out.join("index.md");
