@@ -1,18 +1,40 @@
-//! The paper's experiments as named configurations (docs/DESIGN.md §2).
+//! The paper's experiments as named configurations (docs/DESIGN.md §2), and
+//! `rooms`, a larger world beyond the paper's.
 
 use crate::config::{CONFIG_VERSION, Config, LearnerConfig, Phase};
 use crate::error::ConfigError;
 use crate::rules::{Completion, Rule, RuleSet};
-use crate::world::{Configuration, Floor, Light, Placement, WorldConfig};
+use crate::world::{Colour, Configuration, Floor, Light, Panel, Placement, WorldConfig};
 
-/// Every preset name, in the order the paper introduces them.
-pub const PRESETS: [&str; 5] = ["eq16", "eq17", "eq18", "routes", "transfer"];
+/// Every preset name, in the order the paper introduces them, then `rooms`.
+pub const PRESETS: [&str; 6] = ["eq16", "eq17", "eq18", "routes", "transfer", "rooms"];
 
 /// Default training steps per phase: enough for the claims each preset backs
 /// (measured over 20 seeds, see README "Fidelity notes").
 pub const EQ_STEPS: u64 = 1_000_000;
 pub const ROUTES_STEPS: u64 = 300_000;
 pub const TRANSFER_PHASE_STEPS: u64 = 1_000_000;
+/// `rooms`: long enough for the recommended learner (README "Learning that scales").
+pub const ROOMS_STEPS: u64 = 2_000_000;
+
+/// The `rooms` world: 8 × 8 split by a wall down column 4 with one doorway
+/// (cell 28, row 3); the animat starts top-left (56) and both panels are in
+/// the other room, at the right-hand corners (7 and 63), so every search
+/// passes the doorway. World1 has green at 7, World2 blue.
+pub fn rooms_world() -> WorldConfig {
+    let panels = |at7, at63| vec![Panel { cell: 7, colour: at7 }, Panel { cell: 63, colour: at63 }];
+    WorldConfig {
+        width: 8,
+        height: 8,
+        start: 56,
+        configurations: vec![
+            Configuration { name: "World1".into(), panels: panels(Colour::Green, Colour::Blue) },
+            Configuration { name: "World2".into(), panels: panels(Colour::Blue, Colour::Green) },
+        ],
+        walls: (0..8).filter(|&row| row != 3).map(|row| row * 8 + 4).collect(),
+        ..WorldConfig::default()
+    }
+}
 
 fn colour_rule(light: Light, floor: Floor, reward: f64) -> Rule {
     Rule { light: Some(light), floor: Some(floor), position: None, reward, completes: false }
@@ -79,6 +101,10 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
             vec![phase("routes", ROUTES_STEPS, routes())]
         }
         "transfer" => vec![phase("eq17", TRANSFER_PHASE_STEPS, eq17()), phase("eq18", TRANSFER_PHASE_STEPS, eq18())],
+        "rooms" => {
+            world = rooms_world();
+            vec![phase("rooms", ROOMS_STEPS, eq16())]
+        }
         _ => {
             return Err(ConfigError::new(
                 "preset",
@@ -91,7 +117,9 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
         preset: Some(name.into()),
         seed: 1,
         world,
-        learner: LearnerConfig::paper_literal(),
+        // The paper's experiments run the paper's algorithm; `rooms` is
+        // beyond the paper and runs the recommended learner.
+        learner: if name == "rooms" { LearnerConfig::recommended() } else { LearnerConfig::paper_literal() },
         phases,
     })
 }
