@@ -33,6 +33,13 @@ fn native_checksums_match_the_constants_the_browser_is_held_to() {
     assert_eq!(nested, EQ16_SEED7_20K, "got {nested:#018x}");
     let flat = checksum("transfer", 3, LearnerKind::Flat, 20_000);
     assert_eq!(flat, FLAT_TRANSFER_SEED3_20K, "got {flat:#018x}");
+    // Version 2: walls, diameter start values and crystallisation.
+    let mut c = presets::preset("rooms").unwrap();
+    c.seed = 7;
+    let mut sim = Simulation::new(&Config::from_json(&c.to_json()).unwrap()).unwrap();
+    sim.run(20_000);
+    let rooms = sim.checksum();
+    assert_eq!(rooms, ROOMS_SEED7_20K, "got {rooms:#018x}");
 }
 
 #[test]

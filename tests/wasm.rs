@@ -16,6 +16,17 @@ fn preset(name: &str, seed: u64) -> String {
     c.to_string()
 }
 
+/// The preset as a version-1 document (the paper-literal learner, no walls),
+/// which the checksums of tests/common/checksums.rs were taken from.
+fn version_1(name: &str, seed: u64) -> String {
+    let mut c: serde_json::Value = serde_json::from_str(&preset(name, seed)).unwrap();
+    c["version"] = 1.into();
+    for (section, field) in [("learner", "initial_q"), ("learner", "crystallise"), ("world", "walls")] {
+        c[section].as_object_mut().unwrap().remove(field);
+    }
+    c.to_string()
+}
+
 fn get(v: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(v, &key.into()).unwrap()
 }
@@ -26,12 +37,16 @@ fn message(e: JsValue) -> String {
 
 #[wasm_bindgen_test]
 fn the_same_seed_gives_the_native_checksum() {
-    let mut p = Playground::new(&preset("eq16", 7)).unwrap();
+    let mut p = Playground::new(&version_1("eq16", 7)).unwrap();
     p.run(20_000);
     assert_eq!(p.steps(), 20_000.0);
     assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
 
-    let mut c: serde_json::Value = serde_json::from_str(&preset("transfer", 3)).unwrap();
+    let mut r = Playground::new(&preset("rooms", 7)).unwrap();
+    r.run(20_000);
+    assert_eq!(r.checksum(), format!("{ROOMS_SEED7_20K:016x}"));
+
+    let mut c: serde_json::Value = serde_json::from_str(&version_1("transfer", 3)).unwrap();
     c["learner"]["kind"] = "flat".into();
     let mut f = Playground::new(&c.to_string()).unwrap();
     f.run(12_345);
