@@ -92,7 +92,7 @@ impl Crystal {
             if mean < prev - rule.reopen * se {
                 reopened = before < 1.0;
                 self.scale[skill] = 1.0;
-            } else if mean < prev + rule.improve * se {
+            } else if mean <= prev + rule.improve * se {
                 self.scale[skill] *= rule.fade;
             }
             let kind = if reopened {
@@ -173,5 +173,85 @@ impl Crystal {
     /// Whether skill `skill` is crystallised now.
     pub fn crystallised(&self, skill: usize) -> bool {
         self.scale[skill] <= CRYSTALLISED
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RULE: Crystallise = Crystallise { window: 4, improve: 1.0, reopen: 4.0, fade: 0.5 };
+
+    /// Feeds one window of returns `rs` to skill 0.
+    fn window(c: &mut Crystal, rs: [f64; 4], step: u64) -> bool {
+        rs.iter().fold(false, |re, &r| c.record(0, r, step, &RULE) | re)
+    }
+
+    #[test]
+    fn returns_that_stop_improving_fade_the_scale_once_per_window() {
+        let mut c = Crystal::new(2);
+        window(&mut c, [-5.0, -6.0, -5.0, -6.0], 10);
+        assert_eq!(c.scale[0], 1.0, "the first window has nothing to compare with");
+        window(&mut c, [-5.0, -6.0, -5.0, -6.0], 20);
+        assert_eq!(c.scale[0], 0.5);
+        window(&mut c, [-6.0, -5.0, -6.0, -5.0], 30);
+        assert_eq!(c.scale[0], 0.25);
+        assert_eq!(c.scale[1], 1.0, "another skill is untouched");
+    }
+
+    #[test]
+    fn returns_still_improving_keep_the_scale() {
+        let mut c = Crystal::new(1);
+        for (k, m) in [-20.0, -15.0, -10.0, -5.0].into_iter().enumerate() {
+            window(&mut c, [m - 0.5, m + 0.5, m - 0.5, m + 0.5], k as u64);
+        }
+        assert_eq!(c.scale[0], 1.0);
+    }
+
+    #[test]
+    fn a_drop_re_opens_a_crystallised_skill_and_both_are_logged() {
+        let mut c = Crystal::new(1);
+        let flat = [-5.0, -5.5, -5.0, -5.5];
+        let mut step = 0;
+        while !c.crystallised(0) {
+            step += 100;
+            assert!(!window(&mut c, flat, step), "re-opened while flat");
+        }
+        assert_eq!(c.log.back().map(|e| e.kind), Some(EventKind::Crystallised));
+        assert!(window(&mut c, [-30.0, -31.0, -30.0, -31.0], step + 100), "the drop did not re-open");
+        assert_eq!(c.scale[0], 1.0);
+        assert_eq!(c.reopened[0], 1);
+        let last = c.log.back().unwrap();
+        assert_eq!((last.kind, last.step, last.skill), (EventKind::Reopened, step + 100, 0));
+    }
+
+    #[test]
+    fn a_small_drop_within_the_noise_does_not_re_open() {
+        let mut c = Crystal::new(1);
+        window(&mut c, [-5.0, -7.0, -5.0, -7.0], 1);
+        window(&mut c, [-5.0, -7.0, -5.0, -7.0], 2);
+        assert_eq!(c.scale[0], 0.5);
+        // Mean −6.5 against −6: s = √(0.25 + 0.25) ≈ 0.71, a drop of 0.7 s.
+        assert!(!window(&mut c, [-6.0, -7.0, -6.0, -7.0], 3));
+        assert_eq!(c.scale[0], 0.25);
+    }
+
+    #[test]
+    fn the_log_keeps_only_the_newest_events() {
+        let mut c = Crystal::new(1);
+        let mut step = 0;
+        for _ in 0..LOG_LEN + 10 {
+            while !c.crystallised(0) {
+                step += 1;
+                window(&mut c, [-5.0, -5.5, -5.0, -5.5], step);
+            }
+            step += 1;
+            window(&mut c, [-50.0, -51.0, -50.0, -51.0], step);
+            step += 1;
+            window(&mut c, [-5.0, -5.5, -5.0, -5.5], step);
+        }
+        assert_eq!(c.log.len(), LOG_LEN);
+        assert!(c.log.iter().zip(c.log.iter().skip(1)).all(|(a, b)| a.step <= b.step));
+        assert_eq!(c.reopened[0] as usize, LOG_LEN + 10);
     }
 }

@@ -1,0 +1,135 @@
+//! Configuration versions: what was shared before version 2 replays bit for
+//! bit (tests/fixtures/v1/, written by the engine before version 2), and a
+//! version-2 document fills what it leaves out with the recommended learner.
+
+use nestedq::config::{CONFIG_VERSION, Config, InitialQ, LearnerConfig, Setting};
+use nestedq::snapshot::Snapshot;
+use nestedq::{Simulation, link, presets};
+
+include!("common/checksums.rs");
+
+const V1_LINK: &str = include_str!("fixtures/v1/eq16-seed7.link");
+const V1_SNAPSHOT: &str = include_str!("fixtures/v1/corridor-500-steps.snapshot.json");
+
+fn phases() -> &'static str {
+    r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#
+}
+
+#[test]
+fn a_link_made_before_version_2_replays_bit_for_bit() {
+    let c = link::decode(V1_LINK).unwrap();
+    assert_eq!(c.version, 1);
+    assert_eq!(c.learner.setting(), Some(Setting::PaperLiteral));
+    let mut sim = Simulation::new(&c).unwrap();
+    sim.run(20_000);
+    assert_eq!(sim.checksum(), EQ16_SEED7_20K, "got {:#018x}", sim.checksum());
+}
+
+#[test]
+fn a_snapshot_saved_before_version_2_loads_and_continues_bit_for_bit() {
+    let snap = Snapshot::from_json(V1_SNAPSHOT).unwrap();
+    // Nothing about it changed: it is written back byte for byte.
+    assert_eq!(snap.to_json(), V1_SNAPSHOT.trim_end());
+    let mut sim = snap.simulation;
+    assert_eq!(sim.config().version, 1);
+    sim.run(500);
+    assert_eq!(sim.checksum(), 0x452f_5409_5d39_cff8, "got {:#018x}", sim.checksum());
+}
+
+#[test]
+fn a_version_2_document_that_leaves_a_learner_field_out_gets_the_recommended_value() {
+    let c = Config::from_json(&format!(r#"{{"version": 2, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    let c =
+        Config::from_json(&format!(r#"{{"version": 2, "learner": {{"initial_q": "zero"}}, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner.initial_q, InitialQ::Zero);
+    assert_eq!(c.learner.crystallise, LearnerConfig::recommended().crystallise);
+    let c =
+        Config::from_json(&format!(r#"{{"version": 2, "learner": {{"crystallise": null}}, {}}}"#, phases())).unwrap();
+    assert_eq!((c.learner.initial_q, c.learner.crystallise), (InitialQ::Diameter, None));
+    // A version-1 document gets the paper's learner.
+    let c = Config::from_json(&format!(r#"{{"version": 1, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::paper_literal());
+}
+
+#[test]
+fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
+    for (field, json) in [
+        ("learner.initial_q", r#""learner": {"initial_q": -5}"#),
+        ("learner.crystallise", r#""learner": {"crystallise": {"window": 50}}"#),
+        ("world.walls", r#""world": {"walls": [3]}"#),
+    ] {
+        let e = Config::from_json(&format!(r#"{{"version": 1, {json}, {}}}"#, phases())).unwrap_err();
+        assert_eq!(e.field, field, "{e:?}");
+        assert!(e.message.contains("version 2"), "{e:?}");
+    }
+    let e = Config::from_json(&format!(r#"{{{}}}"#, phases())).unwrap_err();
+    assert_eq!(e.field, "version");
+}
+
+#[test]
+fn a_configuration_is_written_as_version_2_with_every_learner_field_so_it_reads_back_the_same() {
+    let c = presets::preset("eq16").unwrap();
+    assert_eq!(c.version, CONFIG_VERSION);
+    let text = c.to_json();
+    assert!(text.contains(r#""version": 2"#), "{text}");
+    assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
+    assert_eq!(Config::from_json(&text).unwrap(), c);
+    assert_eq!(link::decode(&link::encode(&c)).unwrap(), c);
+}
+
+#[test]
+fn bad_version_2_learner_values_are_refused_naming_the_field() {
+    for (json, field, mentions) in [
+        (r#"{"initial_q": "warm"}"#, "learner.initial_q", "diameter"),
+        (r#"{"initial_q": 1e9}"#, "learner.initial_q", "[-1000000, 1000000]"),
+        (r#"{"crystallise": {"window": 1}}"#, "learner.crystallise.window", "[2, 1000000]"),
+        (r#"{"crystallise": {"fade": 1.5}}"#, "learner.crystallise.fade", "[0, 1]"),
+        (r#"{"crystallise": {"reopen": -1}}"#, "learner.crystallise.reopen", "[0, 100]"),
+        (r#"{"crystallise": {"windows": 3}}"#, "learner.crystallise", "windows"),
+    ] {
+        let e = Config::from_json(&format!(r#"{{"version": 2, "learner": {json}, {}}}"#, phases())).unwrap_err();
+        assert!(e.field.starts_with(field), "{json}: {e:?}");
+        assert!(e.message.contains(mentions), "{json}: {e:?}");
+    }
+}
+
+#[test]
+fn the_diameter_start_value_scales_with_the_costs_the_rewards_and_the_world() {
+    // Paper world: D = 5 + 3 − 2 = 6, C + R_FEAT + 1 = 3: −3·(1 − 0.9⁶)/0.1.
+    let paper = presets::preset("eq16").unwrap();
+    let want = -3.0 * (1.0 - 0.9f64.powi(6)) / 0.1;
+    assert!((InitialQ::Diameter.value(&paper) - want).abs() < 1e-12);
+    // rooms: the wall lengthens the longest shortest path beyond 8 + 8 − 2.
+    let rooms = presets::preset("rooms").unwrap();
+    assert!(rooms.world.diameter() > 14, "diameter {}", rooms.world.diameter());
+    let mut cheap = paper.clone();
+    cheap.learner.cost = 0.0;
+    assert!(InitialQ::Diameter.value(&cheap) > InitialQ::Diameter.value(&paper));
+}
+
+#[test]
+fn a_version_2_snapshot_round_trips_with_its_crystallisation_state_and_bad_state_is_refused() {
+    // A small world, so every mask of the snapshot fits serde_json's numbers
+    // (the test edits it as a JSON tree).
+    let text = r#"{"version": 2, "seed": 4, "world": {"width": 3, "height": 2, "start": 0, "walls": [1],
+        "configurations": [{"name": "W", "panels": [{"cell": 2, "colour": "blue"}]}], "lights": ["blue"]},
+        "phases": [{"name": "p", "steps": 100000, "rules": {"rules": [{"light": "blue", "floor": "blue", "reward": 2}]}}]}"#;
+    let mut sim = Simulation::new(&Config::from_json(text).unwrap()).unwrap();
+    sim.run(60_000);
+    let text = Snapshot::new(sim.clone(), None).to_json();
+    let mut back = Snapshot::from_json(&text).unwrap().simulation;
+    sim.run(1_000);
+    back.run(1_000);
+    assert_eq!(sim.checksum(), back.checksum(), "a version-2 snapshot continues exactly");
+
+    let mut tree: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let crystal = &mut tree["simulation"]["learner"]["Nested"]["tables"]["crystal"];
+    assert!(crystal.is_object(), "no crystallisation state in the snapshot");
+    crystal["scale"][3] = 2.0.into();
+    let e = Snapshot::from_json(&tree.to_string()).unwrap_err();
+    assert!(e.field.ends_with("crystal.scale[3]"), "{e:?}");
+    tree["simulation"]["learner"]["Nested"]["tables"].as_object_mut().unwrap().remove("crystal");
+    let e = Snapshot::from_json(&tree.to_string()).unwrap_err();
+    assert!(e.field.ends_with("tables.crystal"), "{e:?}");
+}
