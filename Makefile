@@ -93,11 +93,11 @@ fuzz-seeds: setup
 
 test-fuzz: setup-fuzz fuzz-seeds
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
-	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=65536 || exit 1; done
+	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=131072 || exit 1; done
 
 fuzz: setup-fuzz fuzz-seeds
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
-	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_RUNS) -max_len=65536 || exit 1; done
+	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_RUNS) -max_len=131072 || exit 1; done
 
 # Memory of a 10^8-step run, natively and in Chromium (README figures).
 bench-memory: wasm setup-npm setup-browser

@@ -1,10 +1,13 @@
 //! Writes seed inputs for the fuzz targets (fuzz/): every preset as a
-//! configuration and as a link, and small snapshots mid-run.
+//! configuration and as a link, small snapshots mid-run (version 2 with
+//! walls and crystallisation state too), and the version-1 link of
+//! tests/fixtures/v1/ (its snapshot, 97 KB, is the same format as `nested`).
 //! `cargo run --example fuzz_seeds -- fuzz/seeds` (the Makefile's `fuzz`).
 
 use std::fs;
 use std::path::Path;
 
+use nestedq::config::{Crystallise, InitialQ, LearnerConfig};
 use nestedq::snapshot::Snapshot;
 use nestedq::world::{Colour, Configuration, Panel, WorldConfig};
 use nestedq::{Simulation, link, presets};
@@ -39,6 +42,29 @@ fn main() -> std::io::Result<()> {
         sim.run(37);
         fs::write(out.join("snapshot").join(name), Snapshot::new(sim, None).to_json())?;
     }
+    // Version 2: a 2 × 2 world with a wall, the recommended learner with a
+    // short crystallisation window so its state is filled in.
+    config.world = WorldConfig {
+        width: 2,
+        height: 2,
+        walls: vec![1],
+        lights: vec![nestedq::world::Light::Blue],
+        configurations: vec![Configuration { name: "A".into(), panels: vec![Panel { cell: 3, colour: Colour::Blue }] }],
+        ..config.world.clone()
+    };
+    config.learner = LearnerConfig {
+        kind: nestedq::config::LearnerKind::Nested,
+        // A short start value keeps the snapshot small for the fuzzer.
+        initial_q: InitialQ::Value(-2.5),
+        crystallise: Some(Crystallise { window: 2, ..Crystallise::default() }),
+        ..LearnerConfig::recommended()
+    };
+    let mut sim = Simulation::new(&config).expect("a valid configuration");
+    sim.run(150);
+    fs::write(out.join("snapshot").join("nested-v2"), Snapshot::new(sim, None).to_json())?;
+    fs::write(out.join("config").join("walls-v2"), config.to_json())?;
+    fs::write(out.join("link").join("walls-v2"), link::encode(&config))?;
+    fs::write(out.join("link").join("v1"), include_str!("../tests/fixtures/v1/eq16-seed7.link"))?;
     println!("seeds written under {}", out.display());
     Ok(())
 }

@@ -14,8 +14,10 @@ pub const PRESETS: [&str; 6] = ["eq16", "eq17", "eq18", "routes", "transfer", "r
 pub const EQ_STEPS: u64 = 1_000_000;
 pub const ROUTES_STEPS: u64 = 300_000;
 pub const TRANSFER_PHASE_STEPS: u64 = 1_000_000;
-/// `rooms`: long enough for the recommended learner (README "Learning that scales").
-pub const ROOMS_STEPS: u64 = 2_000_000;
+/// `rooms`: as short as the recommended learner allows (10 of seeds 1–10
+/// within 0.05 of the optimum at 1 M steps, 5 of 10 at 500 k; README
+/// "Learning that scales").
+pub const ROOMS_STEPS: u64 = 1_000_000;
 
 /// The `rooms` world: 8 × 8 split by a wall down column 4 with one doorway
 /// (cell 28, row 3); the animat starts top-left (56) and both panels are in
