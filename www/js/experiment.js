@@ -175,9 +175,9 @@ export class Experiment extends EventTarget {
   /** The share link (configuration and seed) without the '#'. */
   link() { return this.handle.link(); }
 
-  /** The page's address with the experiment in its hash. */
+  /** The page's own address (origin and path, wherever it is served) with the experiment in its hash. */
   url() {
-    return location.href.split('#')[0] + '#' + this.link();
+    return location.origin + location.pathname + '#' + this.link();
   }
 
   updateHash() {
