@@ -44,9 +44,10 @@ setup-browser:
 	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || { \
 	  $(SUDO) apt-get update && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y chromium chromium-driver; }
 
-# The engine compiled to WebAssembly, with its JS glue, in www/pkg/.
+# The engine compiled to WebAssembly, with its JS glue, in www/pkg/ (with
+# the test hooks: the browser tests force a panic through them).
 wasm: setup-wasm
-	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
+	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features --features test-hooks
 	wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)
 
 play: wasm setup-npm

@@ -2,7 +2,11 @@
 //! here, and nothing else does. The page holds one opaque [`Playground`]
 //! handle over a [`Session`], which decides everything; this module only
 //! converts: configurations cross as JSON text (so errors name the field, as
-//! on the CLI), views as plain objects, bulk data as typed arrays.
+//! on the CLI), views as plain objects, bulk data as typed arrays. A panic
+//! hook installed at start-up puts a panic's message in the console and keeps
+//! it for the page ([`last_panic`]).
+
+use std::cell::RefCell;
 
 use js_sys::{Float64Array, Uint8Array};
 use serde::Serialize;
@@ -15,6 +19,35 @@ use crate::rules::RuleSet;
 use crate::session::Session;
 use crate::world::WorldConfig;
 use crate::{link, presets};
+
+thread_local! {
+    /// The message of the panic that stopped the engine, if one did.
+    static LAST_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Runs when the module is instantiated: a panic's message ("panicked at
+/// file:line:col:\nmessage") goes to the console and is kept for
+/// [`last_panic`]; the page sees only a trap ("unreachable") otherwise.
+#[wasm_bindgen(start)]
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = info.to_string();
+        web_sys::console::error_1(&JsValue::from_str(&format!("nestedq engine {message}")));
+        LAST_PANIC.with(|last| {
+            if let Ok(mut last) = last.try_borrow_mut() {
+                *last = Some(message);
+            }
+        });
+    }));
+}
+
+/// The message of the panic that stopped the engine (`undefined`: none).
+/// After a panic the instance is unusable (the handle that panicked stays
+/// borrowed), so the page stops and offers a reload.
+#[wasm_bindgen(js_name = lastPanic)]
+pub fn last_panic() -> Option<String> {
+    LAST_PANIC.with(|last| last.borrow().clone())
+}
 
 fn js_error(e: ConfigError) -> JsError {
     JsError::new(&e.to_string())
@@ -228,6 +261,18 @@ impl Playground {
     /// [`Session::checksum`] as 16 hex digits (the native build gives the same).
     pub fn checksum(&self) -> String {
         format!("{:016x}", self.0.checksum())
+    }
+}
+
+/// What only the browser tests use; `make site` does not build it.
+#[cfg(feature = "test-hooks")]
+#[wasm_bindgen]
+impl Playground {
+    /// Panics with `message` while the handle is borrowed, as a bug inside
+    /// [`Playground::run`] would.
+    #[wasm_bindgen(js_name = forcePanic)]
+    pub fn force_panic(&mut self, message: &str) {
+        panic!("{message}");
     }
 }
 

@@ -8,11 +8,21 @@
 //   'config'   the configuration was edited live (same handle);
 //   'reset'    the learner or the world was reset (same configuration);
 //   'flat'     the flat comparison was switched on or off;
-//   'placed'   the animat was put somewhere (cell, configuration, light).
+//   'placed'   the animat was put somewhere (cell, configuration, light);
+//   'panic'    the engine panicked: `panicked` holds its message, and every
+//              later call throws EnginePanic (the instance is unusable).
 // The URL hash follows 'rebuild' and 'config'.
 import * as nq from '../pkg/nestedq.js';
 
 export const DEFAULT_PRESET = 'eq16';
+
+/** Thrown by every call into the engine once it has panicked; its message is the panic's. */
+export class EnginePanic extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'EnginePanic';
+  }
+}
 
 /** The parts of the configuration `edit` changes. */
 const SECTIONS = ['rules', 'world', 'learner'];
@@ -24,13 +34,47 @@ export class Experiment extends EventTarget {
     this.handle = null;
     this.config = null;
     this.compareFlat = false;
+    /** The panic's message once the engine has panicked, else null. */
+    this.panicked = null;
+  }
+
+  // ---- Every call into the engine ---------------------------------------
+
+  /**
+   * Runs `call` (a call into the engine). A panic (the engine's hook kept its
+   * message) or any other trap (a WebAssembly.RuntimeError) leaves the
+   * instance unusable: the experiment keeps the message, emits 'panic' once
+   * and throws EnginePanic, now and at every later call. Other errors (the
+   * engine refusing bad input, naming the field) pass through unchanged.
+   */
+  engine(call) {
+    if (this.panicked !== null) throw new EnginePanic(this.panicked);
+    try {
+      return call();
+    } catch (e) {
+      const message = lastPanic() ?? (e instanceof WebAssembly.RuntimeError ? `the engine trapped: ${e.message}` : null);
+      if (message === null) throw e;
+      this.panicked = message;
+      this.emit('panic');
+      throw new EnginePanic(message);
+    }
+  }
+
+  /** `handle` with every method call going through engine(). */
+  guarded(handle) {
+    return new Proxy(handle, {
+      get: (target, key) => {
+        const v = Reflect.get(target, key);
+        return typeof v === 'function' ? (...args) => this.engine(() => v.apply(target, args)) : v;
+      },
+    });
   }
 
   // ---- New runs -------------------------------------------------------
 
   /** A fresh run of `config` (a JS object); throws the engine's error. */
   load(config) {
-    this.adopt(new nq.Playground(JSON.stringify(config)));
+    this.adopt(this.engine(() => new nq.Playground(JSON.stringify(config))));
   }
 
   loadPreset(name) {
@@ -39,20 +83,20 @@ export class Experiment extends EventTarget {
 
   /** Opens a share link; throws the engine's message if it is bad. */
   loadLink(hash) {
-    this.adopt(nq.Playground.fromLink(hash));
+    this.adopt(this.engine(() => nq.Playground.fromLink(hash)));
   }
 
   loadSnapshot(text) {
-    this.adopt(nq.Playground.fromSnapshot(text));
+    this.adopt(this.engine(() => nq.Playground.fromSnapshot(text)));
   }
 
   adopt(handle) {
     const old = this.handle;
-    this.handle = handle;
-    this.config = JSON.parse(handle.configJson());
-    this.compareFlat = handle.flatSteps() !== undefined;
+    this.handle = this.guarded(handle);
+    this.config = JSON.parse(this.handle.configJson());
+    this.compareFlat = this.handle.flatSteps() !== undefined;
     if (old) old.free();
-    if (this.wantFlat && !this.compareFlat && handle.isNested()) this.setCompareFlat(true);
+    if (this.wantFlat && !this.compareFlat && this.handle.isNested()) this.setCompareFlat(true);
     this.updateHash();
     this.emit('rebuild');
   }
@@ -187,13 +231,22 @@ export class Experiment extends EventTarget {
 
   // ---- The engine's facts, not tied to this run -------------------------
 
-  presetNames() { return nq.presetNames(); }
+  presetNames() { return this.engine(() => nq.presetNames()); }
   /** A preset's whole configuration as a JS object. */
-  presetConfig(name) { return JSON.parse(nq.presetJson(name)); }
+  presetConfig(name) { return JSON.parse(this.engine(() => nq.presetJson(name))); }
   /** A seed from the browser's entropy. */
-  freshSeed() { return nq.freshSeed(); }
+  freshSeed() { return this.engine(() => nq.freshSeed()); }
   /** The engine's bounds (max_side, max_seed, …). */
-  limits() { return nq.limits(); }
+  limits() { return this.engine(() => nq.limits()); }
+}
+
+/** The panic hook's message, if the engine panicked (null if it did not, or cannot say). */
+function lastPanic() {
+  try {
+    return nq.lastPanic() ?? null;
+  } catch {
+    return null;
+  }
 }
 
 /** Moves `config`'s start and rule positions into its grid and drops panels outside it (a valid size only: else the engine names the field). */

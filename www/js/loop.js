@@ -3,6 +3,8 @@
 // the steps fill a fixed time budget per frame (measured, in chunks of about
 // 1.5 ms), at the other speeds a fixed rate of steps per second.
 // Slicing never changes a run: run(a) then run(b) equals run(a + b).
+// After the engine panics ('panic') the loop stops for good.
+import { EnginePanic } from './experiment.js';
 
 export const SPEEDS = {
   slow: 4, // steps per second: every move can be followed
@@ -27,6 +29,12 @@ export class Runner extends EventTarget {
     this.pendingDone = null;
     this.last = performance.now();
     this.frames = 0; // animation frames since load (for the benchmark)
+    this.halted = false; // the engine panicked: no more steps, no more frames
+    experiment.addEventListener('panic', () => {
+      this.halted = true;
+      this.playing = false;
+      this.cancel();
+    });
     requestAnimationFrame((t) => this.frame(t));
   }
 
@@ -51,6 +59,7 @@ export class Runner extends EventTarget {
   /** One primitive step now (pauses first). */
   stepOnce() {
     this.pause();
+    if (this.halted) return;
     this.exp.run(1);
     this.dispatchEvent(new Event('advanced'));
     this.dispatchEvent(new Event('idle'));
@@ -83,6 +92,18 @@ export class Runner extends EventTarget {
   }
 
   frame(now) {
+    if (this.halted) return;
+    try {
+      this.advance(now);
+    } catch (e) {
+      if (e instanceof EnginePanic) return; // 'panic' has halted the loop
+      throw e;
+    }
+    requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** One frame: the steps owed, then the 'frame' event for the views. */
+  advance(now) {
     const dt = Math.min(now - this.last, 250);
     this.last = now;
     this.frames++;
@@ -110,7 +131,6 @@ export class Runner extends EventTarget {
     }
     if (ran > 0) this.dispatchEvent(new Event('advanced'));
     this.dispatchEvent(new CustomEvent('frame', { detail: now }));
-    requestAnimationFrame((t) => this.frame(t));
   }
 
   /** Runs chunks until the frame's budget is spent or `limit` steps ran. */

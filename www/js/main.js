@@ -4,10 +4,11 @@
 // contract they share: views/README.md).
 import init from '../pkg/nestedq.js';
 import { $ } from './dom.js';
-import { Experiment, DEFAULT_PRESET } from './experiment.js';
+import { Experiment, EnginePanic, DEFAULT_PRESET } from './experiment.js';
 import { Runner } from './loop.js';
 import { Curves } from './curves.js';
 import { Message } from './views/message.js';
+import { Panic } from './views/panic.js';
 import { WorldView } from './views/world.js';
 import { Controls } from './views/controls.js';
 import { Share } from './views/share.js';
@@ -28,12 +29,12 @@ const ANALYSIS_MS = 500;
 
 const message = new Message($('#message'));
 
-/** Runs `fn`, showing any error's message (which names the field) on the page. */
+/** Runs `fn`, showing any error's message (which names the field) on the page; an engine panic is the panic view's. */
 function report(fn) {
   try {
     return fn();
   } catch (e) {
-    message.error(e.message ?? String(e));
+    if (!(e instanceof EnginePanic)) message.error(e.message ?? String(e));
     return undefined;
   }
 }
@@ -46,6 +47,7 @@ try {
 }
 
 const exp = new Experiment();
+new Panic($('#panic'), { experiment: exp, freeze: [$('main')] });
 const runner = new Runner(exp);
 const curves = new Curves();
 const worldView = new WorldView($('#world'), { experiment: exp, curves, report });
@@ -113,6 +115,7 @@ runner.addEventListener('frame', (ev) => {
 
 /** Opens the experiment in the hash; a bad link says why and falls back to eq16. */
 function openFromHash() {
+  if (exp.panicked !== null) return;
   runner.pause();
   runner.cancel();
   const hash = location.hash;
