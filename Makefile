@@ -13,7 +13,7 @@ WASM_OUT := target/$(WASM_TARGET)/release/nestedq.wasm
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export CHROMEDRIVER ?= /usr/bin/chromedriver
 
-.PHONY: test lint play wasm run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
+.PHONY: test lint play wasm site setup-site bench-site run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
 
 # The toolchain is rustup's, pinned by rust-toolchain.toml (with rustfmt,
 # clippy and the wasm32 target); rustup installs it on first use.
@@ -50,6 +50,33 @@ wasm: setup-wasm
 	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features --features test-hooks
 	wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)
 
+# Debian's binaryen, for wasm-opt (make site).
+setup-site:
+	@command -v wasm-opt >/dev/null || { \
+	  $(SUDO) apt-get update && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y binaryen; }
+
+# The published page: a static folder site/ with what the page needs and
+# nothing the tests need (no test hooks, no .d.ts), for any static host, also
+# under a sub-path. The engine is built without the test hooks in its own
+# profile and shrunk by wasm-opt -Oz before wasm-bindgen (binaryen 108
+# mis-writes wasm-bindgen's externref table when run after it).
+SITE_WASM := target/$(WASM_TARGET)/site/nestedq.wasm
+SITE_BUILD := target/site
+site: setup-wasm setup-npm setup-site
+	@command -v wasm-opt >/dev/null || { echo "make site: wasm-opt (binaryen) not found; make setup-site installs it"; exit 1; }
+	@command -v wasm-bindgen >/dev/null || { echo "make site: wasm-bindgen not found; make setup-wasm installs it"; exit 1; }
+	@test -f www/vendor/uPlot.esm.js || { echo "make site: www/vendor/uPlot.esm.js missing; make setup-npm copies it"; exit 1; }
+	$(CARGO) build --profile site --lib --target $(WASM_TARGET) --no-default-features
+	rm -rf site $(SITE_BUILD) && mkdir -p $(SITE_BUILD)/opt
+	wasm-opt -Oz $(SITE_WASM) -o $(SITE_BUILD)/opt/nestedq.wasm
+	wasm-bindgen --target web --no-typescript --out-dir $(SITE_BUILD)/pkg $(SITE_BUILD)/opt/nestedq.wasm
+	mkdir -p site/pkg site/vendor
+	cp -r www/index.html www/style.css www/favicon.svg www/js site/
+	find site -name '*.md' -delete
+	cp www/vendor/uPlot.esm.js www/vendor/uPlot.min.css www/vendor/LICENSE site/vendor/
+	cp $(SITE_BUILD)/pkg/nestedq.js $(SITE_BUILD)/pkg/nestedq_bg.wasm site/pkg/
+	@echo "site/: $$(du -sb site | cut -f1) bytes; engine $$(stat -c %s site/pkg/nestedq_bg.wasm) bytes, $$(gzip -9c site/pkg/nestedq_bg.wasm | wc -c) gzipped"
+
 play: wasm setup-npm
 	node scripts/serve.mjs --port $(PORT)
 
@@ -75,8 +102,9 @@ test-wasm: setup-wasm setup-browser
 	  $(CARGO) test --release --target $(WASM_TARGET) --no-default-features --test wasm
 
 # The page end to end in headless Chromium (tests/e2e/), screenshots in
-# target/e2e/.
-test-e2e: wasm setup-npm setup-browser
+# target/e2e/: www/ through the dev server, and site/ (what is published)
+# through a plain static server under a sub-path (tests/e2e/site.test.mjs).
+test-e2e: wasm site setup-npm setup-browser
 	node --test tests/e2e/
 
 # libFuzzer on every parser of outside input (fuzz/): configuration JSON,

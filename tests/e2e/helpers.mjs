@@ -1,24 +1,33 @@
-// Shared set-up for the end-to-end tests: a server on a free port, Debian's
-// headless Chromium, pages that record console errors and page errors, and
-// screenshots under target/e2e/.
-import { mkdirSync } from 'node:fs';
+// Shared set-up for the end-to-end tests: a server on a free port (the dev
+// server on www/, or a plain static server on site/ under a sub-path),
+// Debian's headless Chromium, pages that record console errors and page
+// errors, and screenshots under target/e2e/.
+import { spawn } from 'node:child_process';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { serve } from '../../scripts/serve.mjs';
 
 export const ARTIFACTS = fileURLToPath(new URL('../../target/e2e/', import.meta.url));
+const SITE = fileURLToPath(new URL('../../site/', import.meta.url));
 
 export const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run',
 ];
 
-/** Starts a server and a browser; `close()` stops both. */
+async function launch() {
+  mkdirSync(ARTIFACTS, { recursive: true });
+  return chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+}
+
+/** Starts the dev server (www/, with its CSP header) and a browser; `close()` stops both. */
 export async function start() {
   const server = await serve({ port: 0 });
   const base = `http://127.0.0.1:${server.address().port}/`;
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
-  mkdirSync(ARTIFACTS, { recursive: true });
+  const browser = await launch();
   return {
     base,
     browser,
@@ -29,9 +38,45 @@ export async function start() {
   };
 }
 
-/** A fresh page (own context) at `url`, ready once the engine has loaded. */
-export async function open(browser, url, { permissions = [] } = {}) {
-  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true });
+/**
+ * Serves site/ (what `make site` publishes) as a static host would: a copy
+ * under the sub-path /`prefix`/ of a temporary folder, served by
+ * `python3 -m http.server` (no header of ours: no CSP, no framing
+ * protection), and starts a browser. `base` is the page's sub-path address.
+ */
+export async function startSite({ prefix = 'nestedq' } = {}) {
+  if (!existsSync(join(SITE, 'index.html'))) throw new Error(`${SITE} has no index.html: run make site first`);
+  const root = mkdtempSync(join(tmpdir(), 'nestedq-site-'));
+  cpSync(SITE, join(root, prefix), { recursive: true });
+  const server = spawn('python3', ['-u', '-m', 'http.server', '0', '--bind', '127.0.0.1', '--directory', root], { stdio: ['ignore', 'pipe', 'ignore'] });
+  const port = await new Promise((ok, fail) => {
+    let out = '';
+    server.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/port (\d+)/);
+      if (m) ok(Number(m[1]));
+    });
+    server.on('error', (e) => fail(new Error(`python3 -m http.server: ${e.message}`)));
+    server.on('exit', (code) => fail(new Error(`python3 -m http.server exited (${code}) before serving: ${out}`)));
+  });
+  const browser = await launch();
+  return {
+    base: `http://127.0.0.1:${port}/${prefix}/`,
+    browser,
+    async close() {
+      await browser.close();
+      server.kill();
+      rmSync(root, { recursive: true, force: true });
+    },
+  };
+}
+
+/** A phone: 390 × 844 CSS pixels, touch, a mobile viewport (the page's meta viewport applies). */
+export const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 3 };
+
+/** A fresh page (own context, desktop unless `device` says otherwise) at `url`, ready once the engine has loaded. */
+export async function open(browser, url, { permissions = [], device = { viewport: { width: 1400, height: 1000 } } } = {}) {
+  const context = await browser.newContext({ ...device, acceptDownloads: true });
   if (permissions.length) await context.grantPermissions(permissions, { origin: new URL(url).origin });
   const page = await context.newPage();
   const errors = [];
