@@ -6,7 +6,11 @@ export const FLOOR = { white: '#f3f1ea', blue: '#2f6fd6', green: '#2e9e4f' };
 export const LIGHT = { none: '#9a9a9a', blue: '#2f6fd6', green: '#2e9e4f' };
 export const INK = '#1d2330';
 
-/** Sizes `canvas` for a width × height grid with cells of `cell` CSS pixels. */
+/**
+ * Sizes `canvas` for a width × height grid with cells of `cell` CSS pixels.
+ * Only the CSS width is set: where the card is narrower (a phone), the
+ * stylesheet's max-width shrinks it and its height follows the grid's ratio.
+ */
 export function fit(canvas, width, height, cell) {
   const dpr = window.devicePixelRatio || 1;
   const w = width * cell;
@@ -15,7 +19,6 @@ export function fit(canvas, width, height, cell) {
     canvas.width = Math.round(w * dpr);
     canvas.height = Math.round(h * dpr);
     canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
   }
   const ctx = canvas.getContext('2d');
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);

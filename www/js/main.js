@@ -7,6 +7,7 @@ import { $ } from './dom.js';
 import { Experiment, EnginePanic, DEFAULT_PRESET } from './experiment.js';
 import { Runner } from './loop.js';
 import { Curves } from './curves.js';
+import { tapTips } from './tapTips.js';
 import { Message } from './views/message.js';
 import { Panic } from './views/panic.js';
 import { WorldView } from './views/world.js';
@@ -46,6 +47,7 @@ try {
   throw e;
 }
 
+tapTips();
 const exp = new Experiment();
 new Panic($('#panic'), { experiment: exp, freeze: [$('main')] });
 const runner = new Runner(exp);

@@ -11,8 +11,8 @@ const LABEL = 42; // width of the name column
 export class Heatmap {
   constructor(root, { experiment }) {
     this.exp = experiment;
-    this.canvas = el('canvas', { id: 'heatmap-canvas', title: 'Rows: choices Q0–Q25; columns: time. Hover for the value.' });
-    this.tip = el('div', { class: 'tooltip', id: 'heatmap-tip', text: 'Hover over the map for a choice\'s performance at a time.' });
+    this.canvas = el('canvas', { id: 'heatmap-canvas', title: 'Rows: choices Q0–Q25; columns: time. Hover (or tap) for the value.' });
+    this.tip = el('div', { class: 'tooltip', id: 'heatmap-tip', text: 'Hover over (or tap) the map for a choice\'s performance at a time.' });
     this.scale = el('canvas', { width: 140, height: 10 });
     this.lo = el('span');
     this.hi = el('span');
@@ -21,8 +21,11 @@ export class Heatmap {
         el('span', { class: 'legend-scale' }, this.lo, this.scale, this.hi),
         pngButton(() => this.canvas, 'skill-performance-heatmap')),
       el('div', { class: 'heatmap-wrap' }, this.canvas), this.tip);
-    this.canvas.addEventListener('mousemove', (ev) => this.hover(ev));
-    this.canvas.addEventListener('mouseleave', () => { this.tip.textContent = ' '; });
+    // Pointer events: a mouse shows values as it moves, a finger where it taps
+    // (a touch "leaves" as it lifts, so only a mouse clears the value).
+    this.canvas.addEventListener('pointermove', (ev) => this.hover(ev));
+    this.canvas.addEventListener('pointerdown', (ev) => this.hover(ev));
+    this.canvas.addEventListener('pointerleave', (ev) => { if (ev.pointerType === 'mouse') this.tip.textContent = ' '; });
     const sctx = this.scale.getContext('2d');
     for (let i = 0; i < 140; i++) {
       const [r, g, b] = viridis(i / 139);

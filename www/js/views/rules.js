@@ -89,7 +89,10 @@ export class RulesEditor {
     up.addEventListener('click', set((_, all) => all.splice(i - 1, 0, ...all.splice(i, 1))));
     down.addEventListener('click', set((_, all) => all.splice(i + 1, 0, ...all.splice(i, 1))));
     del.addEventListener('click', set((_, all) => all.splice(i, 1)));
-    return el('tr', {}, el('td', { text: String(i + 1) }), el('td', {}, light), el('td', {}, floor), el('td', {}, pos),
-      el('td', {}, reward), el('td', {}, completes), el('td', {}, up, down, del));
+    // data-label: the column's name, shown beside the field where a narrow
+    // screen lays each rule out as a wrapped row instead of a table row.
+    return el('tr', {}, el('td', { text: String(i + 1) }), el('td', { 'data-label': 'light' }, light),
+      el('td', { 'data-label': 'floor' }, floor), el('td', { 'data-label': 'position' }, pos),
+      el('td', { 'data-label': 'reward' }, reward), el('td', { 'data-label': 'completes' }, completes), el('td', {}, up, down, del));
   }
 }

@@ -1,0 +1,91 @@
+// The published page (site/, on a plain static server under a sub-path) on
+// a phone: 390 × 844 CSS pixels, touch, a mobile viewport. Nothing is wider
+// than the screen, and play, step, the editors and the views work by touch;
+// values the desktop shows on hover show on tap.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startSite, open, runSteps, shot, text, PHONE } from './helpers.mjs';
+
+let env;
+before(async () => { env = await startSite(); });
+after(async () => { await env.close(); });
+
+/** Taps `locator` at the fractions (fx, fy) of its box, scrolled into view first. */
+async function tapAt(page, locator, fx, fy) {
+  await locator.scrollIntoViewIfNeeded();
+  const b = await locator.boundingBox();
+  await page.touchscreen.tap(b.x + b.width * fx, b.y + b.height * fy);
+}
+
+/** The page point at (fx, fy) of a 5 × 3 grid canvas' cell `cell` (numbered from the bottom-left). */
+function cellPoint(box, cell, width = 5, height = 3) {
+  const col = cell % width;
+  const rowFromTop = height - 1 - Math.floor(cell / width);
+  return { x: box.x + ((col + 0.5) / width) * box.width, y: box.y + ((rowFromTop + 0.5) / height) * box.height };
+}
+
+test('at 390 × 844 nothing scrolls sideways, and play, step, editors and views work by touch', async () => {
+  const { page, errors, context } = await open(env.browser, env.base, { device: PHONE });
+  const fits = () => page.evaluate(() => ({ width: innerWidth, scroll: document.scrollingElement.scrollWidth }));
+  // A phone browser widens the layout to the widest content, so the screen
+  // width itself must hold: the layout stays 390 px and nothing scrolls.
+  assert.deepEqual(await fits(), { width: 390, scroll: 390 }, 'no horizontal overflow on load');
+
+  // Play and pause by tapping, then one step.
+  await page.tap('#play');
+  assert.equal(await text(page, '#play'), 'Pause');
+  await page.waitForFunction(() => window.playground.experiment.handle.steps() > 500);
+  await page.tap('#play');
+  assert.equal(await text(page, '#play'), 'Play');
+  const before = await page.evaluate(() => window.playground.experiment.handle.steps());
+  await page.tap('#step');
+  assert.equal(await page.evaluate(() => window.playground.experiment.handle.steps()), before + 1);
+  await runSteps(page, 20_000);
+
+  // The world editor: a tap cycles a cell (white → blue panel), a touch drag moves a panel.
+  const panels = (i) => page.evaluate((k) => window.playground.experiment.config.world.configurations[k].panels, i);
+  const grid = page.locator('#config-grids canvas[data-configuration="0"]');
+  await tapAt(page, grid, 0.5, 0.5 / 3); // cell 12, white in World1
+  assert.deepEqual((await panels(0)).find((p) => p.cell === 12), { cell: 12, colour: 'blue' }, 'a tap puts a blue panel on cell 12');
+  const box = await grid.boundingBox();
+  const from = cellPoint(box, 12);
+  const to = cellPoint(box, 7);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });
+  for (let k = 1; k <= 5; k++) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + ((to.x - from.x) * k) / 5, y: from.y + ((to.y - from.y) * k) / 5 }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const moved = await panels(0);
+  assert.deepEqual([moved.some((p) => p.cell === 12), moved.find((p) => p.cell === 7)], [false, { cell: 7, colour: 'blue' }], 'a touch drag moved the panel from 12 to 7');
+
+  // The rule editor: a field by touch (a tap focuses it, the edit applies).
+  const reward = page.getByLabel('rule 1 reward');
+  await reward.scrollIntoViewIfNeeded();
+  await reward.tap();
+  await reward.fill('3');
+  await reward.blur();
+  assert.equal(await page.evaluate(() => window.playground.experiment.rules.rules[0].reward), 3);
+
+  // The heatmap: a tap shows the value under the finger (the desktop's hover).
+  await tapAt(page, page.locator('#heatmap-canvas'), 0.9, (9.5 * 11) / (26 * 11));
+  assert.match(await text(page, '#heatmap-tip'), /^Q9 Find blue panel · steps .* · (performance −?\d|not used)/);
+
+  // An SVG chart: tapping a bar of B shows its title, as hovering does.
+  const bar = page.locator('#bu-chart rect').nth(9);
+  await bar.scrollIntoViewIfNeeded();
+  await bar.tap();
+  assert.ok(await page.locator('#tap-tip').isVisible());
+  assert.match(await text(page, '#tap-tip'), /^Q9 Find blue panel: B = /);
+
+  // The structure graph: a tap on a skill selects it for the trace.
+  const node = page.locator('#structure-graph .node[data-choice="10"]');
+  await node.scrollIntoViewIfNeeded();
+  await node.tap();
+  await page.waitForFunction(() => document.querySelector('#trace-summary').textContent.startsWith('Q10'));
+
+  assert.deepEqual(await fits(), { width: 390, scroll: 390 }, 'no horizontal overflow after training and editing');
+  await shot(page, 'phone');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
