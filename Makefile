@@ -3,6 +3,7 @@
 #               serves the playground at http://127.0.0.1:8000
 #   make test   installs what the tests need (Chromium, ChromeDriver, npm
 #               packages, wasm-bindgen) and runs every test
+# and, to publish: make site   writes the page as static files in site/
 SHELL := /bin/bash
 CARGO ?= cargo
 PORT ?= 8000
