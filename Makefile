@@ -3,7 +3,9 @@
 #               serves the playground at http://127.0.0.1:8000
 #   make test   installs what the tests need (Chromium, ChromeDriver, npm
 #               packages, wasm-bindgen) and runs every test
-# and, to publish: make site   writes the page as static files in site/
+# To publish:
+#   make site   writes the page as static files in site/ (GitHub Pages or
+#               any static host; .github/workflows/pages.yml calls it)
 SHELL := /bin/bash
 CARGO ?= cargo
 PORT ?= 8000
