@@ -35,6 +35,16 @@ test('at 390 × 844 nothing scrolls sideways, and play, step, editors and views 
   await page.tap('#play');
   assert.equal(await text(page, '#play'), 'Pause');
   await page.waitForFunction(() => window.playground.experiment.handle.steps() > 500);
+  // While playing, nothing above the button changes height, so it stays under the finger.
+  const ys = await page.evaluate(async () => {
+    const out = [];
+    for (let k = 0; k < 12; k++) {
+      out.push(Math.round(document.querySelector('#play').getBoundingClientRect().y));
+      await new Promise((ok) => setTimeout(ok, 60));
+    }
+    return out;
+  });
+  assert.equal(new Set(ys).size, 1, `the play button stays put while playing (y: ${ys})`);
   await page.tap('#play');
   assert.equal(await text(page, '#play'), 'Play');
   const before = await page.evaluate(() => window.playground.experiment.handle.steps());
@@ -78,11 +88,12 @@ test('at 390 × 844 nothing scrolls sideways, and play, step, editors and views 
   assert.ok(await page.locator('#tap-tip').isVisible());
   assert.match(await text(page, '#tap-tip'), /^Q9 Find blue panel: B = /);
 
-  // The structure graph: a tap on a skill selects it for the trace.
-  const node = page.locator('#structure-graph .node[data-choice="10"]');
+  // The structure graph: a tap on a skill (other than Q9, traced by default) selects it for the trace.
+  const node = page.locator('#structure-graph .node.skill:not([data-choice="9"])').first();
   await node.scrollIntoViewIfNeeded();
+  const skill = await node.getAttribute('data-choice');
   await node.tap();
-  await page.waitForFunction(() => document.querySelector('#trace-summary').textContent.startsWith('Q10'));
+  await page.waitForFunction((u) => document.querySelector('#trace-summary').textContent.startsWith(`Q${u} `), skill);
 
   assert.deepEqual(await fits(), { width: 390, scroll: 390 }, 'no horizontal overflow after training and editing');
   await shot(page, 'phone');
