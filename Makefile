@@ -134,6 +134,7 @@ fuzz: setup-fuzz fuzz-seeds
 # Memory of a 10^8-step run, natively and in Chromium (README figures).
 bench-memory: wasm setup-npm setup-browser
 	$(CARGO) run --release --no-default-features --example memory -- 100000000
+	$(CARGO) run --release --no-default-features --example memory -- 100000000 rooms
 	node bench/memory.mjs 100000000
 
 # Learning speed and frame rate of the page at maximum speed (README figures).

@@ -8,4 +8,4 @@ pub const EQ16_SEED7_20K: u64 = 0x0358_e668_5912_0c1d;
 /// transfer, seed 3, flat learner, after 20,000 steps.
 pub const FLAT_TRANSFER_SEED3_20K: u64 = 0xf471_3e40_de7e_8e1c;
 /// rooms (version 2: walls, recommended learner), seed 7, after 20,000 steps.
-pub const ROOMS_SEED7_20K: u64 = 0xe6de_5688_4e84_f1ce;
+pub const ROOMS_SEED7_20K: u64 = 0x7199_6a4e_a910_3647;
