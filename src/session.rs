@@ -8,12 +8,13 @@ use std::collections::VecDeque;
 
 use serde::Serialize;
 
-use crate::choices::{self, Choice, is_primitive};
-use crate::config::{Config, LearnerConfig, LearnerKind};
+use crate::choices::{self, Choice, PRIMITIVES, is_primitive};
+use crate::config::{Config, LearnerConfig, LearnerKind, Setting};
 use crate::error::{ConfigError, check_int};
 use crate::inspect::{self, PolicyCell, Structure, Trace};
 use crate::link;
 use crate::nested::Nested;
+use crate::nested::crystal::{CRYSTALLISED, EventKind};
 use crate::optimum;
 use crate::rules::RuleSet;
 use crate::sim::{Learner, Simulation};
@@ -63,6 +64,8 @@ pub struct WorldView {
     pub light_index: usize,
     /// `floors[c][cell]` for every configuration.
     pub floors: Vec<Vec<&'static str>>,
+    /// Cells that block movement, ascending.
+    pub walls: Vec<u32>,
     /// Recent cells, oldest first, ending at `position`.
     pub path: Vec<u32>,
     /// The call stack, outermost first, ending with the last primitive.
@@ -91,6 +94,43 @@ pub struct ChoiceInfo {
     pub colour: Option<&'static str>,
     /// The cell of a position skill.
     pub cell: Option<u32>,
+}
+
+/// One skill's exploration under crystallisation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SkillCrystal {
+    pub choice: Choice,
+    /// "Q9".
+    pub name: String,
+    /// The factor on κ, in [0, 1].
+    pub scale: f64,
+    /// `scale` ≤ [`CrystalView::threshold`].
+    pub crystallised: bool,
+    /// How often its exploration re-opened.
+    pub reopened: f64,
+}
+
+/// One entry of the crystallisation log.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CrystalEvent {
+    /// Primitive steps taken when it happened.
+    pub step: f64,
+    pub choice: Choice,
+    /// "Q9".
+    pub name: String,
+    pub kind: EventKind,
+}
+
+/// Crystallisation (paper §4) as the page shows it: every skill's
+/// exploration scale and the newest fades and re-openings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CrystalView {
+    /// A skill whose scale is at or below this is crystallised.
+    pub threshold: f64,
+    /// Every skill, in choice order.
+    pub skills: Vec<SkillCrystal>,
+    /// The newest events, oldest first.
+    pub log: Vec<CrystalEvent>,
 }
 
 /// A greedy trace together with its table in the paper's text format.
@@ -322,6 +362,11 @@ impl Session {
             floors: (0..wc.configurations.len())
                 .map(|c| inspect::floors(world, c).into_iter().map(|f| f.name()).collect())
                 .collect(),
+            walls: {
+                let mut walls = wc.walls.clone();
+                walls.sort_unstable();
+                walls
+            },
             path: self.path(),
             stack: self.stack(),
             steps: self.sim.steps() as f64,
@@ -431,6 +476,54 @@ impl Session {
     pub fn optimum_reward_per_step(&self) -> Option<f64> {
         let budget = optimum::Budget::INTERACTIVE;
         optimum::optimal_reward_per_step_within(&self.sim.config().world, self.sim.rules(), budget).ok()
+    }
+
+    /// The free cells reachable from the start, ascending: where the animat
+    /// can be placed (every cell when there are no walls).
+    pub fn free_cells(&self) -> Vec<u32> {
+        self.sim.config().world.reachable()
+    }
+
+    /// The named setting the learner's version-2 fields match
+    /// ([`LearnerConfig::setting`]), if either.
+    pub fn setting(&self) -> Option<Setting> {
+        self.sim.config().learner.setting()
+    }
+
+    /// Where `learner.initial_q` starts every Q value for this world and these
+    /// rules ([`crate::config::InitialQ::value`]); the tables take it at the
+    /// next reset of the learner.
+    pub fn initial_q(&self) -> f64 {
+        let config = self.sim.config();
+        config.learner.initial_q.value(config)
+    }
+
+    /// Every skill's exploration scale and the newest crystallisation events;
+    /// `None` when crystallisation is off or the learner is flat.
+    pub fn crystal(&self) -> Option<CrystalView> {
+        let c = self.sim.nested()?.tables.crystal.as_ref()?;
+        let skills = c
+            .scale
+            .iter()
+            .zip(&c.reopened)
+            .enumerate()
+            .map(|(s, (&scale, &reopened))| SkillCrystal {
+                choice: s + PRIMITIVES,
+                name: choices::name(s + PRIMITIVES),
+                scale,
+                crystallised: c.crystallised(s),
+                reopened: reopened as f64,
+            })
+            .collect();
+        let log = c
+            .log
+            .iter()
+            .map(|e| {
+                let choice = e.skill as usize + PRIMITIVES;
+                CrystalEvent { step: e.step as f64, choice, name: choices::name(choice), kind: e.kind }
+            })
+            .collect();
+        Some(CrystalView { threshold: CRYSTALLISED, skills, log })
     }
 
     /// [`Simulation::checksum`] of the main simulation.

@@ -5,7 +5,7 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Config, LearnerConfig, LearnerKind};
+use crate::config::{Config, InitialQ, LearnerConfig, LearnerKind};
 use crate::error::ConfigError;
 use crate::flat::Flat;
 use crate::nested::Nested;
@@ -139,7 +139,10 @@ impl Simulation {
     }
 
     /// Changes learner parameters live. Switching between nested and flat
-    /// needs a new simulation, so it is refused here.
+    /// needs a new simulation, so it is refused here. A version-2 field
+    /// (`initial_q` other than zero, `crystallise` on) makes a version-1
+    /// experiment version 2, as walls do in [`Simulation::set_world`]
+    /// (lossless: every other field keeps its meaning).
     pub fn set_learner_params(&mut self, params: LearnerConfig) -> Result<(), ConfigError> {
         params.validate()?;
         if params.kind != self.config.learner.kind {
@@ -148,6 +151,9 @@ impl Simulation {
         match &mut self.learner {
             Learner::Nested(n) => n.set_params(&params),
             Learner::Flat(f) => f.params = params.clone(),
+        }
+        if params.initial_q != InitialQ::Zero || params.crystallise.is_some() {
+            self.config = self.config.upgraded();
         }
         self.config.learner = params;
         Ok(())

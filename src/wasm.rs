@@ -4,12 +4,12 @@
 //! converts: configurations cross as JSON text (so errors name the field, as
 //! on the CLI), views as plain objects, bulk data as typed arrays.
 
-use js_sys::{Float64Array, Uint8Array};
+use js_sys::{Float64Array, Uint8Array, Uint32Array};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::choices::Choice;
-use crate::config::{Config, LearnerConfig, MAX_SEED};
+use crate::config::{Config, Crystallise, InitialQ, LearnerConfig, MAX_SEED, Setting};
 use crate::error::{ConfigError, from_json_at};
 use crate::rules::RuleSet;
 use crate::session::Session;
@@ -225,6 +225,33 @@ impl Playground {
         self.0.optimum_reward_per_step()
     }
 
+    /// The free cells reachable from the start, ascending: where the animat
+    /// can be placed (every cell when there are no walls).
+    #[wasm_bindgen(js_name = freeCells)]
+    pub fn free_cells(&self) -> Uint32Array {
+        Uint32Array::from(&self.0.free_cells()[..])
+    }
+
+    /// The named setting the learner's version-2 fields match
+    /// ("paper-literal", "recommended"), or `undefined` when neither.
+    pub fn setting(&self) -> Option<String> {
+        self.0.setting().map(|s| s.name().to_string())
+    }
+
+    /// Where `learner.initial_q` starts every Q value for this world and these
+    /// rules (taken by the tables at the next reset of the learner).
+    #[wasm_bindgen(js_name = initialQ)]
+    pub fn initial_q(&self) -> f64 {
+        self.0.initial_q()
+    }
+
+    /// Every skill's exploration scale and the newest crystallisation events
+    /// (`{ threshold, skills, log }`), or `null` when crystallisation is off
+    /// or the learner is flat.
+    pub fn crystal(&self) -> JsValue {
+        to_js(&self.0.crystal())
+    }
+
     /// [`Session::checksum`] as 16 hex digits (the native build gives the same).
     pub fn checksum(&self) -> String {
         format!("{:016x}", self.0.checksum())
@@ -241,6 +268,27 @@ pub fn preset_names() -> Vec<String> {
 #[wasm_bindgen(js_name = presetJson)]
 pub fn preset_json(name: &str) -> Result<String, JsError> {
     Ok(presets::preset(name).map_err(js_error)?.to_json())
+}
+
+/// The named learner settings, `[{ name, initial_q, crystallise }]`: the
+/// version-2 learner fields of the paper's algorithm ("paper-literal") and of
+/// the defaults for larger worlds ("recommended").
+#[wasm_bindgen(js_name = learnerSettings)]
+pub fn learner_settings() -> JsValue {
+    #[derive(Serialize)]
+    struct Fields {
+        name: &'static str,
+        initial_q: InitialQ,
+        crystallise: Option<Crystallise>,
+    }
+    let all: Vec<Fields> = Setting::ALL
+        .iter()
+        .map(|&s| {
+            let l = s.apply(&LearnerConfig::default());
+            Fields { name: s.name(), initial_q: l.initial_q, crystallise: l.crystallise }
+        })
+        .collect();
+    to_js(&all)
 }
 
 /// The configuration a share link describes, as JSON (validated).

@@ -1,8 +1,8 @@
 //! The interactive experiment behind the page (`Session`): the flat twin, the
 //! recent path, the stack view, snapshots, and the state lookup of the views.
 
-use nestedq::choices::is_primitive;
-use nestedq::config::LearnerKind;
+use nestedq::choices::{PRIMITIVES, is_primitive};
+use nestedq::config::{InitialQ, LearnerKind, Setting};
 use nestedq::inspect::state_at;
 use nestedq::session::{PATH_LEN, Session};
 use nestedq::sim::Learner;
@@ -247,4 +247,116 @@ fn every_view_reads_and_serialises() {
     assert_eq!(view["light"], s.simulation().world().light().name(), "a light by its name");
     assert_eq!(view["steps"], 30_000.0);
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+}
+
+/// `config` as a version-1 document would give it: the paper-literal learner, no walls.
+fn version_1(mut c: Config) -> Config {
+    c.version = 1;
+    c.learner = Setting::PaperLiteral.apply(&c.learner);
+    c
+}
+
+#[test]
+fn the_world_view_lists_the_walls_and_free_cells_leave_them_out() {
+    let s = Session::new(&config("rooms", 1)).unwrap();
+    let mut walls = s.config().world.walls.clone();
+    walls.sort_unstable();
+    assert_eq!(walls, [4, 12, 20, 36, 44, 52, 60], "the rooms wall: column 4 but the doorway at 28");
+    assert_eq!(s.world_view().walls, walls);
+    let free = s.free_cells();
+    assert_eq!(free.len(), 64 - walls.len());
+    assert!(free.windows(2).all(|p| p[0] < p[1]), "ascending");
+    assert!(free.contains(&s.config().world.start) && free.contains(&28));
+    assert!(walls.iter().all(|w| !free.contains(w)));
+
+    let mut s = Session::new(&config("eq16", 1)).unwrap();
+    assert!(s.world_view().walls.is_empty());
+    assert_eq!(s.free_cells(), (0..15).collect::<Vec<u32>>(), "without walls every cell is free");
+    // Walls around cell 4 cut it off: it is no longer free, though not a wall.
+    let mut world = s.config().world.clone();
+    world.walls = vec![9, 3];
+    s.set_world(world).unwrap();
+    assert_eq!(s.world_view().walls, [3, 9]);
+    assert!(!s.free_cells().contains(&4));
+    assert_eq!(s.free_cells().len(), 12);
+}
+
+#[test]
+fn the_setting_and_the_initial_value_are_read_from_the_learner() {
+    let eq16 = Session::new(&config("eq16", 1)).unwrap();
+    assert_eq!(eq16.setting(), Some(Setting::PaperLiteral));
+    assert_eq!(eq16.initial_q(), 0.0);
+
+    let mut rooms = Session::new(&config("rooms", 1)).unwrap();
+    assert_eq!(rooms.setting(), Some(Setting::Recommended));
+    let c = rooms.config().clone();
+    let q = rooms.initial_q();
+    assert_eq!(q, InitialQ::Diameter.value(&c));
+    assert!(q < -1.0, "a pessimistic start, got {q}");
+    // The setting looks at the version-2 fields only.
+    let mut l = c.learner.clone();
+    l.kappa = 0.05;
+    rooms.set_learner(l.clone()).unwrap();
+    assert_eq!(rooms.setting(), Some(Setting::Recommended));
+    l.crystallise.as_mut().unwrap().window = 20;
+    rooms.set_learner(l.clone()).unwrap();
+    assert_eq!(rooms.setting(), None, "custom");
+    l.initial_q = InitialQ::Value(-3.5);
+    rooms.set_learner(l).unwrap();
+    assert_eq!(rooms.initial_q(), -3.5);
+}
+
+#[test]
+fn version_2_learner_fields_make_a_version_1_experiment_version_2() {
+    let v1 = version_1(config("eq16", 3));
+    let mut s = Session::new(&v1).unwrap();
+    s.set_compare_flat(true).unwrap();
+    s.run(1_000);
+    // The paper's fields keep it version 1.
+    s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
+    assert_eq!(s.config().version, 1);
+    assert_eq!(*s.config(), v1);
+    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    assert_eq!(s.config().version, 2);
+    assert_eq!(twin(&s).config().version, 2, "the twin too");
+    assert_eq!(s.setting(), Some(Setting::Recommended));
+    assert_eq!(s.steps(), 1_000, "live");
+    s.config().validate().unwrap();
+    let back = Session::from_link(&s.link()).unwrap();
+    assert_eq!(back.config().learner, s.config().learner, "the link carries the new learner");
+    assert_eq!(back.config().version, 2);
+    // Back to the paper's fields: still version 2, and still a valid link.
+    s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
+    assert_eq!(s.config().version, 2);
+    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+}
+
+#[test]
+fn the_crystal_view_is_the_learners_state() {
+    assert!(Session::new(&config("eq16", 1)).unwrap().crystal().is_none(), "off: none");
+    let mut c = config("rooms", 2);
+    assert!(Session::new(&flat(c.clone())).unwrap().crystal().is_none(), "flat: none");
+    // A short window and a quick fade, so skills crystallise within 250 k steps.
+    let rule = c.learner.crystallise.as_mut().unwrap();
+    (rule.window, rule.fade) = (20, 0.3);
+    let mut s = Session::new(&c).unwrap();
+    s.run(250_000);
+    let view = s.crystal().unwrap();
+    let crystal = s.simulation().nested().unwrap().tables.crystal.as_ref().unwrap();
+    assert_eq!(view.threshold, nestedq::nested::crystal::CRYSTALLISED);
+    assert_eq!(view.skills.len(), s.choices().len() - PRIMITIVES);
+    for (k, skill) in view.skills.iter().enumerate() {
+        assert_eq!(skill.choice, k + PRIMITIVES, "in choice order, from the first skill");
+        assert_eq!(skill.name, format!("Q{}", skill.choice));
+        assert_eq!(skill.scale, crystal.scale[k]);
+        assert_eq!(skill.crystallised, crystal.scale[k] <= view.threshold);
+        assert_eq!(skill.reopened, crystal.reopened[k] as f64);
+    }
+    assert!(view.skills.iter().any(|k| k.crystallised), "some skills crystallised by 250 k steps");
+    assert_eq!(view.log.len(), crystal.log.len());
+    for (e, f) in view.log.iter().zip(&crystal.log) {
+        assert_eq!((e.step, e.choice, e.kind), (f.step as f64, f.skill as usize + PRIMITIVES, f.kind));
+    }
+    let json = serde_json::to_value(&view).unwrap();
+    assert!(matches!(json["log"][0]["kind"].as_str(), Some("crystallised" | "reopened")));
 }

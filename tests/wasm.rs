@@ -2,7 +2,9 @@
 //! `make test` runs it with `cargo test --target wasm32-unknown-unknown`.
 #![cfg(target_arch = "wasm32")]
 
-use nestedq::wasm::{Playground, decode_link, encode_link, limits, preset_json, preset_names, validate_config};
+use nestedq::wasm::{
+    Playground, decode_link, encode_link, learner_settings, limits, preset_json, preset_names, validate_config,
+};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -152,11 +154,58 @@ fn every_view_reads() {
     assert_eq!(p.checksum(), q.checksum(), "a snapshot continues exactly");
     assert!(Playground::from_snapshot("{}").is_err());
 
-    assert_eq!(preset_names().len(), 5);
+    assert_eq!(preset_names().len(), 6);
     assert!(get(&limits(), "max_side").as_f64().unwrap() >= 8.0);
     assert!(validate_config("{\"version\": 1}").is_err());
     p.reset_learner();
     assert_eq!(p.steps(), 0.0);
     p.reset_world();
     assert_eq!(get(&p.world_view(), "position").as_f64(), get(&p.world_view(), "start").as_f64());
+}
+
+#[wasm_bindgen_test]
+fn walls_free_cells_settings_and_crystallisation_read() {
+    let rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 2)).unwrap();
+    let mut p = Playground::new(&rooms.to_string()).unwrap();
+    let walls: Vec<f64> =
+        js_sys::Array::from(&get(&p.world_view(), "walls")).iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(walls, [4.0, 12.0, 20.0, 36.0, 44.0, 52.0, 60.0]);
+    let free = p.free_cells().to_vec();
+    assert_eq!(free.len(), 57);
+    assert!(free.contains(&56) && free.contains(&28) && !free.contains(&4));
+    assert_eq!(p.setting().as_deref(), Some("recommended"));
+    assert!(p.initial_q() < -1.0);
+    p.run(1_000);
+    let c = p.crystal();
+    assert_eq!(get(&c, "threshold").as_f64(), Some(0.05));
+    let skills = js_sys::Array::from(&get(&c, "skills"));
+    assert_eq!(skills.length(), 70);
+    assert_eq!(get(&skills.get(0), "choice").as_f64(), Some(5.0), "the first skill is choice 5");
+    assert!(js_sys::Array::is_array(&get(&c, "log")));
+
+    // A version-1 experiment switched to the recommended fields becomes version 2.
+    let mut v1 = Playground::new(&version_1("eq16", 1)).unwrap();
+    assert_eq!(v1.setting().as_deref(), Some("paper-literal"));
+    assert_eq!(v1.initial_q(), 0.0);
+    assert!(v1.crystal().is_null(), "crystallisation off");
+    assert_eq!(v1.free_cells().length(), 15);
+    let settings = js_sys::Array::from(&learner_settings());
+    let names: Vec<String> = settings.iter().map(|s| get(&s, "name").as_string().unwrap()).collect();
+    assert_eq!(names, ["paper-literal", "recommended"]);
+    assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
+    assert!(get(&settings.get(0), "crystallise").is_null());
+    assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
+    let rule = get(&settings.get(1), "crystallise");
+    assert!(get(&rule, "window").as_f64().unwrap() >= 2.0);
+    let mut learner: serde_json::Value =
+        serde_json::from_str::<serde_json::Value>(&v1.config_json()).unwrap()["learner"].clone();
+    learner["initial_q"] = "diameter".into();
+    learner["crystallise"] =
+        serde_json::from_str(&js_sys::JSON::stringify(&rule).unwrap().as_string().unwrap()).unwrap();
+    v1.set_learner(&learner.to_string()).unwrap();
+    assert_eq!(v1.setting().as_deref(), Some("recommended"));
+    let now: serde_json::Value = serde_json::from_str(&v1.config_json()).unwrap();
+    assert_eq!(now["version"], 2);
+    let back: serde_json::Value = serde_json::from_str(&decode_link(&v1.link()).unwrap()).unwrap();
+    assert_eq!(back["learner"], now["learner"]);
 }
