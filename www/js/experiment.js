@@ -171,6 +171,14 @@ export class Experiment extends EventTarget {
   /** A skill's greedy choice in every cell under one light and configuration. */
   policy(skill, light, configuration) { return this.handle.policy(skill, light, configuration); }
   greedyRewardPerStep(steps) { return this.handle.greedyRewardPerStep(steps); }
+  /** The free cells reachable from the start (where the animat may be put), ascending. */
+  freeCells() { return [...this.handle.freeCells()]; }
+  /** The named learner setting running ('paper-literal', 'recommended'), or undefined when the fields match neither. */
+  setting() { return this.handle.setting(); }
+  /** The value learner.initial_q starts every Q at in this world (the tables take it at the next reset). */
+  initialQ() { return this.handle.initialQ(); }
+  /** Crystallisation: { threshold, skills: [{ choice, name, scale, crystallised, reopened }], log: [{ step, choice, name, kind }] }, or null when off. */
+  crystal() { return this.handle.crystal(); }
   /** The whole run as JSON, re-opened exactly by loadSnapshot. */
   snapshot() { return this.handle.snapshot(); }
   /** A digest of the whole simulation: equal runs have equal checksums. */
@@ -195,19 +203,22 @@ export class Experiment extends EventTarget {
   presetConfig(name) { return JSON.parse(nq.presetJson(name)); }
   /** A seed from the browser's entropy. */
   freshSeed() { return nq.freshSeed(); }
+  /** The named learner settings: [{ name, initial_q, crystallise }] (their version-2 learner fields). */
+  learnerSettings() { return nq.learnerSettings(); }
   /** The engine's bounds (max_side, max_seed, …). */
   limits() { return nq.limits(); }
   /** This engine's version: { crate, commit, tag } (the tag is what links carry). */
   engineVersion() { return nq.engineVersion(); }
 }
 
-/** Moves `config`'s start and rule positions into its grid and drops panels outside it (a valid size only: else the engine names the field). */
+/** Moves `config`'s start and rule positions into its grid and drops panels and walls outside it, walls on the start and panels on walls (a valid size only: else the engine names the field). */
 function fitToGrid(config) {
   const w = config.world;
   const cells = w.width * w.height;
   if (!Number.isInteger(cells) || cells <= 0) return;
   if (w.start >= cells) w.start = cells - 1;
-  for (const c of w.configurations) c.panels = c.panels.filter((p) => p.cell < cells);
+  if (w.walls) w.walls = w.walls.filter((c) => c < cells && c !== w.start);
+  for (const c of w.configurations) c.panels = c.panels.filter((p) => p.cell < cells && !w.walls?.includes(p.cell));
   for (const phase of config.phases) {
     for (const r of phase.rules.rules) if (r.position !== null && r.position >= cells) r.position = cells - 1;
   }

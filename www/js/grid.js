@@ -1,11 +1,13 @@
-// Drawing the gridworld on a canvas, shared by the world view, the world
-// editor and the skill detail. Positions are numbered row-major from the
-// bottom-left, as in the paper: cell = row · width + column, row 0 at the
-// bottom.
+// Drawing the gridworld on a canvas (floors, walls, routes, the animat),
+// shared by the world view, the world editor and the skill detail.
+// Positions are numbered row-major from the bottom-left, as in the paper:
+// cell = row · width + column, row 0 at the bottom.
 
 export const FLOOR = { white: '#f3f1ea', blue: '#2f6fd6', green: '#2e9e4f' };
 export const LIGHT = { none: '#9a9a9a', blue: '#2f6fd6', green: '#2e9e4f' };
 export const INK = '#1d2330';
+/** A wall cell's fill (walls block movement; see `drawFloors`). */
+export const WALL = '#3a3f4b';
 
 /** Sizes `canvas` for a width × height grid with cells of `cell` CSS pixels. */
 export function fit(canvas, width, height, cell) {
@@ -44,14 +46,19 @@ export function cellAt(canvas, ev, width, height) {
   return (height - 1 - rowFromTop) * width + col;
 }
 
-/** Floors, cell numbers and the start cell. */
-export function drawFloors(ctx, { width, height, floors, start, size }) {
+/** Floors, walls (dark cells), cell numbers and the start cell. */
+export function drawFloors(ctx, { width, height, floors, start, size, walls = [] }) {
   ctx.clearRect(0, 0, width * size, height * size);
   ctx.font = `${Math.max(9, size * 0.16)}px system-ui, sans-serif`;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'top';
+  const wall = new Set(walls);
   for (let c = 0; c < width * height; c++) {
     const [x, y] = origin(c, width, height, size);
+    if (wall.has(c)) {
+      drawWall(ctx, c, x, y, size);
+      continue;
+    }
     const floor = floors[c];
     ctx.fillStyle = FLOOR[floor] ?? FLOOR.white;
     ctx.fillRect(x, y, size, size);
@@ -74,6 +81,17 @@ export function drawFloors(ctx, { width, height, floors, start, size }) {
       ctx.textBaseline = 'top';
     }
   }
+}
+
+/** One wall cell at (x, y): dark, with a light border and its number. */
+function drawWall(ctx, c, x, y, size) {
+  ctx.fillStyle = WALL;
+  ctx.fillRect(x, y, size, size);
+  ctx.strokeStyle = '#6b7080';
+  ctx.lineWidth = 1;
+  ctx.strokeRect(x + 0.5, y + 0.5, size - 1, size - 1);
+  ctx.fillStyle = 'rgba(255,255,255,0.6)';
+  ctx.fillText(String(c), x + 4, y + 3);
 }
 
 /** A route through cell centres, fading towards its oldest end. */

@@ -56,14 +56,16 @@ const about = new About($('#about'), { experiment: exp, runner, version: $('#eng
 new ExportImport($('#export'), { experiment: exp, runner, report, message });
 const rules = new RulesEditor($('#rules-editor'), { experiment: exp, report });
 const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, report });
-new LearnerPanel($('#learner-panel'), { experiment: exp, report });
+const paperWorld = exp.presetConfig(DEFAULT_PRESET).world;
+const learner = new LearnerPanel($('#learner-panel'), { experiment: exp, report, paperWorld });
 /** Views refreshed every ANALYSIS_MS: objects with render(). */
 const detail = new SkillDetail($('#skill-detail'), { experiment: exp });
 const structure = new Structure($('#structure'), { experiment: exp, onSelect: (u) => detail.show(u) });
 detail.onSkill = (u) => structure.select(u);
 const analysis = [
   { render: () => rules.render(false) }, // a new phase brings new rules
-  new Captions(document.body, { experiment: exp, paperWorld: exp.presetConfig(DEFAULT_PRESET).world }),
+  new Captions(document.body, { experiment: exp, paperWorld }),
+  learner.crystals,
   { render: () => worldEditor.refresh() },
   new RewardPlot($('#reward-plot'), { experiment: exp, curves }),
   structure,

@@ -1,8 +1,30 @@
 // Learner panel: the parameters of Nested Q-learning and its variants (docs/DESIGN.md §5),
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
-import { el, select } from '../dom.js';
+// On top, the setting: paper-literal (the paper's algorithm) or recommended
+// (for larger worlds), the engine's two named sets of the version-2 fields
+// initial_q and crystallise, with the one running shown ("custom" when the
+// fields match neither); then those fields themselves, and the skills
+// crystallisation has frozen (./crystal.js). A version-2 field set on a
+// version-1 experiment makes it version 2 (the engine upgrades it).
+import { el, select, fmt } from '../dom.js';
 import { editSection } from './editing.js';
+import { CrystalView } from './crystal.js';
+import { gridName } from './worldText.js';
+
+/** What each named setting is, beside its name. */
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds' };
+const SETTING_TITLE = {
+  'paper-literal': 'Every Q starts at 0 and exploration never fades: the algorithm as the paper gives it (every version-1 experiment runs it).',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter") and a skill\'s exploration fades once its returns stop improving (crystallisation): the defaults for worlds larger than the paper\'s.',
+};
+const INITIAL = [['zero', 'zero (the paper\'s)'], ['diameter', 'diameter (−cost of crossing the world)'], ['number', 'a number']];
+const CRYSTAL = [
+  ['window', 'window', 'Returns of a skill per judgement: its mean return over the window is compared with the previous window\'s. Integer, at least 2.', 1],
+  ['improve', 'improve', 'Improvement, in standard errors of the difference of the two means, that counts as still learning (else the exploration fades).', 'any'],
+  ['reopen', 'reopen', 'Drop, in standard errors, that re-opens the skill\'s exploration in full (the world or the rules changed).', 'any'],
+  ['fade', 'fade', 'Factor on the skill\'s exploration scale per window without improvement, in [0, 1].', 'any'],
+];
 
 const NUMBERS = [
   ['eta_q', 'η_Q', 'Learning rate of the Q tables (Eq. 12). Paper: 0.2. Range [0, 1].', 'any'],
@@ -22,10 +44,37 @@ const CHOICES = [
 ];
 
 export class LearnerPanel {
-  constructor(root, { experiment, report }) {
+  /** `paperWorld`: the paper's world (the eq16 preset's), for the hint on larger grids. */
+  constructor(root, { experiment, report, paperWorld }) {
     this.exp = experiment;
     this.report = report;
+    this.paperWorld = paperWorld;
     this.inputs = {};
+    this.settings = experiment.learnerSettings();
+    const options = this.settings.map((s) => [s.name, SETTING_LABEL[s.name] ? `${s.name} (${SETTING_LABEL[s.name]})` : s.name]);
+    this.setting = select([...options, ['custom', 'custom (matches neither)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds. Choosing one sets initial_q and crystallisation below (live; a new initial_q takes effect at the next reset).' });
+    this.setting.querySelector('option[value="custom"]').disabled = true;
+    this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
+    this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
+    this.initialKind = select(INITIAL, 'zero', { id: 'learner-initial_q', title: 'Where every Q^f(x, u) starts: 0 (the paper\'s; optimistic, so every untried choice is tried in every state), "diameter" (minus the discounted cost of crossing the world once by its longest shortest path, from C, R_FEAT and the rules), or a number.' });
+    this.initialValue = el('input', { id: 'learner-initial_q-value', type: 'number', step: 'any', class: 'short', 'aria-label': 'initial Q value', title: 'The starting value of every Q (|value| at most 1e6).' });
+    this.initialStart = el('output', { id: 'learner-initial_q-start', title: 'The value the setting resolves to in this world, with these costs and rules.' });
+    this.crystallise = el('input', { id: 'learner-crystallise', type: 'checkbox', title: 'Crystallisation (paper §4): a skill\'s exploration fades while its returns stop improving and comes back in full when they drop. Off: exploration never fades (the paper\'s algorithm).' });
+    this.crystalInputs = {};
+    const crystalGrid = el('div', { class: 'learner-grid', id: 'learner-crystallise-fields' });
+    for (const [key, text, title, step] of CRYSTAL) {
+      const input = el('input', { id: `learner-crystallise-${key}`, type: 'number', step, class: 'short', title });
+      input.addEventListener('change', () => this.edit((l) => {
+        const x = Number(input.value);
+        if (input.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.crystallise.${key}: must be a number, got "${input.value}"`);
+        l.crystallise = { ...l.crystallise, [key]: x };
+      }));
+      this.crystalInputs[key] = input;
+      crystalGrid.append(el('label', { for: input.id, title, text }), input);
+    }
+    const crystalRoot = el('div', { class: 'crystal-view', id: 'crystal-view' });
+    /** The crystallised skills and the log; main.js refreshes it with the analysis views. */
+    this.crystals = new CrystalView(crystalRoot, { experiment });
     this.kind = select([['nested', 'nested (Digney)'], ['flat', 'flat Q-learning']], 'nested', { id: 'learner-kind', title: 'Nested Q-learning or the flat baseline (plain Q-learning over the 5 primitives). Changing it starts a new run.' });
     this.flat = el('input', { id: 'compare-flat', type: 'checkbox', title: 'Run a flat Q-learner beside the nested one, from step 0, on an identical world stream; both reward curves share one plot.' });
     this.mask = el('input', { id: 'mask-stack', type: 'checkbox', title: 'Skills already on the call stack cannot be chosen (default, measured). Off: self-invocation allowed, as the paper permits.' });
@@ -46,12 +95,44 @@ export class LearnerPanel {
       this.inputs[key] = s;
       grid.append(el('label', { for: s.id, title, text: label }), s);
     }
+    const settingBox = el('fieldset', { class: 'learner-setting', id: 'learner-setting-box' },
+      el('legend', { text: 'Which algorithm runs' }),
+      el('div', { class: 'row' }, el('label', { for: 'learner-setting', text: 'Setting' }), this.setting),
+      el('p', { class: 'hint' }, this.settingNow),
+      this.scaleHint,
+      el('div', { class: 'row' }, el('label', { for: 'learner-initial_q', text: 'initial Q' }), this.initialKind, this.initialValue),
+      el('p', { class: 'hint' }, this.initialStart, ' A new initial Q takes effect at the next reset of the learner ("Reset learner"); the tables keep their values until then.'),
+      el('div', { class: 'row' }, this.crystallise, el('label', { for: 'learner-crystallise', text: 'crystallisation (exploration fades, paper §4)' })),
+      crystalGrid);
     root.append(
+      settingBox,
       el('div', { class: 'row' }, el('label', { for: 'learner-kind', text: 'Learner' }), this.kind),
       el('div', { class: 'row' }, this.flat, el('label', { for: 'compare-flat', text: 'compare with flat (same world stream)' })),
       grid,
       el('div', { class: 'row' }, this.mask, el('label', { for: 'mask-stack', text: 'skills on the stack are unavailable' })),
+      crystalRoot,
     );
+    this.setting.addEventListener('change', () => this.edit((l) => {
+      const s = this.settings.find((x) => x.name === this.setting.value);
+      if (!s) throw new Error(`learner setting: unknown "${this.setting.value}" (one of ${this.settings.map((x) => x.name).join(', ')})`);
+      l.initial_q = s.initial_q;
+      l.crystallise = structuredClone(s.crystallise);
+    }));
+    this.initialKind.addEventListener('change', () => this.edit((l) => {
+      const kind = this.initialKind.value;
+      // A number starts from the value in force here, to be edited.
+      l.initial_q = kind === 'number' ? Math.round(this.exp.initialQ() * 100) / 100 : kind;
+    }));
+    this.initialValue.addEventListener('change', () => this.edit((l) => {
+      const x = Number(this.initialValue.value);
+      if (this.initialValue.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.initial_q: must be "zero", "diameter" or a number, got "${this.initialValue.value}"`);
+      l.initial_q = x;
+    }));
+    this.crystallise.addEventListener('change', () => this.edit((l) => {
+      // On: the recommended rule (the engine's), to be edited.
+      const rule = this.settings.find((s) => s.crystallise)?.crystallise ?? null;
+      l.crystallise = this.crystallise.checked ? structuredClone(rule) : null;
+    }));
     this.kind.addEventListener('change', () => report(() => this.exp.edit('learner', (l) => { l.kind = this.kind.value; })));
     this.flat.addEventListener('change', () => report(() => this.exp.setCompareFlat(this.flat.checked)));
     this.mask.addEventListener('change', () => this.edit((l) => { l.mask_stack = this.mask.checked; }));
@@ -64,11 +145,48 @@ export class LearnerPanel {
   }
 
   render() {
-    const l = this.exp.config.learner;
+    const exp = this.exp;
+    const config = exp.config;
+    const l = config.learner;
     this.kind.value = l.kind;
     for (const [key, input] of Object.entries(this.inputs)) input.value = l[key];
     this.mask.checked = l.mask_stack;
-    this.flat.checked = this.exp.compareFlat;
+    this.flat.checked = exp.compareFlat;
     this.flat.disabled = l.kind !== 'nested';
+    this.renderSetting(config);
+    this.crystals.render();
+  }
+
+  /** The setting running, initial_q with its value in this world, crystallisation, the hint on larger grids. */
+  renderSetting(config) {
+    const exp = this.exp;
+    const l = config.learner;
+    const name = exp.setting() ?? 'custom';
+    this.setting.value = name;
+    this.setting.dataset.running = name;
+    const what = name === 'custom' ? 'initial Q and crystallisation match neither named setting' : SETTING_TITLE[name] ?? '';
+    this.settingNow.value = `Running: ${name}. ${what} (configuration version ${config.version}).`;
+    const q = l.initial_q ?? 'zero';
+    const number = typeof q === 'number';
+    this.initialKind.value = number ? 'number' : q;
+    this.initialValue.hidden = !number;
+    this.initialValue.value = number ? q : '';
+    const flat = l.kind !== 'nested';
+    this.initialStart.value = flat
+      ? 'The flat learner\'s Q values always start at 0.'
+      : `In this ${gridName(config.world)} world every Q starts at ${fmt(exp.initialQ(), 2)}.`;
+    const rule = l.crystallise ?? null;
+    this.crystallise.checked = rule !== null;
+    for (const [key, input] of Object.entries(this.crystalInputs)) {
+      input.disabled = rule === null;
+      input.value = rule === null ? '' : rule[key];
+    }
+    const p = this.paperWorld;
+    const larger = p && config.world.width * config.world.height > p.width * p.height;
+    this.scaleHint.hidden = !(larger && name === 'paper-literal' && !flat);
+    if (!this.scaleHint.hidden) {
+      const cells = config.world.width * config.world.height;
+      this.scaleHint.textContent = `This ${gridName(config.world)} grid is larger than the paper's world (${cells} cells against ${p.width * p.height}): here the paper-literal learner needs many millions of steps (on the largest grid, 0 of 5 seeds came near the optimum in 2 M steps, 3 of 6 in 10 M). The recommended setting is made for larger worlds.`;
+    }
   }
 }

@@ -1,7 +1,7 @@
 // One skill in detail: its greedy trace from a chosen start cell,
 // configuration and light (Tables 1–4, in the paper's format), its route on
 // the grid (Fig. 8b) and its greedy choice in every cell (arrows for
-// primitives, names for sub-skills). The skill comes from the shared picker
+// primitives, names for sub-skills; walls drawn dark, without a choice). The skill comes from the shared picker
 // (or a click in the structure graph); the first is the panel finder of the
 // world's first light.
 import { el, fmt } from '../dom.js';
@@ -73,14 +73,15 @@ export class SkillDetail {
       else this.current = this.picker.value;
       this.onSkill?.(this.current);
     }
-    const key = JSON.stringify([w.configurations.map((c) => c.name), w.lights, w.width * w.height, w.start]);
+    const key = JSON.stringify([w.configurations.map((c) => c.name), w.lights, w.width * w.height, w.start, w.walls ?? []]);
     if (key !== this.worldKey) {
       this.worldKey = key;
       this.conf.replaceChildren(...w.configurations.map((c, i) => el('option', { value: i, text: c.name })));
       this.light.replaceChildren(...w.lights.map((l, i) => el('option', { value: i, text: `${i + 1}. ${l}` })));
       this.start.max = w.width * w.height - 1;
+      // The world's start: never a wall, never cut off (a wall edit may have covered the cell shown before).
       this.start.value = w.start;
-      this.start.title = `The cell the trace starts from (0–${w.width * w.height - 1}; the world's start cell is ${w.start}).`;
+      this.start.title = `The cell the trace starts from (0–${w.width * w.height - 1}; the world's start cell is ${w.start}${w.walls?.length ? '; not a wall, nor cut off by walls' : ''}).`;
       this.lightFor = null;
     }
     if (this.lightFor !== this.current) {
@@ -108,18 +109,22 @@ export class SkillDetail {
       el('td', { text: c.comment }))));
     this.summary.textContent = `${label(this.choices[this.current])} (${t.world}, start ${t.start}, ${t.light} light): ${t.reached ? `reached in ${t.steps} primitive steps` : `not reached within ${t.steps} steps`}.`;
     const policy = exp.policy(this.current, lightNames(this.choices).indexOf(w.lights[lightIndex]), conf);
-    this.draw(w, exp.worldView().floors[conf], policy, t.cells);
+    const view = exp.worldView();
+    this.draw(w, view.floors[conf], view.walls, policy, t.cells);
   }
 
-  draw(w, floors, policy, route) {
+  draw(w, floors, walls, policy, route) {
     const size = cellSize(w.width, w.height, 300, 58);
     const g = { width: w.width, height: w.height, size };
     const ctx = fit(this.canvas, w.width, w.height, size);
-    drawFloors(ctx, { ...g, floors, start: Number(this.start.value) });
+    drawFloors(ctx, { ...g, floors, start: Number(this.start.value), walls });
+    this.canvas.dataset.walls = walls.join(' ');
     drawPath(ctx, route, { ...g, fade: false, lineWidth: 5 });
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
-    for (const p of policy) {
+    const wall = new Set(walls);
+    const open = policy.filter((p) => !wall.has(p.cell));
+    for (const p of open) {
       const [x, y] = centre(p.cell, w.width, w.height, size);
       const c = p.choice === null ? null : this.choices[p.choice];
       const label = c === null ? '★' : c.primitive ? ARROWS[c.description] ?? c.name : c.name;
@@ -127,6 +132,7 @@ export class SkillDetail {
       ctx.fillStyle = floors[p.cell] === 'white' ? INK : '#fff';
       ctx.fillText(label, x, y + 4);
     }
-    this.canvas.title = `${this.choices[this.current].name}'s greedy choice in each of the ${w.width} × ${w.height} cells (arrows: primitives; names: sub-skills; ★: its feature holds), and the traced route in orange. Values: ${policy.map((p) => `${p.cell}: ${fmt(p.value, 1)}`).join(', ')}`;
+    const dark = walls.length ? `; dark cells are walls (${walls.join(', ')})` : '';
+    this.canvas.title = `${this.choices[this.current].name}'s greedy choice in each of the ${w.width} × ${w.height} cells (arrows: primitives; names: sub-skills; ★: its feature holds${dark}), and the traced route in orange. Values: ${open.map((p) => `${p.cell}: ${fmt(p.value, 1)}`).join(', ')}`;
   }
 }

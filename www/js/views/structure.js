@@ -4,7 +4,9 @@
 // shows the others too). Each layer's boxes wrap into rows that fit the
 // width, the position skills placed by their cells' columns, one row per
 // grid row that has any; so no two boxes overlap, whatever the grid.
-// Selecting a skill highlights its edges. SVG built with createElementNS.
+// Selecting a skill highlights its edges. A crystallised skill (its
+// exploration faded out, ./crystal.js) carries a small mark in its box's
+// corner and says so in its tooltip. SVG built with createElementNS.
 import { el, svg, fmt } from '../dom.js';
 import { label, groups, nameSpan } from './worldText.js';
 
@@ -102,16 +104,18 @@ export class Structure {
       svg('text', { text: 'top' }),
       svg('title', { text: 'The top level: chooses by B (bottom-up control)' })));
     const unusedSet = new Set(this.all.checked ? unused : []);
+    const frozen = new Set((exp.crystal()?.skills ?? []).filter((k) => k.crystallised).map((k) => k.choice));
     for (const [u, [x, yy]] of pos) {
       if (u === null) continue;
       const c = choices[u];
       const colour = c.colour === 'blue' || c.colour === 'green' ? `feature-${c.colour}` : '';
-      const cls = ['node', c.primitive ? 'primitive' : 'skill', colour, unusedSet.has(u) ? 'unused' : '', u === this.selected ? 'selected' : ''].filter(Boolean).join(' ');
+      const cls = ['node', c.primitive ? 'primitive' : 'skill', colour, unusedSet.has(u) ? 'unused' : '', u === this.selected ? 'selected' : '', frozen.has(u) ? 'crystallised' : ''].filter(Boolean).join(' ');
       const clickable = !c.primitive;
-      const node = svg('g', { class: cls, 'data-choice': u, transform: `translate(${x},${yy})`, tabindex: clickable ? 0 : undefined, role: clickable ? 'button' : undefined },
+      const node = svg('g', { class: cls, 'data-choice': u, 'data-crystallised': frozen.has(u) ? '' : undefined, transform: `translate(${x},${yy})`, tabindex: clickable ? 0 : undefined, role: clickable ? 'button' : undefined },
         svg('rect', { x: -BOX[0] / 2, y: -BOX[1] / 2, width: BOX[0], height: BOX[1], rx: 4 }),
         svg('text', { text: c.name }),
-        svg('title', { text: `${label(c)}${unusedSet.has(u) ? ' — not used in this rollout' : ''}${clickable ? ' — click for its trace and policy' : ''}` }));
+        frozen.has(u) ? svg('circle', { class: 'crystal-mark', cx: BOX[0] / 2 - 4, cy: -BOX[1] / 2 + 4, r: 2.5, fill: '#2f6fd6' }) : null,
+        svg('title', { text: `${label(c)}${frozen.has(u) ? ' — crystallised: its exploration has faded out' : ''}${unusedSet.has(u) ? ' — not used in this rollout' : ''}${clickable ? ' — click for its trace and policy' : ''}` }));
       if (clickable) {
         const pick = () => { this.select(u); this.onSelect(u); };
         node.addEventListener('click', pick);

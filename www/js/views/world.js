@@ -2,7 +2,8 @@
 // light, the animat and its recent path, the live call stack written as in
 // the paper's tables (-> the top level's choice, --> what it called, …,
 // ending with the primitive) and the running figures.
-// Clicking a cell puts the animat there.
+// Walls are dark cells. Clicking a cell puts the animat there (the engine
+// refuses a wall or a cell cut off from the start, naming the position).
 import { el, fmt, int } from '../dom.js';
 import { fit, drawFloors, drawPath, drawAnimat, cellSize, cellAt } from '../grid.js';
 import { numbering } from './worldText.js';
@@ -54,12 +55,17 @@ export class WorldView {
     if (this.shape !== `${width}x${height}`) {
       this.shape = `${width}x${height}`;
       this.choices = this.exp.choices();
-      this.canvas.title = `The ${width} × ${height} gridworld, cells numbered ${numbering(view)}; the dashed square is the start cell. Blue and green squares are the panels of the current configuration; the orange trail is the animat's recent path. Click a cell to put the animat there.`;
+      this.canvas.title = this.describe(view);
     }
     const size = cellSize(width, height);
     const ctx = fit(this.canvas, width, height, size);
     const g = { width, height, size };
-    drawFloors(ctx, { ...g, floors: view.floors[view.configuration], start: view.start });
+    drawFloors(ctx, { ...g, floors: view.floors[view.configuration], start: view.start, walls: view.walls });
+    const walls = view.walls.join(' ');
+    if (this.canvas.dataset.walls !== walls) {
+      this.canvas.dataset.walls = walls;
+      this.canvas.title = this.describe(view);
+    }
     drawPath(ctx, view.path, g);
     drawAnimat(ctx, view.position, g);
     this.light.className = `light light-${view.light}`;
@@ -73,6 +79,12 @@ export class WorldView {
     this.stats.optimum.value = optimum === undefined ? 'too big to solve' : fmt(optimum, 3);
     this.stats.phase.value = view.phase_name;
     this.renderStack(view.stack);
+  }
+
+  /** The canvas's tooltip: the grid, its numbering, the walls, what is drawn. */
+  describe(view) {
+    const walls = view.walls.length ? ` Dark cells are walls (${view.walls.length}: ${view.walls.join(', ')}); the animat cannot enter them.` : '';
+    return `The ${view.width} × ${view.height} gridworld, cells numbered ${numbering(view)}; the dashed square is the start cell. Blue and green squares are the panels of the current configuration; the orange trail is the animat's recent path.${walls} Click a cell to put the animat there.`;
   }
 
   renderStack(stack) {

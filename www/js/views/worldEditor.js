@@ -1,8 +1,11 @@
 // World editor: grid size (a new run), start cell, the panels of every
 // configuration placed by clicking (white → blue → green → white) or
-// dragging (also from one configuration's grid to another's), which
-// configuration is current, the light sequence, switching and placement
-// after a completion. Everything but the grid size applies live.
+// dragging (also from one configuration's grid to another's), walls (in
+// wall mode a click or tap toggles one; every configuration shares them),
+// which configuration is current, the light sequence, switching and
+// placement after a completion. Everything but the grid size applies live;
+// a refused edit (a wall on the start, on a panel, one that cuts a panel
+// off) shows the engine's message, which names the field.
 import { el, select } from '../dom.js';
 import { fit, drawFloors, cellAt, cellSize } from '../grid.js';
 import { editSection } from './editing.js';
@@ -27,10 +30,15 @@ export class WorldEditor {
     this.grids = el('div', { class: 'config-grids', id: 'config-grids' });
     const addConf = el('button', { id: 'add-configuration', text: 'Add configuration', title: 'A new, empty panel layout.' });
     this.sizeNote = el('p', { class: 'hint', id: 'grid-note', text: 'Changing the grid size needs a new run: press the button to start one.' });
+    this.wallMode = el('input', { id: 'wall-mode', type: 'checkbox', title: 'While on, a click or tap on a cell of any configuration\'s grid adds or removes a wall there (walls block movement and are the same in every configuration); panels are not moved.' });
+    this.clearWalls = el('button', { id: 'clear-walls', class: 'small', text: 'Remove all walls', title: 'Take every wall away.' });
+    this.wallNote = el('p', { class: 'hint', id: 'walls-note' });
     root.append(
       el('div', { class: 'row' }, el('label', { for: 'grid-width', text: 'Grid' }), this.width, '×', this.height, this.resize),
       this.sizeNote,
       el('div', { class: 'row' }, el('label', { for: 'start-cell', text: 'Start cell' }), this.start),
+      el('div', { class: 'row' }, this.wallMode, el('label', { for: 'wall-mode', text: 'wall mode: a click toggles a wall' }), this.clearWalls),
+      this.wallNote,
       this.grids,
       el('div', { class: 'row' }, addConf),
       el('div', { class: 'row' }, el('label', { for: 'lights', text: 'Light sequence' }), this.lights),
@@ -51,6 +59,8 @@ export class WorldEditor {
       w.lights = this.lights.value.split(/[\s,]+/).filter(Boolean).map((s) => s.toLowerCase());
     }));
     this.switching.addEventListener('change', () => this.edit((w) => { w.switching = this.switching.value; }));
+    this.wallMode.addEventListener('change', () => this.renderGrids());
+    this.clearWalls.addEventListener('click', () => this.edit((w) => { w.walls = []; }));
     this.after.addEventListener('change', () => this.edit((w) => { w.after_completion = this.after.value; }));
     addConf.addEventListener('click', () => this.edit((w) => {
       w.configurations.push({ name: `World${w.configurations.length + 1}`, panels: [] });
@@ -89,6 +99,11 @@ export class WorldEditor {
     this.lights.value = w.lights.join(', ');
     this.switching.value = w.switching;
     this.after.value = w.after_completion;
+    const walls = w.walls ?? [];
+    this.clearWalls.disabled = walls.length === 0;
+    this.wallNote.textContent = walls.length
+      ? `Walls (${walls.length}, shared by every configuration): ${[...walls].sort((a, b) => a - b).join(', ')}.`
+      : 'No walls: every cell is free.';
     this.renderGrids();
   }
 
@@ -101,10 +116,14 @@ export class WorldEditor {
   }
 
   grid(w, conf, i, view) {
-    const canvas = el('canvas', { 'data-configuration': i, title: 'Click: white → blue → green. Drag a panel to move it, also onto another configuration.' });
+    const title = this.wallMode.checked
+      ? 'Wall mode: click or tap a cell to add or remove a wall (dark cells are walls).'
+      : 'Click: white → blue → green. Drag a panel to move it, also onto another configuration. Dark cells are walls (wall mode edits them).';
+    const walls = view.walls;
+    const canvas = el('canvas', { 'data-configuration': i, 'data-walls': walls.join(' '), title });
     const size = cellSize(w.width, w.height, 230, 44);
     const floors = view.floors[i];
-    drawFloors(fit(canvas, w.width, w.height, size), { width: w.width, height: w.height, floors, start: w.start, size });
+    drawFloors(fit(canvas, w.width, w.height, size), { width: w.width, height: w.height, floors, start: w.start, size, walls });
     const name = el('input', { type: 'text', value: conf.name, maxlength: 32, 'aria-label': `configuration ${i + 1} name`, title: 'The configuration\'s name.' });
     name.addEventListener('change', () => this.edit((x) => { x.configurations[i].name = name.value; }));
     const current = el('button', { class: 'small', text: view.configuration === i ? 'current' : 'make current', disabled: view.configuration === i, title: 'Switch the world to this configuration now (the animat stays where it is).' });
@@ -125,7 +144,7 @@ export class WorldEditor {
       el('label', {}, initial, ' initial'));
   }
 
-  /** Click cycles a cell's panel; a drag moves a panel, across grids too. */
+  /** Click cycles a cell's panel; a drag moves a panel, across grids too. In wall mode a click toggles a wall. */
   dragging(canvas, w, i) {
     canvas.addEventListener('pointerdown', (down) => {
       const from = cellAt(canvas, down, w.width, w.height);
@@ -138,10 +157,23 @@ export class WorldEditor {
         const j = Number(target.dataset.configuration);
         const to = cellAt(target, ev, w.width, w.height);
         if (to === null) return;
-        if (j === i && to === from) this.cycle(i, from);
+        if (this.wallMode.checked) {
+          if (j === i && to === from) this.toggleWall(from);
+        } else if (j === i && to === from) this.cycle(i, from);
         else this.move(i, from, j, to);
       };
       window.addEventListener('pointerup', up);
+    });
+  }
+
+  /** Adds a wall on `cell`, or takes it away (a version-1 experiment becomes version 2). */
+  toggleWall(cell) {
+    this.edit((w) => {
+      const walls = w.walls ?? [];
+      const k = walls.indexOf(cell);
+      if (k >= 0) walls.splice(k, 1);
+      else walls.push(cell);
+      w.walls = walls;
     });
   }
 
