@@ -1,0 +1,194 @@
+// The learner's setting (issue 9 item 1, issue 10): the panel says which
+// setting runs — paper-literal (the paper's algorithm), recommended (for
+// larger worlds) or custom — and switching it, initial_q or
+// crystallisation edits the learner live, the share link following; a
+// version-1 link switched to recommended becomes version 2 without an
+// error; a grid larger than the paper's warns under paper-literal; and the
+// crystallised skills the engine reports after training rooms are the ones
+// the panel lists (and the structure graph marks).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open, runSteps, steps, text, shot, presetConfig, linkFor, ARTIFACTS } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env.close(); });
+
+const linked = (page) => page.evaluate(async () => {
+  const m = await import('/pkg/nestedq.js');
+  return JSON.parse(m.decodeLink(location.hash));
+});
+const settings = (page) => page.evaluate(() => window.playground.experiment.learnerSettings());
+const running = (page) => page.locator('#learner-setting').evaluate((s) => s.dataset.running);
+
+async function loadPreset(page, name) {
+  await page.selectOption('#preset', name);
+  await page.click('#load-preset');
+  await page.waitForFunction((n) => document.querySelector('#about-what').textContent.startsWith(n), name);
+}
+
+/** Types `value` into the input `sel` and commits it. */
+async function enter(page, sel, value) {
+  await page.fill(sel, String(value));
+  await page.locator(sel).dispatchEvent('change');
+}
+
+test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
+  const { page, errors } = await open(env.browser, env.base);
+  const [paper, recommended] = await settings(page);
+  assert.deepEqual([paper.name, recommended.name], ['paper-literal', 'recommended']);
+  assert.equal(await page.locator('#learner-setting').inputValue(), 'paper-literal');
+  assert.match(await page.locator('#learner-setting option[value="paper-literal"]').textContent(), /paper-literal \(the paper's algorithm\)/);
+  assert.match(await page.locator('#learner-setting option[value="recommended"]').textContent(), /recommended \(for larger worlds\)/);
+  assert.match(await text(page, '#learner-setting-now'), /^Running: paper-literal\./);
+  assert.equal(await page.locator('#learner-scale-hint').isVisible(), false, 'the paper\'s own grid: no hint');
+  await runSteps(page, 2000);
+
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
+  let l = (await linked(page)).learner;
+  assert.equal(l.initial_q, recommended.initial_q);
+  assert.deepEqual(l.crystallise, recommended.crystallise);
+  assert.equal(await running(page), 'recommended');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\./);
+  assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');
+  assert.equal(await page.locator('#learner-crystallise').isChecked(), true);
+  const q = await page.evaluate(() => window.playground.experiment.initialQ());
+  assert.ok(q < 0, `diameter starts below 0, got ${q}`);
+  assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}\\.`));
+  assert.equal(await steps(page), 2000, 'live: the learner is kept');
+
+  // One crystallisation field off the rule: custom.
+  await enter(page, '#learner-crystallise-window', 50);
+  await page.waitForFunction(() => window.playground.experiment.setting() === undefined);
+  assert.equal((await linked(page)).learner.crystallise.window, 50);
+  assert.equal(await running(page), 'custom');
+  assert.equal(await page.locator('#learner-setting').inputValue(), 'custom');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: custom\./);
+
+  await page.selectOption('#learner-setting', 'paper-literal');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'paper-literal');
+  l = (await linked(page)).learner;
+  assert.deepEqual([l.initial_q, l.crystallise], ['zero', null]);
+  assert.equal(await page.locator('#learner-crystallise-window').isDisabled(), true);
+
+  // initial_q as a number; a bad one is refused naming the field.
+  await page.selectOption('#learner-initial_q', 'number');
+  await page.waitForFunction(() => typeof window.playground.experiment.config.learner.initial_q === 'number');
+  await enter(page, '#learner-initial_q-value', -7);
+  await page.waitForFunction(() => window.playground.experiment.config.learner.initial_q === -7);
+  assert.equal((await linked(page)).learner.initial_q, -7);
+  assert.equal(await running(page), 'custom');
+  assert.match(await text(page, '#learner-initial_q-start'), /every Q starts at −7\.00\./);
+  await enter(page, '#learner-initial_q-value', -5e6);
+  await page.waitForSelector('#message.error');
+  assert.match(await text(page, '#message-text'), /^learner\.initial_q: /);
+  assert.equal(await page.locator('#learner-initial_q-value').inputValue(), '-7', 'the value in force is shown again');
+  // Crystallisation on takes the recommended rule.
+  await page.check('#learner-crystallise');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.crystallise !== null);
+  assert.deepEqual((await linked(page)).learner.crystallise, recommended.crystallise);
+  assert.equal(await steps(page), 2000);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('a version-1 link switched to recommended becomes version 2, without an error', async () => {
+  const { page: p0 } = await open(env.browser, env.base);
+  const v1 = await presetConfig(p0, 'routes');
+  v1.version = 1;
+  delete v1.learner.initial_q;
+  delete v1.learner.crystallise;
+  delete v1.world.walls;
+  const hash = await linkFor(p0, v1);
+  await p0.context().close();
+
+  const { page, errors } = await open(env.browser, env.base + hash);
+  assert.equal((await linked(page)).version, 1);
+  assert.equal(await running(page), 'paper-literal', 'a version-1 experiment runs the paper\'s algorithm');
+  assert.match(await text(page, '#learner-setting-now'), /configuration version 1\)/);
+  await runSteps(page, 1000);
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.config.version === 2);
+  const c = await linked(page);
+  assert.equal(c.version, 2);
+  assert.equal(c.learner.initial_q, 'diameter');
+  assert.deepEqual(c.learner.crystallise, (await settings(page))[1].crystallise);
+  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 2\)/);
+  assert.equal(await steps(page), 1000);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('on a grid larger than the paper\'s, paper-literal says it needs many millions of steps', async () => {
+  const { page, errors } = await open(env.browser, env.base);
+  await loadPreset(page, 'rooms');
+  assert.equal(await running(page), 'recommended');
+  assert.equal(await page.locator('#learner-scale-hint').isVisible(), false);
+  await page.selectOption('#learner-setting', 'paper-literal');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'paper-literal');
+  assert.ok(await page.locator('#learner-scale-hint').isVisible());
+  assert.match(await text(page, '#learner-scale-hint'), /^This 8 × 8 grid is larger than the paper's world \(64 cells against \d+\): here the paper-literal learner needs many millions of steps/);
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => document.querySelector('#learner-scale-hint').hidden);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+/** The crystallised skills the engine reports, and those the panel lists and the structure graph marks. */
+const crystalState = (page) => page.evaluate(() => {
+  const c = window.playground.experiment.crystal();
+  const ids = (sel) => [...document.querySelectorAll(sel)].map((e) => Number(e.dataset.choice));
+  return {
+    engine: c.skills.filter((s) => s.crystallised).map((s) => s.choice),
+    log: c.log,
+    listed: ids('#crystal-now li'),
+    logged: [...document.querySelectorAll('#crystal-log li')].map((e) => ({ choice: Number(e.dataset.choice), step: Number(e.dataset.step), kind: e.dataset.kind, text: e.textContent })),
+    marked: ids('#structure [data-crystallised]'),
+    drawn: ids('#structure [data-choice]'),
+    summary: document.querySelector('#crystal-summary').textContent,
+  };
+});
+
+test('the crystallised skills and the log after training rooms are the engine\'s', async () => {
+  const { page, errors } = await open(env.browser, env.base);
+  await loadPreset(page, 'rooms');
+  // The preset's rule (a window of 200 returns, fade 0.7 a window) needs
+  // some 500 k steps before a skill crystallises (measured natively, seeds
+  // 1–3): 100 k steps show the engine's state, whatever it is.
+  await runSteps(page, 100_000);
+  await page.waitForFunction(() => document.querySelector('#crystal-summary').textContent.startsWith(`${window.playground.experiment.crystal().skills.filter((s) => s.crystallised).length} of 70 skills crystallised`));
+  let s = await crystalState(page);
+  assert.deepEqual(s.listed, s.engine);
+  assert.equal(s.logged.length, s.log.length);
+  // A shorter window and a quicker fade (seeds 1–8 natively: 30–37 skills
+  // crystallised 150 k steps later); the edit is live.
+  await enter(page, '#learner-crystallise-window', 20);
+  await enter(page, '#learner-crystallise-fade', 0.3);
+  await page.waitForFunction(() => window.playground.experiment.config.learner.crystallise.fade === 0.3);
+  assert.equal(await running(page), 'custom');
+  await runSteps(page, 150_000);
+  await page.waitForFunction(() => {
+    const c = window.playground.experiment.crystal();
+    return document.querySelectorAll('#crystal-log li').length === c.log.length
+      && document.querySelector('#crystal-summary').textContent.startsWith(`${c.skills.filter((k) => k.crystallised).length} of`);
+  });
+  s = await crystalState(page);
+  assert.ok(s.engine.length > 0, 'skills crystallised');
+  assert.deepEqual(s.listed, s.engine, 'the panel lists what the engine reports');
+  assert.match(s.summary, new RegExp(`^${s.engine.length} of 70 skills crystallised now`));
+  const newest = [...s.log].reverse();
+  assert.deepEqual(s.logged.map(({ choice, step, kind }) => ({ choice, step, kind })), newest.map(({ choice, step, kind }) => ({ choice, step, kind })), 'the log, newest first');
+  const first = s.logged[0];
+  assert.match(first.text, new RegExp(`^step [\\d\\u2009]+: Q${first.choice} (crystallised|re-opened)$`));
+  assert.equal(Number(first.text.match(/^step ([\d\u2009]+)/)[1].replace(/\D/g, '')), first.step);
+  // The structure graph marks exactly the crystallised skills it draws.
+  await page.waitForFunction(() => document.querySelector('#structure [data-choice]'));
+  s = await crystalState(page);
+  assert.deepEqual(s.marked, s.drawn.filter((u) => s.engine.includes(u)));
+  await page.locator('#learner-panel').screenshot({ path: `${ARTIFACTS}learner-crystallised.png` });
+  await shot(page, 'rooms-crystallised');
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
