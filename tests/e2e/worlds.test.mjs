@@ -1,5 +1,5 @@
 // Every view for every world (issue 10): links of 8 × 8, 7 × 2 and 1 × 1
-// worlds, made by the engine, opened and trained 200 k steps. What is drawn
+// worlds and of the `rooms` preset (8 × 8 with walls), made by the engine, opened and trained 200 k steps. What is drawn
 // is checked without depending on what was learned: no two skill boxes of
 // the structure graph overlap (also with every choice shown), every choice
 // can be picked in the skill plot and has a heatmap row, the other pickers
@@ -76,9 +76,9 @@ function wrongWords(words, width, height, n) {
   return [...new Set(wrong)];
 }
 
-async function openWorld(width, height) {
+async function openWorld(width, height, preset) {
   const { page: p0 } = await open(env.browser, env.base);
-  const hash = await linkFor(p0, worldOf(eq16, width, height));
+  const hash = await linkFor(p0, preset ? await presetConfig(p0, preset) : worldOf(eq16, width, height));
   await p0.context().close();
   const opened = await open(env.browser, env.base + hash);
   const view = await opened.page.evaluate(() => window.playground.experiment.handle.worldView());
@@ -87,10 +87,11 @@ async function openWorld(width, height) {
   return opened;
 }
 
-for (const [width, height] of [[8, 8], [7, 2], [1, 1]]) {
-  const name = `${width}x${height}`;
-  test(`a ${width} × ${height} world: every view draws every choice, in this world's words`, async () => {
-    const { page, errors } = await openWorld(width, height);
+// `rooms`: 8 × 8 with walls (its wall cells keep their position skills).
+for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms']]) {
+  const name = preset ?? `${width}x${height}`;
+  test(`a ${width} × ${height} world${preset ? ` (${preset})` : ''}: every view draws every choice, in this world's words`, async () => {
+    const { page, errors } = await openWorld(width, height, preset);
     await runSteps(page, 200_000);
     const choices = await page.evaluate(() => window.playground.experiment.handle.choices());
     const n = choices.length;
