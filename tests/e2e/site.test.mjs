@@ -15,6 +15,9 @@ const SITE = fileURLToPath(new URL('../../site/', import.meta.url));
 /** The native checksum of eq16, seed 7, after 20,000 steps (tests/common/checksums.rs). */
 const EQ16_SEED7_20K = readFileSync(fileURLToPath(new URL('../common/checksums.rs', import.meta.url)), 'utf8')
   .match(/EQ16_SEED7_20K: u64 = 0x([0-9a-f_]+);/)[1].replaceAll('_', '');
+// The eq16 seed-7 link written by the engine before configuration version 2,
+// whose run EQ16_SEED7_20K is the checksum of.
+const V1_LINK = readFileSync(fileURLToPath(new URL('../fixtures/v1/eq16-seed7.link', import.meta.url)), 'utf8').trim();
 
 let env;
 before(async () => { env = await startSite(); });
@@ -48,9 +51,8 @@ test('under a sub-path on a plain static server, the page loads and plays withou
 });
 
 test('the share link is the sub-path page address and replays the same run, with the native checksum', async () => {
-  const { page, errors } = await open(env.browser, env.base);
-  await page.fill('#seed', '7');
-  await page.locator('#seed').dispatchEvent('change');
+  // A version-1 link from before version 2 opens in the shipped page too.
+  const { page, errors } = await open(env.browser, `${env.base}#${V1_LINK}`);
   await page.waitForFunction(() => document.querySelector('#about-what').textContent.includes('seed 7'));
   const link = await value(page, '#share-link');
   assert.ok(link.startsWith(`${env.base}#v1.`), `${link} starts with the page's own address`);
