@@ -373,19 +373,13 @@ impl Config {
                 ),
             ));
         }
-        if self.version < 2 {
-            let needs = |field: &str| {
-                ConfigError::new(field, format!("needs configuration version 2 (this one is version {})", self.version))
-            };
-            if self.learner.initial_q != InitialQ::Zero {
-                return Err(needs("learner.initial_q"));
-            }
-            if self.learner.crystallise.is_some() {
-                return Err(needs("learner.crystallise"));
-            }
-            if !self.world.walls.is_empty() {
-                return Err(needs("world.walls"));
-            }
+        if self.version < 2
+            && let Some(field) = self.version_2_field()
+        {
+            return Err(ConfigError::new(
+                field,
+                format!("needs configuration version 2 (this one is version {})", self.version),
+            ));
         }
         if let Some(p) = &self.preset
             && p.chars().count() > 32
@@ -466,6 +460,25 @@ impl Config {
     /// version-1 field means the same in version 2).
     pub fn upgraded(&self) -> Config {
         Config { version: self.version.max(2), ..self.clone() }
+    }
+
+    /// The first field set to something version 1 cannot hold (a start
+    /// value other than zero, crystallisation, walls), if any.
+    pub fn version_2_field(&self) -> Option<&'static str> {
+        [
+            ("learner.initial_q", self.learner.initial_q != InitialQ::Zero),
+            ("learner.crystallise", self.learner.crystallise.is_some()),
+            ("world.walls", !self.world.walls.is_empty()),
+        ]
+        .into_iter()
+        .find_map(|(field, set)| set.then_some(field))
+    }
+
+    /// This configuration, upgraded to version 2 if it sets a version-2
+    /// field (the page's live edits: a version-1 experiment that gains walls
+    /// or a version-2 learner field becomes version 2 instead of invalid).
+    pub fn upgraded_if_needed(self) -> Config {
+        if self.version_2_field().is_some() { self.upgraded() } else { self }
     }
 
     /// A copy with the value at dotted `path` (`learner.kappa`,

@@ -5,7 +5,7 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Config, InitialQ, LearnerConfig, LearnerKind};
+use crate::config::{Config, LearnerConfig, LearnerKind};
 use crate::error::ConfigError;
 use crate::flat::Flat;
 use crate::nested::Nested;
@@ -152,10 +152,7 @@ impl Simulation {
             Learner::Nested(n) => n.set_params(&params),
             Learner::Flat(f) => f.params = params.clone(),
         }
-        if params.initial_q != InitialQ::Zero || params.crystallise.is_some() {
-            self.config = self.config.upgraded();
-        }
-        self.config.learner = params;
+        self.config = Config { learner: params, ..self.config.clone() }.upgraded_if_needed();
         Ok(())
     }
 
@@ -196,8 +193,7 @@ impl Simulation {
     /// Walls make a version-1 experiment version 2 (lossless: every other
     /// field keeps its meaning); a rule on a cell that became a wall is refused.
     pub fn set_world(&mut self, world: WorldConfig) -> Result<(), ConfigError> {
-        let mut config = if world.walls.is_empty() { self.config.clone() } else { self.config.upgraded() };
-        config.world = world;
+        let config = Config { world, ..self.config.clone() }.upgraded_if_needed();
         let mut next = self.world.clone();
         next.reconfigure(&config.world)?;
         config.validate()?;

@@ -126,7 +126,7 @@ impl Crystal {
         rule: &Crystallise,
         steps: u64,
     ) -> Result<(), crate::ConfigError> {
-        use crate::error::{ConfigError, check_finite, check_int, check_len, check_range};
+        use crate::error::{ConfigError, check_count, check_finite, check_int, check_len, check_range};
         for (name, len) in [
             ("scale", self.scale.len()),
             ("count", self.count.len()),
@@ -147,7 +147,7 @@ impl Crystal {
         check_finite(&format!("{field}.sum_sq"), &self.sum_sq)?;
         let prev: Vec<f64> = self.prev.iter().flatten().flat_map(|&(m, v)| [m, v]).collect();
         check_finite(&format!("{field}.prev"), &prev)?;
-        check_len(&format!("{field}.log"), self.log.len().min(LOG_LEN + 1), self.log.len().min(LOG_LEN))?;
+        check_count(&format!("{field}.log"), self.log.len(), 0, LOG_LEN, "events")?;
         let mut last = 0;
         for (i, e) in self.log.iter().enumerate() {
             check_int(&format!("{field}.log[{i}].skill"), e.skill as usize, 0, skills - 1)?;
