@@ -136,6 +136,19 @@ export async function linkFor(page, config) {
 }
 
 /**
+ * The share-link hash of preset `name` as a version-1 configuration (the
+ * paper-literal learner, no walls: what every link made before version 2 held).
+ */
+export async function versionOneLinkFor(page, name) {
+  const v1 = await presetConfig(page, name);
+  v1.version = 1;
+  delete v1.learner.initial_q;
+  delete v1.learner.crystallise;
+  delete v1.world.walls;
+  return linkFor(page, v1);
+}
+
+/**
  * The paper's eq16 experiment on a `width` × `height` grid: start cell and
  * panels moved into it (the panels in the first and last cell, swapped
  * between the two configurations; one cell: one panel each).

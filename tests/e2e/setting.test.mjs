@@ -8,7 +8,7 @@
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, shot, presetConfig, linkFor, ARTIFACTS } from './helpers.mjs';
+import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -95,12 +95,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
 
 test('a version-1 link switched to recommended becomes version 2, without an error', async () => {
   const { page: p0 } = await open(env.browser, env.base);
-  const v1 = await presetConfig(p0, 'routes');
-  v1.version = 1;
-  delete v1.learner.initial_q;
-  delete v1.learner.crystallise;
-  delete v1.world.walls;
-  const hash = await linkFor(p0, v1);
+  const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
 
   const { page, errors } = await open(env.browser, env.base + hash);

@@ -6,7 +6,7 @@
 // wall cannot put the animat there.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, shot, presetConfig, linkFor } from './helpers.mjs';
+import { start, open, runSteps, steps, text, shot, versionOneLinkFor } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -107,12 +107,7 @@ test('wall mode toggles a wall live and the link carries it; a wall on the start
 
 test('a wall added to a version-1 experiment makes it version 2; a click on a wall does not move the animat', async () => {
   const { page: p0 } = await open(env.browser, env.base);
-  const v1 = await presetConfig(p0, 'eq16');
-  v1.version = 1;
-  delete v1.learner.initial_q;
-  delete v1.learner.crystallise;
-  delete v1.world.walls;
-  const hash = await linkFor(p0, v1);
+  const hash = await versionOneLinkFor(p0, 'eq16');
   await p0.context().close();
 
   const { page, errors } = await open(env.browser, env.base + hash);
