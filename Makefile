@@ -152,7 +152,10 @@ fidelity: setup
 	$(CARGO) run --release --example fidelity -- 20
 
 # The example reproduction report committed under docs/report/: every
-# experiment of the paper over 20 seeds, claims table, traces, SVG figures.
+# experiment of the paper over 20 seeds, claims table, traces, SVG figures
+# (index.md, about 1 minute); then beyond the paper, both learner settings in
+# five worlds with a 30 M-step budget (beyond.md, about 10 minutes on 2 cores).
 .PHONY: report
 report: setup
 	$(CARGO) run --release -- reproduce --seeds 20 --out docs/report
+	$(CARGO) run --release -- reproduce --beyond --seeds 20 --out docs/report

@@ -12,6 +12,7 @@
 //! - [`reference`](mod@reference): the optimum reward per step of each task
 
 pub mod aggregate;
+pub mod beyond;
 pub mod claims;
 pub mod reference;
 pub mod runs;

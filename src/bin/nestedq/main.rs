@@ -1,6 +1,7 @@
 //! `nestedq`: headless runs of the Nested Q-learning engine, and the paper's
 //! experiments at scale (`reproduce`, `sweep`, `merge`).
 
+mod beyond;
 mod figures;
 mod progress;
 mod report;
@@ -138,6 +139,12 @@ enum Command {
         /// The learner setting every experiment runs with (recorded in the report).
         #[arg(long, value_enum, default_value = "paper-literal")]
         setting: SettingArg,
+        /// Instead of the paper's report: steps and training time to a
+        /// near-optimal greedy policy under both settings in the paper's
+        /// world, 6×4, 8×5, 8×8 and rooms (30 M-step budget at scale 1),
+        /// and claim 7 under both; writes beyond.md and beyond.json.
+        #[arg(long, conflicts_with = "setting")]
+        beyond: bool,
     },
     /// Run the cross product of settings × seeds, one JSON line per run (the
     /// `run --json` object plus `index`, `of` and `settings`).
@@ -300,9 +307,12 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Reproduce { seeds, out, steps_scale, setting } => {
+        Command::Reproduce { seeds, out, steps_scale, setting, beyond } => {
             let args: Vec<String> = std::env::args().skip(1).collect();
             let command = format!("nestedq {}", args.join(" "));
+            if beyond {
+                return beyond::run(beyond::Args { seeds, out, steps_scale, command });
+            }
             reproduce::run(reproduce::Args { seeds, out, steps_scale, setting: setting.setting(), command })
         }
         Command::Sweep { experiment, sets, seeds, shard, out } => {

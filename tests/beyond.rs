@@ -1,0 +1,168 @@
+//! The `--beyond` measurement (src/experiments/beyond.rs): the shortest path
+//! a loop is judged against, the loop check itself, a trial's stopping rule
+//! and timing, and the quartiles the report prints.
+
+use std::cell::Cell;
+
+use nestedq::Simulation;
+use nestedq::config::Setting;
+use nestedq::experiments::beyond::{self, Clock, Schedule, SeedOutcome, World};
+
+/// A clock that advances one second each time it is read: a training chunk
+/// (read before and after) then lasts exactly one second.
+struct Ticks(Cell<f64>);
+
+impl Clock for Ticks {
+    fn seconds(&self) -> f64 {
+        self.0.set(self.0.get() + 1.0);
+        self.0.get()
+    }
+}
+
+fn sim(world: World, setting: Setting, seed: u64) -> (Simulation, nestedq::rules::RuleSet) {
+    let c = world.config(setting, seed);
+    let rules = c.phases.last().unwrap().rules.clone();
+    (Simulation::new(&c).unwrap(), rules)
+}
+
+/// The panel cell whose colour is the light's in (configuration, light).
+fn panel_for(s: &Simulation, configuration: usize, light: usize) -> u32 {
+    let w = s.world().config();
+    let colour = format!("{:?}", w.lights[light]).to_lowercase();
+    w.configurations[configuration]
+        .panels
+        .iter()
+        .find(|p| format!("{:?}", p.colour).to_lowercase() == colour)
+        .expect("a panel of each light's colour")
+        .cell
+}
+
+#[test]
+fn shortest_completion_in_the_paper_world_is_the_walk_from_the_start_to_the_panel_of_the_lights_colour() {
+    // 5×3, start 10 (top-left); panels at 0 (two steps down) and 14 (four right).
+    let (s, rules) = sim(World::Paper, Setting::PaperLiteral, 1);
+    for c in 0..2 {
+        for l in 0..2 {
+            let want = match panel_for(&s, c, l) {
+                0 => 2,
+                14 => 4,
+                p => panic!("unexpected panel {p}"),
+            };
+            assert_eq!(beyond::shortest_completion(&s, &rules, c, l), Some(want), "configuration {c}, light {l}");
+        }
+    }
+}
+
+#[test]
+fn shortest_completion_in_rooms_goes_round_the_wall_through_the_doorway() {
+    // 8×8, start 56 (top-left), wall down column 4 with the doorway at 28
+    // (column 4, row 3): to 7 (bottom-right) 8 + 6 = 14 steps, to 63
+    // (top-right) 8 + 7 = 15; without the wall they would be 14 and 7.
+    let (s, rules) = sim(World::Rooms, Setting::Recommended, 1);
+    for c in 0..2 {
+        for l in 0..2 {
+            let want = match panel_for(&s, c, l) {
+                7 => 14,
+                63 => 15,
+                p => panic!("unexpected panel {p}"),
+            };
+            assert_eq!(beyond::shortest_completion(&s, &rules, c, l), Some(want), "configuration {c}, light {l}");
+        }
+    }
+}
+
+#[test]
+fn a_greedy_policy_that_always_stays_loops_from_the_first_configuration_and_light() {
+    // The top level chooses by B alone (Eq. 8); make Stay (Q4) its best choice
+    // everywhere, so the animat never leaves the start cell.
+    let (s, rules) = sim(World::Paper, Setting::PaperLiteral, 1);
+    let mut doc = serde_json::to_value(&s).unwrap();
+    let nc = s.nested().unwrap().model.choices;
+    let b = doc.pointer_mut("/learner/Nested/tables/b").expect("the snapshot holds B").as_array_mut().unwrap();
+    for (i, v) in b.iter_mut().enumerate() {
+        *v = serde_json::json!(if i % nc == 4 { 1.0 } else { 0.0 });
+    }
+    let stays: Simulation = serde_json::from_value(doc).unwrap();
+    assert_eq!(beyond::loops_in(&stays, &rules), Some((0, 0)));
+}
+
+#[test]
+fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
+    let schedule = Schedule { budget: 400_000, every: 20_000, eval: 2_000 };
+    let mut reached = 0;
+    for seed in 1..=4 {
+        let o = beyond::run_seed(World::Paper, Setting::Recommended, seed, schedule, &Ticks(Cell::new(0.0))).unwrap();
+        // One tick-second per training chunk, none for the evaluations.
+        assert_eq!(o.seconds_trained, (o.steps_trained / schedule.every) as f64, "seed {seed}");
+        match o.reached_at {
+            Some(at) => {
+                reached += 1;
+                assert_eq!(at % schedule.every, 0, "judged only at evaluations");
+                assert_eq!(o.steps_trained, at + schedule.every, "stopped at the second pass");
+                assert_eq!(o.seconds_to_threshold, (at / schedule.every) as f64);
+                assert!(o.final_greedy >= o.optimum - beyond::TOLERANCE, "seed {seed}: {}", o.final_greedy);
+            }
+            None => {
+                assert_eq!(o.steps_trained, schedule.budget);
+                assert_eq!(o.steps_to_threshold(schedule), schedule.budget, "never reached counts as the budget");
+            }
+        }
+    }
+    // The paper's world under the recommended setting passes well within
+    // 400 k steps on most seeds (medians near 100 k in the report).
+    assert!(reached >= 3, "{reached} of 4 seeds reached the threshold");
+}
+
+#[test]
+fn a_trial_is_a_pure_function_of_its_seed() {
+    let schedule = Schedule { budget: 100_000, every: 25_000, eval: 1_000 };
+    let run = || beyond::run_seed(World::Grid6x4, Setting::Recommended, 3, schedule, &Ticks(Cell::new(0.0))).unwrap();
+    assert_eq!(run(), run());
+}
+
+#[test]
+fn quartiles_interpolate_between_order_statistics() {
+    assert_eq!(beyond::quartiles(&[5.0, 1.0, 3.0, 2.0, 4.0]), [2.0, 3.0, 4.0]);
+    assert_eq!(beyond::quartiles(&[4.0, 1.0, 3.0, 2.0]), [1.75, 2.5, 3.25]);
+    assert!(beyond::quartiles(&[]).iter().all(|q| q.is_nan()));
+}
+
+#[test]
+fn rows_count_seeds_that_never_reach_as_the_budget_and_speedup_divides_the_medians() {
+    let schedule = Schedule { budget: 1_000, every: 100, eval: 10 };
+    let o = |setting, seed, reached_at: Option<u64>, secs, loops| SeedOutcome {
+        world: World::Grid8x8,
+        setting,
+        seed,
+        reached_at,
+        seconds_to_threshold: secs,
+        steps_trained: reached_at.map_or(1_000, |r| r + 100),
+        seconds_trained: secs,
+        optimum: -0.7,
+        final_greedy: -0.7,
+        loops_in: loops,
+    };
+    let outcomes = [
+        o(Setting::PaperLiteral, 1, None, 40.0, Some((0, 1))),
+        o(Setting::PaperLiteral, 2, Some(600), 20.0, None),
+        o(Setting::PaperLiteral, 3, None, 40.0, Some((1, 0))),
+        o(Setting::Recommended, 1, Some(100), 2.0, None),
+        o(Setting::Recommended, 2, Some(100), 1.0, None),
+        o(Setting::Recommended, 3, Some(200), 4.0, None),
+    ];
+    let rows = beyond::rows(&outcomes, schedule);
+    assert_eq!(rows.len(), 2);
+    let (p, r) = (&rows[0], &rows[1]);
+    assert_eq!((p.setting, p.seeds, p.reached, p.loops), (Setting::PaperLiteral, 3, 1, 2));
+    assert_eq!(p.steps, [800.0, 1_000.0, 1_000.0]);
+    assert_eq!(r.steps, [100.0, 100.0, 150.0]);
+    assert_eq!(beyond::speedup(&rows, World::Grid8x8), Some((10.0, 20.0)));
+    assert_eq!(beyond::speedup(&rows, World::Rooms), None);
+}
+
+#[test]
+fn the_full_schedule_is_the_issues_and_scaling_keeps_every_count_positive() {
+    assert_eq!(Schedule::FULL, Schedule { budget: 30_000_000, every: 50_000, eval: 10_000 });
+    assert_eq!(Schedule::scaled(0.02), Schedule { budget: 600_000, every: 1_000, eval: 200 });
+    assert_eq!(Schedule::scaled(1e-9), Schedule { budget: 1, every: 1, eval: 1 });
+}
