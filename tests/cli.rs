@@ -286,3 +286,34 @@ fn reproduce_beyond_refuses_a_setting_since_it_measures_both() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("--setting") && err.contains("--beyond"), "{err}");
 }
+
+#[test]
+#[cfg(target_os = "linux")]
+fn a_full_disk_on_stdout_is_an_error_naming_it_not_a_panic() {
+    let o = Command::new(env!("CARGO_BIN_EXE_nestedq"))
+        .args(["config", "--preset", "rooms"])
+        .stdout(std::fs::File::create("/dev/full").unwrap())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.starts_with("error: writing to stdout: No space left on device"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn a_reader_that_stops_early_ends_the_output_quietly() {
+    // Far more output than a pipe buffers (each line is a whole run summary),
+    // read by nobody: the write fails with a broken pipe.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_nestedq"))
+        .args(["sweep", "--preset", "eq16", "--steps", "1", "--seeds", "300"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}

@@ -260,7 +260,37 @@ pub(crate) fn read_text(path: &std::path::Path, limit: usize) -> Result<String, 
     String::from_utf8(bytes).map_err(|_| format!("{}: not UTF-8 text", path.display()))
 }
 
+/// `println!` panics when stdout is gone (a closed pipe: `nestedq sweep … |
+/// head`) or cannot be written (a full disk). Neither is a bug: a closed pipe
+/// ends the program quietly, as it does other Unix tools, and a failed write
+/// with one line naming it; every other panic keeps the default report.
+fn quiet_stdout_errors() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let message = info.payload().downcast_ref::<String>().map_or("", String::as_str);
+        if let Some(why) = message.strip_prefix("failed printing to stdout: ") {
+            if why.starts_with("Broken pipe") {
+                std::process::exit(0);
+            }
+            eprintln!("error: writing to stdout: {why}");
+            std::process::exit(1);
+        }
+        default(info);
+    }));
+}
+
+/// Writes `text` to stdout as [`quiet_stdout_errors`] treats `println!`:
+/// a closed pipe is not an error, any other failure is named.
+fn write_stdout(text: &str) -> Result<(), String> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r.map_err(|e| format!("writing to stdout: {e}")),
+    }
+}
+
 fn main() -> ExitCode {
+    quiet_stdout_errors();
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {

@@ -1,7 +1,6 @@
 //! `nestedq sweep` (settings × seeds, optionally one shard of them, one JSON
 //! line per run) and `nestedq merge` (shards back together, with a summary).
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use nestedq::Config;
@@ -46,7 +45,7 @@ pub fn run(a: Args) -> Result<(), String> {
     text.push('\n');
     match &a.out {
         Some(p) => std::fs::write(p, text).map_err(|e| format!("--out {}: {e}", p.display()))?,
-        None => std::io::stdout().write_all(text.as_bytes()).map_err(|e| e.to_string())?,
+        None => crate::write_stdout(&text)?,
     }
     eprintln!("{} of {of} runs (shard {}/{})", mine.len(), shard.index, shard.count);
     Ok(())
