@@ -116,6 +116,36 @@ pub struct LearnerConfig {
     /// (JSON `null`): never, the paper's algorithm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crystallise: Option<Crystallise>,
+    /// Shared experience between skills (intra-option learning; version 2,
+    /// docs/DESIGN.md §8). Absent means off, the paper's algorithm, so a
+    /// version-2 document written before it runs as it did.
+    #[serde(skip_serializing_if = "Share::is_off")]
+    pub share: Share,
+}
+
+/// Which experience a skill learns from besides its own decisions
+/// (docs/DESIGN.md §8, "Shared experience").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Share {
+    /// Only its own decisions (the paper's algorithm).
+    #[default]
+    Off,
+    /// Every primitive step (x, a → x′) also updates Q^f(x, a) of every other
+    /// skill f whose feature does not hold in x.
+    Primitives,
+    /// A skill c's run that ended by c's own rule updates Q^f(x₀, c) of the
+    /// other skills f it is valid experience for (no primitive sharing).
+    Returns,
+    /// Both: every primitive step, and a skill c's run that ended by c's own rule also updates
+    /// Q^f(x₀, c) of the other skills f it is valid experience for.
+    All,
+}
+
+impl Share {
+    fn is_off(&self) -> bool {
+        *self == Share::Off
+    }
 }
 
 /// The two named settings of the version-2 learner fields: the paper's
@@ -277,6 +307,7 @@ impl Default for LearnerConfig {
             mask_stack: true,
             initial_q: InitialQ::Zero,
             crystallise: None,
+            share: Share::Off,
         }
     }
 }
@@ -469,6 +500,7 @@ impl Config {
             ("learner.initial_q", self.learner.initial_q != InitialQ::Zero),
             ("learner.crystallise", self.learner.crystallise.is_some()),
             ("world.walls", !self.world.walls.is_empty()),
+            ("learner.share", self.learner.share != Share::Off),
         ]
         .into_iter()
         .find_map(|(field, set)| set.then_some(field))
@@ -488,6 +520,11 @@ impl Config {
         let value: serde_json::Value =
             serde_json::from_str(value).map_err(|e| ConfigError::new(path, format!("not a JSON value: {e}")))?;
         let mut tree = self.full_tree();
+        // Options that a document leaves out when off (so documents written
+        // before them read the same) can be set too.
+        if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
+            learner.entry("share").or_insert(serde_json::json!("off"));
+        }
         let mut slot = &mut tree;
         for part in path.split('.') {
             slot = slot.get_mut(part).ok_or_else(|| ConfigError::new(path, "no such setting"))?;

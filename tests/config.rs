@@ -105,6 +105,7 @@ fn a_config_with_every_option_changed_round_trips_through_json() {
         mask_stack: false,
         initial_q: InitialQ::Value(-7.5),
         crystallise: Some(Crystallise { window: 50, improve: 0.5, reopen: 3.0, fade: 0.25 }),
+        share: nestedq::config::Share::Returns,
     };
     config.world.walls = vec![2, 19];
     config.phases[0].rules.rules.push(Rule {

@@ -7,7 +7,7 @@
 
 use nestedq::config::{
     BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, InitialQ, LearnerConfig, LearnerKind,
-    MAX_INITIAL_Q, Phase,
+    MAX_INITIAL_Q, Phase, Share,
 };
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
@@ -119,6 +119,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (2u32..=300, 0.0..=100.0, 0.0..=100.0, 0.0..=1.0)
                     .prop_map(|(window, improve, reopen, fade)| Crystallise { window, improve, reopen, fade }),
             ),
+            prop_oneof![Just(Share::Off), Just(Share::Primitives), Just(Share::Returns), Just(Share::All)],
         ),
     )
         .prop_map(
@@ -127,7 +128,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
-                (initial_q, crystallise),
+                (initial_q, crystallise, share),
             )| {
                 LearnerConfig {
                     kind,
@@ -146,6 +147,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     mask_stack,
                     initial_q,
                     crystallise,
+                    share,
                 }
             },
         )
@@ -251,6 +253,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         mask_stack: false,
         initial_q: InitialQ::Value(-nestedq::config::MAX_INITIAL_Q),
         crystallise: Some(Crystallise { window: 2, improve: 100.0, reopen: 0.0, fade: 0.0 }),
+        share: Share::All,
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

@@ -8,10 +8,12 @@
 pub mod crystal;
 mod model;
 mod runtime;
+mod share;
 mod step;
 
 pub use model::Model;
 pub use runtime::{Frame, Runtime};
+pub use share::RowBest;
 
 use step::{advance, score_into};
 
@@ -19,7 +21,7 @@ use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::choices::{Choice, PRIMITIVES};
-use crate::config::LearnerConfig;
+use crate::config::{LearnerConfig, Share};
 use crate::explore::Recency;
 use crate::rules::RuleSet;
 use crate::select;
@@ -39,6 +41,11 @@ pub struct Tables {
     /// Per-skill exploration scales (crystallisation); `None` when off.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub crystal: Option<Crystal>,
+    /// Shared experience's cached row maxima, derived from `q` (never in a
+    /// snapshot; built at the first learning step that needs it). Whoever
+    /// writes `q` directly drops it ([`Nested::q_changed`]).
+    #[serde(skip)]
+    pub row_best: Option<RowBest>,
 }
 
 /// Hooks a caller can watch a step through (traces, the structure graph).
@@ -104,6 +111,7 @@ impl Nested {
             b: vec![0.0; ns * nc],
             recency: Recency::new(1 + model.skills(), ns, nc),
             crystal: params.crystallise.as_ref().map(|_| Crystal::new(model.skills())),
+            row_best: None,
         };
         Nested { stats: Stats::new(nc), model, tables, runtime: Runtime::new(seed) }
     }
@@ -118,6 +126,13 @@ impl Nested {
         let caps = |p: &LearnerConfig| (p.max_skill_steps, p.max_depth, p.mask_stack);
         if caps(old) != caps(params) {
             self.runtime.abandon_stack();
+            // The standard mask the row maxima are for may have changed.
+            self.tables.row_best = None;
+        }
+        if old.share != params.share {
+            // Runs in progress have not tracked what shared experience needs.
+            self.runtime.abandon_stack();
+            self.tables.row_best = None;
         }
         match (&params.crystallise, &mut self.tables.crystal) {
             (None, c) => *c = None,
@@ -159,6 +174,9 @@ impl Nested {
 
     /// One primitive step, learning.
     pub fn step(&mut self, world: &mut World, rules: &RuleSet) -> Transition {
+        if self.model.params.share != Share::Off && self.tables.row_best.is_none() {
+            self.tables.row_best = Some(RowBest::build(&self.model, &self.tables.q));
+        }
         let mut access = Learning(&mut self.tables, &mut self.stats);
         advance(&self.model, &mut access, &mut self.runtime, world, rules, &mut ())
     }
@@ -173,6 +191,12 @@ impl Nested {
         obs: &mut O,
     ) -> Transition {
         advance(&self.model, &mut Frozen(&self.tables), rt, world, rules, obs)
+    }
+
+    /// Drops what is derived from the Q tables (shared experience's row
+    /// maxima), after `tables.q` was written directly; rebuilt when needed.
+    pub fn q_changed(&mut self) {
+        self.tables.row_best = None;
     }
 
     /// Q^f(x, ·) for skill choice `skill`.

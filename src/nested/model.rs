@@ -85,6 +85,14 @@ impl Model {
         low_bits(PRIMITIVES) | skills
     }
 
+    /// The choices open to skill `skill` alone on the stack: the mask Eq. 11
+    /// uses for a skill that is not on the stack (shared experience), as in
+    /// [`super::Nested::greedy_choice`].
+    #[inline]
+    pub fn alone(&self, x: StateId, skill: Choice) -> u128 {
+        self.available(x, 1, 1 << skill)
+    }
+
     pub(super) fn q_index(&self, skill: Choice, x: StateId) -> usize {
         ((skill - PRIMITIVES) * self.layout.states() + x as usize) * self.choices
     }

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::Model;
 use crate::choices::{Choice, PRIMITIVES};
+use crate::config::Share;
 use crate::world::StateId;
 
 /// One active skill invocation on the call stack.
@@ -27,6 +28,17 @@ pub struct Frame {
     pub(super) dec_state: StateId,
     pub(super) dec_choice: Choice,
     pub(super) dec_start: u32,
+    /// Shared experience only (zero, and left out of snapshots, when off):
+    /// the skills whose feature held at an arrival of this run that did not
+    /// end it, and the skills pushed above it during the run.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub(super) held: u128,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub(super) above: u128,
+}
+
+fn is_zero(m: &u128) -> bool {
+    *m == 0
 }
 
 /// The executing part of a learner: the call stack and the tie-breaking RNG.
@@ -79,6 +91,16 @@ impl Runtime {
             check_int(&format!("{at}.steps"), f.steps, 0, p.max_skill_steps - 1)?;
             check_int(&format!("{at}.dec_start"), f.dec_start, 0, f.steps)?;
             check_finite(&format!("{at}.sum"), &[f.sum, f.disc])?;
+            if p.share == Share::Off && (f.held | f.above) != 0 {
+                return Err(ConfigError::new(format!("{at}.held"), "must be absent when learner.share is off"));
+            }
+            if (f.held | f.above) & !m.skills_mask != 0 {
+                return Err(ConfigError::new(format!("{at}.held"), "names a choice that is not a skill"));
+            }
+            let pushed = self.stack[i + 1..].iter().fold(0u128, |mk, g| mk | 1 << g.skill);
+            if p.share != Share::Off && f.above & pushed != pushed {
+                return Err(ConfigError::new(format!("{at}.above"), "must include every skill above it"));
+            }
             if p.mask_stack && mask >> f.skill & 1 == 1 {
                 return Err(ConfigError::new(format!("{at}.skill"), "is already on the stack"));
             }

@@ -6,7 +6,7 @@
 
 use super::{Access, Frame, Model, Observer, Runtime, Tables};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
-use crate::config::{Discount, ExternalReward};
+use crate::config::{Discount, ExternalReward, Share};
 use crate::rules::RuleSet;
 use crate::select;
 use crate::world::{Action, StateId, Transition, World};
@@ -26,6 +26,10 @@ struct Returned {
     /// one aborted by the step cap (not one cut off because an outer skill ended).
     updates_b: bool,
     reached: bool,
+    /// Shared experience: the skills whose feature held at an arrival of the
+    /// run before its last, and the skills pushed above it (zero for a primitive).
+    held: u128,
+    above: u128,
 }
 
 /// Eq. 8's argument for each choice: B^u(x) at the top level; Q^f(x, u) +
@@ -81,6 +85,13 @@ pub(super) fn advance<A: Access, O: Observer>(
     }
     let cut = cut_at(m, &rt.stack, tr.arrival);
     credit(m, acc, rt, x, primitive, &tr, cut, obs, scores);
+    if A::LEARN && m.params.share != Share::Off {
+        // The runs still going have passed this arrival (shared experience).
+        let h = m.holding[tr.arrival as usize];
+        for f in &mut rt.stack {
+            f.held |= h;
+        }
+    }
     if A::LEARN {
         acc.learn().1.tick(tr.reward);
     }
@@ -124,6 +135,11 @@ fn descend<A: Access, O: Observer>(
         if is_primitive(u) {
             return u;
         }
+        if A::LEARN && m.params.share != Share::Off {
+            for f in &mut rt.stack {
+                f.above |= 1 << u;
+            }
+        }
         rt.stack.push(Frame {
             skill: u,
             invoked: x,
@@ -133,6 +149,8 @@ fn descend<A: Access, O: Observer>(
             dec_state: x,
             dec_choice: u,
             dec_start: 0,
+            held: 0,
+            above: 0,
         });
         rt.stack_mask |= 1 << u;
     }
@@ -173,6 +191,8 @@ fn credit<A: Access, O: Observer>(
         invoked: x,
         updates_b: true,
         reached: true,
+        held: 0,
+        above: 0,
     };
     loop {
         if A::LEARN {
@@ -184,6 +204,16 @@ fn credit<A: Access, O: Observer>(
                 let b = &mut t.b[ret.invoked as usize * m.choices + ret.choice];
                 *b += p.eta_b * (tr.reward - *b);
             }
+            // Shared experience (docs/DESIGN.md §8): the returned choice as
+            // experience for the skills other than its chooser.
+            let primitive = is_primitive(ret.choice);
+            match p.share {
+                Share::Primitives | Share::All if primitive => share_primitive(m, t, &rt.stack, &ret, tr, scores),
+                Share::Returns | Share::All if !primitive && ret.updates_b => {
+                    share_return(m, t, rt.stack_mask, &ret, tr)
+                }
+                _ => {}
+            }
         }
         let level = rt.stack.len();
         let Some(f) = rt.stack.last_mut() else { break };
@@ -193,8 +223,7 @@ fn credit<A: Access, O: Observer>(
         let r_ext =
             if is_primitive(ret.choice) || p.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
         let k = ret.steps as usize;
-        let total = r_ext + r_feat + ret.sum; // Eq. 10, r_INT = 0
-        let disc = ret.disc + m.gamma_pow[k - 1] * (r_ext + r_feat);
+        let (total, disc) = totals(m, &ret, r_ext, r_feat);
         if A::LEARN {
             let (t, _) = acc.learn();
             // Eq. 11: the max is over the choices f may make next, and 0 when
@@ -205,13 +234,7 @@ fn credit<A: Access, O: Observer>(
                 let qi = m.q_index(f.skill, tr.next);
                 select::max_with(&t.q[qi..][..m.choices], m.available(tr.next, level, rt.stack_mask), scores)
             };
-            let (r, g) = match p.discount {
-                Discount::Smdp => (disc, m.gamma_pow[k]),
-                Discount::PerDecision => (total, p.gamma),
-            };
-            let q = &mut t.q[m.q_index(f.skill, f.dec_state) + f.dec_choice];
-            let e_q = g * next - *q + r; // Eq. 11
-            *q += p.eta_q * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
+            learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, k, next);
         }
         f.sum += total; // Eq. 9: the skill's r_LOW to its own chooser
         f.disc += m.gamma_pow[f.dec_start as usize] * disc;
@@ -246,6 +269,118 @@ fn credit<A: Access, O: Observer>(
             invoked: f.invoked,
             updates_b: own_end,
             reached: holds,
+            held: f.held,
+            above: f.above,
         };
+    }
+}
+
+/// Eq. 10's r_TOTAL of a returned choice for a chooser whose own r_EXT and
+/// r_FEAT on arrival are given, and the same discounted inside the call
+/// (SMDP: the chooser's rewards come at step K − 1).
+#[inline]
+fn totals(m: &Model, ret: &Returned, r_ext: f64, r_feat: f64) -> (f64, f64) {
+    let total = r_ext + r_feat + ret.sum; // Eq. 10, r_INT = 0
+    let disc = ret.disc + m.gamma_pow[ret.steps as usize - 1] * (r_ext + r_feat);
+    (total, disc)
+}
+
+/// Eqs. 11–13 for Q^skill(x_v, u), a choice that took `k` steps, returned
+/// `total` (`disc` discounted) and leaves a max of `next` in x_w. Keeps the
+/// cached row maxima, if any, up to date.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn learn_q(
+    m: &Model,
+    t: &mut Tables,
+    skill: Choice,
+    x_v: StateId,
+    u: Choice,
+    total: f64,
+    disc: f64,
+    k: usize,
+    next: f64,
+) {
+    let p = &m.params;
+    let (r, g) = match p.discount {
+        Discount::Smdp => (disc, m.gamma_pow[k]),
+        Discount::PerDecision => (total, p.gamma),
+    };
+    let i = m.q_index(skill, x_v) + u;
+    let old = t.q[i];
+    let e_q = g * next - old + r; // Eq. 11
+    t.q[i] = old + p.eta_q * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
+    if let Some(c) = &mut t.row_best {
+        c.wrote(m, &t.q, skill, x_v, u, old);
+    }
+}
+
+/// Eq. 7 for `skill` on arrival: whether its feature holds, and r_FEAT.
+#[inline]
+fn feature(m: &Model, skill: Choice, arrival: StateId) -> (bool, f64) {
+    let holds = m.holds(skill, arrival);
+    (holds, if holds { 0.0 } else { -m.params.r_feat })
+}
+
+/// Shared experience, a primitive step (x, a → x′): Q^f(x, a) of every skill
+/// f other than the one that chose a, whose feature does not hold in x, is
+/// updated as if f had chosen a — f's own r_FEAT at x′ (Eq. 7), 0 for the max
+/// when f's feature holds at x′, else Eq. 11's max over f's available set at
+/// x′: for a skill on the stack, the one it will choose from (its depth and
+/// the skills below it); for one off the stack, the set it would have alone
+/// on the stack (the cached row maximum).
+fn share_primitive(m: &Model, t: &mut Tables, stack: &[Frame], ret: &Returned, tr: &Transition, scores: &mut [f64]) {
+    let chooser = stack.last().map(|f| f.skill);
+    let x = ret.invoked;
+    let r_ext = tr.reward;
+    for f in PRIMITIVES..m.choices {
+        if Some(f) == chooser || m.holds(f, x) {
+            continue;
+        }
+        let (holds, r_feat) = feature(m, f, tr.arrival);
+        let next = if holds {
+            0.0
+        } else if let Some(i) = stack.iter().rposition(|g| g.skill == f) {
+            let below = stack[..=i].iter().fold(0u128, |mk, g| mk | 1 << g.skill);
+            let qi = m.q_index(f, tr.next);
+            select::max_with(&t.q[qi..][..m.choices], m.available(tr.next, i + 1, below), scores)
+        } else {
+            t.row_best.as_ref().expect("built when shared experience is on").max(m, &t.q, f, tr.next)
+        };
+        let (total, disc) = totals(m, ret, r_ext, r_feat);
+        learn_q(m, t, f, x, ret.choice, total, disc, 1, next);
+    }
+}
+
+/// Shared experience, a skill c's run that ended by c's own rule (its
+/// feature or its step cap), invoked in x₀, K steps, returning r_LOW: Q^f(x₀,
+/// c) of every other skill f for which the run is valid experience — f was
+/// not on the stack during the run (not below c, the chooser included, nor
+/// pushed above it), f's feature held neither in x₀ nor at any arrival of the
+/// run but the last, and c was available to f alone in x₀. Eq. 11's max is
+/// over f's available set alone on the stack at x_w, 0 when f's feature
+/// holds on arrival.
+fn share_return(m: &Model, t: &mut Tables, below: u128, ret: &Returned, tr: &Transition) {
+    let c = ret.choice;
+    let x0 = ret.invoked;
+    // c available to a skill alone in x₀ (c ≠ f is excluded below).
+    if m.available(x0, 1, 0) >> c & 1 == 0 {
+        return;
+    }
+    let skip = below | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;
+    let r_ext = if m.params.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
+    let k = ret.steps as usize;
+    for f in PRIMITIVES..m.choices {
+        if skip >> f & 1 == 1 {
+            continue;
+        }
+        let (holds, r_feat) = feature(m, f, tr.arrival);
+        let next = if holds {
+            0.0
+        } else {
+            t.row_best.as_ref().expect("built when shared experience is on").max(m, &t.q, f, tr.next)
+        };
+        let (total, disc) = totals(m, ret, r_ext, r_feat);
+        learn_q(m, t, f, x0, c, total, disc, k, next);
     }
 }

@@ -1,0 +1,89 @@
+//! The row maximum that shared experience reads (docs/DESIGN.md §8): for
+//! every skill f and state x, which entry of Q^f(x, ·) is the largest over
+//! the choices f may make there *alone on the stack* (its "standard" mask,
+//! [`Model::alone`]). Eq. 11's max for an off-stack f is then one lookup
+//! instead of a 75-wide scan per skill per step.
+//!
+//! The cache holds the index the direct scan ([`crate::select::max`]: the
+//! first strictly larger entry, in index order) would find, so the value read
+//! is the same f64 as the direct max, −0.0 and 0.0 included. It is derived
+//! from the Q tables: never stored in a snapshot, built at the first learning
+//! step with shared experience on, dropped whenever the mask it is for could
+//! change (the caps, the stack masking) or the tables are replaced.
+
+use super::Model;
+use crate::choices::{Choice, PRIMITIVES};
+use crate::select;
+use crate::world::StateId;
+
+/// Per (skill, state), the index of the standard-mask maximum of Q^f(x, ·).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RowBest {
+    best: Vec<u8>,
+}
+
+impl RowBest {
+    /// The cache for tables `q` (layout of [`Model::q_index`]).
+    pub fn build(m: &Model, q: &[f64]) -> RowBest {
+        let ns = m.layout.states();
+        let mut best = vec![0u8; m.skills() * ns];
+        for s in 0..m.skills() {
+            for x in 0..ns as StateId {
+                best[s * ns + x as usize] = scan(m, q, PRIMITIVES + s, x);
+            }
+        }
+        RowBest { best }
+    }
+
+    #[inline]
+    fn key(m: &Model, skill: Choice, x: StateId) -> usize {
+        (skill - PRIMITIVES) * m.layout.states() + x as usize
+    }
+
+    /// max_u Q^skill(x, u) over the standard mask: the same value as
+    /// `select::max(row, m.alone(x, skill))`.
+    #[inline]
+    pub fn max(&self, m: &Model, q: &[f64], skill: Choice, x: StateId) -> f64 {
+        q[m.q_index(skill, x) + self.best[Self::key(m, skill, x)] as usize]
+    }
+
+    /// Q^skill(x, u) has just changed from `old` to its value in `q`. An
+    /// increase, or a change off the argmax, is O(1); the argmax entry
+    /// decreasing rescans the row.
+    #[inline]
+    pub fn wrote(&mut self, m: &Model, q: &[f64], skill: Choice, x: StateId, u: Choice, old: f64) {
+        let k = Self::key(m, skill, x);
+        let row = &q[m.q_index(skill, x)..][..m.choices];
+        let b = self.best[k] as usize;
+        let new = row[u];
+        if u == b {
+            // Every earlier available entry is below `old`, every later one
+            // at most `old`: it stays the first maximum unless it fell.
+            if new < old {
+                self.best[k] = scan(m, q, skill, x);
+            }
+        } else if m.alone(x, skill) >> u & 1 == 1 && (new > row[b] || (new == row[b] && u < b)) {
+            self.best[k] = u as u8;
+        }
+    }
+
+    /// Whether every entry is what a scan of `q` finds (tests, checks).
+    pub fn matches(&self, m: &Model, q: &[f64]) -> bool {
+        *self == RowBest::build(m, q)
+    }
+}
+
+/// The index the direct scan finds: the first available entry larger than
+/// every one before it.
+fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId) -> u8 {
+    let row = &q[m.q_index(skill, x)..][..m.choices];
+    let avail = m.alone(x, skill);
+    let mut best = (f64::NEG_INFINITY, 0);
+    for (u, &v) in row.iter().enumerate() {
+        if avail >> u & 1 == 1 && v > best.0 {
+            best = (v, u);
+        }
+    }
+    debug_assert_eq!(best.0.to_bits(), select::max(row, avail).to_bits());
+    best.1 as u8
+}

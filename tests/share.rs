@@ -1,0 +1,403 @@
+//! Shared experience (`learner.share`, docs/DESIGN.md §8) on a row of three
+//! cells, through the public API: every expected value is computed by hand
+//! in the comment beside it from Eqs. 7 and 9–12, as in tests/nested.rs.
+//!
+//! The world: one row, no panels, the light always off, so a state is just
+//! the cell and the features that hold in cell p are "no light", "white
+//! floor" and "position p". r_EXT is +0.5 in cell 1 and −1 elsewhere. η_Q =
+//! γ = 0.5, C = R_FEAT = 1, κ = 0, w_B = 0, every Q starting at 0; the
+//! top-level choice is forced. The skills are the 3 lights, the 3 floors and
+//! the 3 cells; "no light" and "white floor" hold everywhere, so they never
+//! run and nothing is shared with them.
+
+use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
+use nestedq::config::{Config, LearnerConfig, Setting, Share};
+use nestedq::nested::{Nested, RowBest};
+use nestedq::rules::{Completion, Rule, RuleSet};
+use nestedq::select;
+use nestedq::snapshot::Snapshot;
+use nestedq::world::{Action, Configuration, Floor, Light, Placement, Switching, World, WorldConfig};
+use nestedq::{Simulation, presets};
+
+const UP: Choice = Action::Up as Choice;
+const RIGHT: Choice = Action::Right as Choice;
+const STAY: Choice = Action::Stay as Choice;
+
+fn go(p: usize) -> Choice {
+    skill_choice(6 + p)
+}
+fn light(l: Light) -> Choice {
+    skill_choice(l as usize)
+}
+fn floor(f: Floor) -> Choice {
+    skill_choice(3 + f as usize)
+}
+/// The skills whose feature never holds in this world: the other two
+/// lights and floors.
+fn never() -> [Choice; 4] {
+    [light(Light::Blue), light(Light::Green), floor(Floor::Blue), floor(Floor::Green)]
+}
+
+fn params(share: Share) -> LearnerConfig {
+    LearnerConfig {
+        eta_q: 0.5,
+        eta_b: 0.5,
+        gamma: 0.5,
+        cost: 1.0,
+        r_feat: 1.0,
+        kappa: 0.0,
+        bottom_up_weight: 0.0,
+        share,
+        ..LearnerConfig::default()
+    }
+}
+
+struct Tiny {
+    world: World,
+    rules: RuleSet,
+    n: Nested,
+}
+
+fn tiny(params: LearnerConfig) -> Tiny {
+    params.validate().expect("valid parameters");
+    let config = WorldConfig {
+        width: 3,
+        height: 1,
+        start: 0,
+        configurations: vec![Configuration { name: "Plain".into(), panels: vec![] }],
+        initial_configuration: 0,
+        lights: vec![Light::None],
+        switching: Switching::Fixed,
+        after_completion: Placement::Stay,
+        walls: vec![],
+    };
+    let world = World::new(&config, 1).expect("a valid world");
+    let rules = RuleSet {
+        rules: vec![Rule { light: None, floor: None, position: Some(1), reward: 0.5, completes: false }],
+        default_reward: -1.0,
+        completion: Completion::MarkedRules,
+    };
+    let n = Nested::new(world.layout(), &params, 0.0, 7);
+    assert_eq!(n.model.choices, PRIMITIVES + 9);
+    Tiny { world, rules, n }
+}
+
+impl Tiny {
+    /// Index of Q^skill(x, u); state x is cell x in this world.
+    fn qi(&self, skill: Choice, x: u32, u: Choice) -> usize {
+        ((skill - PRIMITIVES) * self.world.layout().states() + x as usize) * self.n.model.choices + u
+    }
+    fn set_q(&mut self, skill: Choice, x: u32, u: Choice, v: f64) {
+        let i = self.qi(skill, x, u);
+        self.n.tables.q[i] = v;
+        self.n.q_changed();
+    }
+    fn q(&self, skill: Choice, x: u32, u: Choice) -> f64 {
+        self.n.q_row(skill, x)[u]
+    }
+    fn step(&mut self, from: u32, to: u32) {
+        assert_eq!(self.world.position(), from);
+        self.n.step(&mut self.world, &self.rules);
+        assert_eq!(self.world.position(), to, "moved {from} → {to}");
+    }
+    fn stack(&self) -> Vec<Choice> {
+        self.n.runtime.stack.iter().map(|f| f.skill).collect()
+    }
+}
+
+/// The entries of `after` that differ from `before`, by index, sorted.
+fn changes(before: &[f64], after: &[f64]) -> Vec<(usize, f64)> {
+    before.iter().zip(after).enumerate().filter(|(_, (b, a))| b != a).map(|(i, (_, &a))| (i, a)).collect()
+}
+
+fn assert_changes(what: &str, before: &[f64], after: &[f64], want: &[(usize, f64)]) {
+    let mut want = want.to_vec();
+    want.sort_by_key(|&(i, _)| i);
+    assert_eq!(changes(before, after), want, "{what}: the entries that changed");
+}
+
+#[test]
+fn a_primitive_step_updates_every_other_skill_with_its_own_reward_terminal_rule_and_available_set() {
+    let mut t = tiny(params(Share::Primitives));
+    let (a, c) = (go(2), floor(Floor::Blue));
+    t.set_q(a, 0, RIGHT, 2.0); // A = "position 2" goes Right from 0
+    t.set_q(a, 1, UP, 0.75);
+    t.set_q(c, 0, RIGHT, 1.0); // C = "blue floor": its entry for the step taken
+    t.set_q(c, 1, UP, 0.75); // the largest entry C may choose in 1 ...
+    t.set_q(c, 1, c, 9.0); // ... not C itself (alone on the stack, masked)
+    t.set_q(c, 1, go(1), 5.0); // ... nor "position 1", whose feature holds in 1
+    t.n.runtime.forced_top = Some(a);
+    let q0 = t.n.tables.q.clone();
+
+    t.step(0, 1); // r_EXT = 0.5
+    assert_eq!(t.stack(), [a]);
+    let mut want = vec![
+        // A's own decision, exactly as without sharing (tests/nested.rs):
+        // r_TOTAL = 0.5 − 1 − 1 = −1.5, e_Q = 0.5·0.75 − 2 − 1.5, Q = 0.4375.
+        (t.qi(a, 0, RIGHT), 0.4375),
+        // C: Eq. 7 r_FEAT = −1 (no blue floor in 1), r_TOTAL = 0.5 − 1 − 1 = −1.5;
+        //   Eq. 11 max over C's own available set in 1 = 0.75 (not 9, not 5):
+        //   e_Q = 0.5·0.75 − 1 − 1.5 = −2.125, Q^C(0, Right) = 1 − 1.0625 = −0.0625.
+        (t.qi(c, 0, RIGHT), -0.0625),
+        // "position 1": its feature holds on arrival, so r_FEAT = 0 and the
+        //   next value is 0 (terminal): e_Q = 0 − 0 + (0.5 + 0 − 1) = −0.5, Q = −0.25.
+        (t.qi(go(1), 0, RIGHT), -0.25),
+    ];
+    // The other never-holding skills: r_TOTAL = −1.5, max 0: Q = 0.5·(−1.5) = −0.75.
+    for f in never().into_iter().filter(|&f| f != c) {
+        want.push((t.qi(f, 0, RIGHT), -0.75));
+    }
+    // Not updated: "position 0", "no light", "white floor" (their features
+    // hold in 0, where the step started); A by sharing (it chose the step).
+    assert_changes("one step", &q0, &t.n.tables.q, &want);
+}
+
+#[test]
+fn a_skill_on_the_stack_learns_a_primitive_step_with_the_choices_it_will_have() {
+    // The top level calls A = "position 2", A calls B = "blue floor", B calls
+    // C = "green floor", C goes Right: 0 → 1, nothing ends.
+    let mut t = tiny(params(Share::Primitives));
+    let (a, b, c) = (go(2), floor(Floor::Blue), floor(Floor::Green));
+    t.set_q(a, 0, b, 2.0);
+    t.set_q(b, 0, c, 2.0);
+    t.set_q(c, 0, RIGHT, 2.0);
+    t.set_q(a, 1, b, 3.0); // available to A at depth 1 (only A below it)
+    t.set_q(b, 1, UP, 0.75);
+    t.set_q(b, 1, a, 9.0); // not available to B: A is below it on the stack
+    t.n.runtime.forced_top = Some(a);
+    let q0 = t.n.tables.q.clone();
+
+    t.step(0, 1);
+    assert_eq!(t.stack(), [a, b, c]);
+    // C's own decision: r_TOTAL −1.5, max 0 → Q^C(0, Right) = 2 + 0.5·(−1.5 − 2) = 0.25.
+    // B (on the stack at depth 2): max over the choices B has with A below it:
+    //   0.75, not 9 (alone on the stack it would be 9):
+    //   e_Q = 0.5·0.75 − 0 − 1.5 = −1.125, Q^B(0, Right) = −0.5625.
+    // A (depth 1): its max in 1 is 3 (B): e_Q = 0.5·3 − 0 − 1.5 = 0, Q^A(0, Right) = 0.
+    //   (it stays 0: not a change).
+    let mut want = vec![(t.qi(c, 0, RIGHT), 0.25), (t.qi(b, 0, RIGHT), -0.5625), (t.qi(go(1), 0, RIGHT), -0.25)];
+    for f in never().into_iter().filter(|&f| f != b && f != c) {
+        want.push((t.qi(f, 0, RIGHT), -0.75));
+    }
+    assert_changes("one step", &q0, &t.n.tables.q, &want);
+    assert_eq!(t.q(a, 0, RIGHT), 0.0);
+}
+
+/// 1×3, animat in 0. The top level calls A = "position 2", which calls
+/// B = "position 1"; B stays once, then steps Right into cell 1 and ends
+/// there after K = 2 steps, returning to A (tests/nested.rs `child_call`).
+#[test]
+fn a_returning_child_updates_the_skills_off_the_stack_and_not_its_chooser_twice() {
+    for share in [Share::Returns, Share::All] {
+        let mut t = tiny(params(share));
+        let (a, b, c) = (go(2), go(1), floor(Floor::Blue));
+        t.set_q(a, 0, b, 2.0);
+        t.set_q(b, 0, STAY, 1.0);
+        t.set_q(b, 0, RIGHT, 0.5);
+        t.set_q(a, 1, RIGHT, 0.75);
+        t.set_q(a, 1, b, 5.0);
+        t.set_q(c, 1, UP, 0.75); // C's largest available entry in 1
+        t.n.runtime.forced_top = Some(a);
+        t.step(0, 0);
+        let q1 = t.n.tables.q.clone();
+        t.step(0, 1);
+        assert_eq!(t.stack(), [a], "{share:?}: B ended in its feature");
+        // B's run (tests/nested.rs): Σ r_TOTAL = −3.5, discounted −3 + 0.5·(−0.5) = −3.25.
+        // A, B's chooser, learns it once, exactly as without sharing: −0.78125.
+        assert_eq!(t.q(a, 0, b), -0.78125, "{share:?}");
+        // C = "blue floor", off the stack, its feature held nowhere on the run:
+        //   R = −3.25 + γ^1·(C's r_FEAT −1) = −3.75, max_u Q^C(1, u) = 0.75 alone,
+        //   e_Q = γ^2·0.75 − 0 − 3.75 = −3.5625, Q^C(0, B) = −1.78125.
+        assert_eq!(t.q(c, 0, b), -1.78125, "{share:?}");
+        // The other two lights and green floor, max 0: e_Q = −3.75, Q = −1.875.
+        for f in never().into_iter().filter(|&f| f != c) {
+            assert_eq!(t.q(f, 0, b), -1.875, "{share:?} {f}");
+        }
+        // "position 0" held where B was invoked: not updated; nor B by itself.
+        assert_eq!((t.q(go(0), 0, b), t.q(b, 0, b)), (0.0, 0.0), "{share:?}");
+        if share == Share::Returns {
+            let mut want = vec![(t.qi(b, 0, RIGHT), 0.0), (t.qi(a, 0, b), -0.78125), (t.qi(c, 0, b), -1.78125)];
+            for f in never().into_iter().filter(|&f| f != c) {
+                want.push((t.qi(f, 0, b), -1.875));
+            }
+            assert_changes("returns only: no primitive sharing", &q1, &t.n.tables.q, &want);
+        }
+    }
+}
+
+#[test]
+fn a_run_that_passed_another_skills_feature_is_not_experience_for_it() {
+    // The top level calls B = "position 2"; it goes Right twice, 0 → 1 → 2,
+    // passing cell 1, the feature of "position 1".
+    let mut t = tiny(params(Share::Returns));
+    let b = go(2);
+    t.set_q(b, 0, RIGHT, 1.0);
+    t.set_q(b, 1, RIGHT, 1.0);
+    t.n.runtime.forced_top = Some(b);
+    t.step(0, 1);
+    t.step(1, 2);
+    assert!(t.stack().is_empty());
+    // B's decisions: Right into 1: 0.5 − 1 − 1 = −1.5; Right into 2: −1 + 0 − 1 = −2
+    //   (its feature): discounted −1.5 + 0.5·(−2) = −2.5, K = 2.
+    // "blue floor" (and the other never-holding skills): R = −2.5 + 0.5·(−1) = −3,
+    //   max in 2 = 0: Q^f(0, B) = 0.5·(−3) = −1.5.
+    for f in never() {
+        assert_eq!(t.q(f, 0, b), -1.5, "{f}");
+    }
+    // "position 1" would have ended in cell 1: not updated. "position 0" held
+    // where B was invoked: not updated.
+    assert_eq!(t.q(go(1), 0, b), 0.0);
+    assert_eq!(t.q(go(0), 0, b), 0.0);
+}
+
+#[test]
+fn a_run_cut_off_because_an_outer_skill_ended_updates_no_other_skill() {
+    // The top level calls A = "position 1", A calls B = "position 2", B steps
+    // Right into cell 1: A's feature. A ends by its own rule, B is cut off.
+    let mut t = tiny(params(Share::Returns));
+    let (a, b) = (go(1), go(2));
+    t.set_q(a, 0, b, 2.0);
+    t.set_q(b, 0, RIGHT, 2.0);
+    t.n.runtime.forced_top = Some(a);
+    let q0 = t.n.tables.q.clone();
+    t.step(0, 1);
+    assert!(t.stack().is_empty());
+    // Own decisions: Q^B(0, Right) = 2 + 0.5·(0.5·0 − 2 − 1.5) = 0.25 (B bootstraps
+    // on its max in 1, 0); Q^A(0, B) = 2 + 0.5·(0 − 2 − 1.5) = 0.25 (A's feature holds).
+    // B's run is not shared: no Q^f(0, B) changes but A's.
+    // A's run (K = 1, r_LOW = B's −1.5) ended by its own feature, so it is shared
+    // with the never-holding skills: R = −1.5 + (−1) = −2.5, max in 1 = 0,
+    // Q^f(0, A) = −1.25 — but not with B, which ran above A, nor with
+    // "position 0", which held in 0.
+    let mut want = vec![(t.qi(b, 0, RIGHT), 0.25), (t.qi(a, 0, b), 0.25)];
+    for f in never() {
+        want.push((t.qi(f, 0, a), -1.25));
+    }
+    assert_changes("one step", &q0, &t.n.tables.q, &want);
+}
+
+fn check_cache(n: &Nested, what: &str) {
+    let cache = n.tables.row_best.as_ref().expect("built at the first step");
+    assert!(cache.matches(&n.model, &n.tables.q), "{what}: the cache is what a fresh scan finds");
+    let ns = n.model.layout.states() as u32;
+    for f in PRIMITIVES..n.model.choices {
+        for x in 0..ns {
+            let direct = select::max(n.q_row(f, x), n.model.alone(x, f));
+            let cached = cache.max(&n.model, &n.tables.q, f, x);
+            assert_eq!(cached.to_bits(), direct.to_bits(), "{what}: Q{f} in {x}");
+        }
+    }
+}
+
+#[test]
+fn the_cached_row_maxima_equal_the_direct_max_after_random_steps() {
+    let worlds = ["eq16", "rooms"];
+    for (i, preset) in worlds.iter().enumerate() {
+        for (j, learner) in [
+            LearnerConfig { share: Share::All, ..LearnerConfig::paper_literal() },
+            LearnerConfig { share: Share::All, ..LearnerConfig::recommended() },
+            LearnerConfig { share: Share::Primitives, mask_stack: false, ..LearnerConfig::recommended() },
+            LearnerConfig { share: Share::Returns, max_depth: 2, ..LearnerConfig::paper_literal() },
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let mut c = presets::preset(preset).unwrap().upgraded();
+            c.learner = learner;
+            c.seed = 1 + (i * 4 + j) as u64;
+            let mut sim = Simulation::new(&c).unwrap();
+            for k in 0..4 {
+                sim.run(if preset == &"rooms" { 3_000 } else { 10_000 });
+                check_cache(sim.nested().unwrap(), &format!("{preset} learner {j} after part {k}"));
+            }
+        }
+    }
+}
+
+#[test]
+fn a_snapshot_with_sharing_on_continues_exactly_and_leaves_the_cache_out() {
+    let mut c = presets::preset("eq16").unwrap().upgraded();
+    c.learner = LearnerConfig { share: Share::All, ..Setting::Recommended.apply(&c.learner) };
+    let mut a = Simulation::new(&c).unwrap();
+    a.run(20_000);
+    // Stop in the middle of a skill, so the frames carry what sharing tracks.
+    while a.nested().unwrap().runtime.stack.len() < 2 {
+        a.step();
+    }
+    let text = Snapshot::new(a.clone(), None).to_json();
+    assert!(text.contains(r#""share":"all""#));
+    assert!(!text.contains("row_best"));
+    let mut b = Snapshot::from_json(&text).unwrap().simulation;
+    assert!(b.nested().unwrap().tables.row_best.is_none(), "derived on load, not stored");
+    a.run(5_000);
+    b.run(5_000);
+    assert_eq!(a.checksum(), b.checksum());
+    check_cache(b.nested().unwrap(), "after loading");
+}
+
+#[test]
+fn a_snapshot_whose_frames_break_what_sharing_tracks_is_refused_naming_the_field() {
+    let mut c = presets::preset("eq16").unwrap().upgraded();
+    c.learner.share = Share::All;
+    let mut sim = Simulation::new(&c).unwrap();
+    sim.run(5_000);
+    while sim.nested().unwrap().runtime.stack.len() < 2 {
+        sim.step();
+    }
+    let text = Snapshot::new(sim, None).to_json();
+    let edit = |change: &dyn Fn(&mut serde_json::Value)| {
+        let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        change(&mut v["simulation"]["learner"]["Nested"]["runtime"]["stack"]);
+        Snapshot::from_json(&v.to_string()).expect_err("refused").to_string()
+    };
+    // A primitive among the skills that held.
+    let e = edit(&|s| s[0]["held"] = 1.into());
+    assert!(e.contains("runtime.stack[0].held") && e.contains("not a skill"), "{e}");
+    // The outer frame forgets the skill pushed above it.
+    let e = edit(&|s| s[0]["above"] = 0.into());
+    assert!(e.contains("runtime.stack[0].above"), "{e}");
+}
+
+#[test]
+fn sharing_is_a_version_2_option_off_when_absent_and_settable_with_set() {
+    let phases = r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#;
+    // Absent from a version-2 document: off, and a document written with it
+    // off does not name it (documents written before it read the same).
+    let c = Config::from_json(&format!(r#"{{"version": 2, {phases}}}"#)).unwrap();
+    assert_eq!(c.learner.share, Share::Off);
+    assert!(!c.to_json().contains("share"));
+    for (text, share) in
+        [("off", Share::Off), ("primitives", Share::Primitives), ("returns", Share::Returns), ("all", Share::All)]
+    {
+        let c = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "{text}"}}, {phases}}}"#)).unwrap();
+        assert_eq!(c.learner.share, share);
+        assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "round trip");
+    }
+    let e = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "some"}}, {phases}}}"#)).unwrap_err();
+    assert!(e.to_string().contains("learner.share"), "{e}");
+    let e = Config::from_json(&format!(r#"{{"version": 1, "learner": {{"share": "all"}}, {phases}}}"#)).unwrap_err();
+    assert!(e.to_string().contains("learner.share") && e.to_string().contains("version 2"), "{e}");
+    // `--set learner.share=all` (sweep) goes through with_setting.
+    let base = presets::preset("rooms").unwrap();
+    assert_eq!(base.learner.share, Share::Off);
+    assert_eq!(base.with_setting("learner.share", r#""all""#).unwrap().learner.share, Share::All);
+    assert!(base.with_setting("learner.share", r#""some""#).is_err());
+    // The named settings leave it alone.
+    let on = LearnerConfig { share: Share::All, ..LearnerConfig::recommended() };
+    assert_eq!(Setting::Recommended.apply(&on).share, Share::All);
+}
+
+#[test]
+fn a_cache_built_for_one_mask_is_dropped_when_the_mask_changes() {
+    let mut c = presets::preset("eq16").unwrap().upgraded();
+    c.learner.share = Share::All;
+    let mut sim = Simulation::new(&c).unwrap();
+    sim.run(2_000);
+    assert!(sim.nested().unwrap().tables.row_best.is_some());
+    let unmasked = LearnerConfig { mask_stack: false, ..c.learner.clone() };
+    sim.set_learner_params(unmasked).unwrap();
+    assert!(sim.nested().unwrap().tables.row_best.is_none(), "the standard mask changed");
+    sim.run(2_000);
+    check_cache(sim.nested().unwrap(), "rebuilt for the new mask");
+    let _ = RowBest::build; // the cache type is public for checks like these
+}
