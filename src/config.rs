@@ -121,6 +121,33 @@ pub struct LearnerConfig {
     /// version-2 document written before it runs as it did.
     #[serde(skip_serializing_if = "Share::is_off")]
     pub share: Share,
+    /// Stratification (paper §4; version 2, docs/DESIGN.md §8): a skill is a
+    /// choice for other skills only once it is mastered; the top level may
+    /// always choose it. `None` (absent): every skill is open to every skill,
+    /// the paper's algorithm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stratify: Option<Stratify>,
+}
+
+/// The stratification rule (docs/DESIGN.md §8). After every `window` returns
+/// of a skill that ended by its own rule (its feature or its step cap), the
+/// share that reached its feature is compared with `reach` (to become
+/// mastered) or `keep` (to stay mastered).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Stratify {
+    /// Returns per judgement.
+    pub window: u32,
+    /// Share of a window's returns reaching the feature that masters a skill.
+    pub reach: f64,
+    /// Share below which a mastered skill is locked again (≤ `reach`).
+    pub keep: f64,
+}
+
+impl Default for Stratify {
+    fn default() -> Self {
+        Stratify { window: 50, reach: 0.9, keep: 0.5 }
+    }
 }
 
 /// Which experience a skill learns from besides its own decisions
@@ -137,6 +164,12 @@ pub enum Share {
     /// A skill c's run that ended by c's own rule updates Q^f(x₀, c) of the
     /// other skills f it is valid experience for (no primitive sharing).
     Returns,
+    /// Returns as in `returns`, and primitive steps shared only with the
+    /// position skills: the state determines whether a cell is reached, but
+    /// not where a panel is (which configuration is hidden), so primitive
+    /// experience of the panel and light skills from other contexts teaches
+    /// them a memoryless policy that loops between corners.
+    Spatial,
     /// Both: every primitive step, and a skill c's run that ended by c's own rule also updates
     /// Q^f(x₀, c) of the other skills f it is valid experience for.
     All,
@@ -308,6 +341,7 @@ impl Default for LearnerConfig {
             initial_q: InitialQ::Zero,
             crystallise: None,
             share: Share::Off,
+            stratify: None,
         }
     }
 }
@@ -355,6 +389,11 @@ impl LearnerConfig {
             check_range("learner.crystallise.improve", c.improve, 0.0, 100.0)?;
             check_range("learner.crystallise.reopen", c.reopen, 0.0, 100.0)?;
             check_range("learner.crystallise.fade", c.fade, 0.0, 1.0)?;
+        }
+        if let Some(st) = &self.stratify {
+            check_int("learner.stratify.window", st.window, 1, 1_000_000)?;
+            check_range("learner.stratify.reach", st.reach, 0.0, 1.0)?;
+            check_range("learner.stratify.keep", st.keep, 0.0, st.reach)?;
         }
         Ok(())
     }
@@ -501,6 +540,7 @@ impl Config {
             ("learner.crystallise", self.learner.crystallise.is_some()),
             ("world.walls", !self.world.walls.is_empty()),
             ("learner.share", self.learner.share != Share::Off),
+            ("learner.stratify", self.learner.stratify.is_some()),
         ]
         .into_iter()
         .find_map(|(field, set)| set.then_some(field))
@@ -524,6 +564,7 @@ impl Config {
         // before them read the same) can be set too.
         if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
             learner.entry("share").or_insert(serde_json::json!("off"));
+            learner.entry("stratify").or_insert(serde_json::Value::Null);
         }
         let mut slot = &mut tree;
         for part in path.split('.') {

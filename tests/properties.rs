@@ -7,7 +7,7 @@
 
 use nestedq::config::{
     BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, InitialQ, LearnerConfig, LearnerKind,
-    MAX_INITIAL_Q, Phase, Share,
+    MAX_INITIAL_Q, Phase, Share, Stratify,
 };
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
@@ -119,7 +119,18 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (2u32..=300, 0.0..=100.0, 0.0..=100.0, 0.0..=1.0)
                     .prop_map(|(window, improve, reopen, fade)| Crystallise { window, improve, reopen, fade }),
             ),
-            prop_oneof![Just(Share::Off), Just(Share::Primitives), Just(Share::Returns), Just(Share::All)],
+            prop_oneof![
+                Just(Share::Off),
+                Just(Share::Primitives),
+                Just(Share::Returns),
+                Just(Share::Spatial),
+                Just(Share::All)
+            ],
+            proptest::option::of((1u32..=100, 0.0..=1.0, 0.0..=1.0).prop_map(|(window, reach, k)| Stratify {
+                window,
+                reach,
+                keep: reach * k,
+            })),
         ),
     )
         .prop_map(
@@ -128,7 +139,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
-                (initial_q, crystallise, share),
+                (initial_q, crystallise, share, stratify),
             )| {
                 LearnerConfig {
                     kind,
@@ -148,6 +159,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     initial_q,
                     crystallise,
                     share,
+                    stratify,
                 }
             },
         )
@@ -254,6 +266,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         initial_q: InitialQ::Value(-nestedq::config::MAX_INITIAL_Q),
         crystallise: Some(Crystallise { window: 2, improve: 100.0, reopen: 0.0, fade: 0.0 }),
         share: Share::All,
+        stratify: Some(Stratify { window: 1, reach: 1.0, keep: 0.0 }),
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

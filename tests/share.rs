@@ -11,7 +11,7 @@
 //! run and nothing is shared with them.
 
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
-use nestedq::config::{Config, LearnerConfig, Setting, Share};
+use nestedq::config::{Config, LearnerConfig, Setting, Share, Stratify};
 use nestedq::nested::{Nested, RowBest};
 use nestedq::rules::{Completion, Rule, RuleSet};
 use nestedq::select;
@@ -153,6 +153,20 @@ fn a_primitive_step_updates_every_other_skill_with_its_own_reward_terminal_rule_
 }
 
 #[test]
+fn spatial_sharing_gives_primitive_steps_to_the_position_skills_only() {
+    let mut t = tiny(params(Share::Spatial));
+    let a = go(2);
+    t.set_q(a, 0, RIGHT, 2.0);
+    t.set_q(a, 1, UP, 0.75);
+    t.n.runtime.forced_top = Some(a);
+    let q0 = t.n.tables.q.clone();
+    t.step(0, 1);
+    // A's own decision (0.4375) and "position 1" (−0.25, as above); the light
+    // and floor skills learn nothing from the step.
+    assert_changes("one step", &q0, &t.n.tables.q, &[(t.qi(a, 0, RIGHT), 0.4375), (t.qi(go(1), 0, RIGHT), -0.25)]);
+}
+
+#[test]
 fn a_skill_on_the_stack_learns_a_primitive_step_with_the_choices_it_will_have() {
     // The top level calls A = "position 2", A calls B = "blue floor", B calls
     // C = "green floor", C goes Right: 0 → 1, nothing ends.
@@ -278,11 +292,11 @@ fn a_run_cut_off_because_an_outer_skill_ended_updates_no_other_skill() {
 
 fn check_cache(n: &Nested, what: &str) {
     let cache = n.tables.row_best.as_ref().expect("built at the first step");
-    assert!(cache.matches(&n.model, &n.tables.q), "{what}: the cache is what a fresh scan finds");
+    assert!(cache.matches(&n.model, &n.tables.q, n.tables.locked()), "{what}: the cache is what a fresh scan finds");
     let ns = n.model.layout.states() as u32;
     for f in PRIMITIVES..n.model.choices {
         for x in 0..ns {
-            let direct = select::max(n.q_row(f, x), n.model.alone(x, f));
+            let direct = select::max(n.q_row(f, x), n.alone(x, f));
             let cached = cache.max(&n.model, &n.tables.q, f, x);
             assert_eq!(cached.to_bits(), direct.to_bits(), "{what}: Q{f} in {x}");
         }
@@ -298,6 +312,7 @@ fn the_cached_row_maxima_equal_the_direct_max_after_random_steps() {
             LearnerConfig { share: Share::All, ..LearnerConfig::recommended() },
             LearnerConfig { share: Share::Primitives, mask_stack: false, ..LearnerConfig::recommended() },
             LearnerConfig { share: Share::Returns, max_depth: 2, ..LearnerConfig::paper_literal() },
+            LearnerConfig { share: Share::All, stratify: Some(Stratify::default()), ..LearnerConfig::recommended() },
         ]
         .into_iter()
         .enumerate()
@@ -317,7 +332,11 @@ fn the_cached_row_maxima_equal_the_direct_max_after_random_steps() {
 #[test]
 fn a_snapshot_with_sharing_on_continues_exactly_and_leaves_the_cache_out() {
     let mut c = presets::preset("eq16").unwrap().upgraded();
-    c.learner = LearnerConfig { share: Share::All, ..Setting::Recommended.apply(&c.learner) };
+    c.learner = LearnerConfig {
+        share: Share::All,
+        stratify: Some(Stratify::default()),
+        ..Setting::Recommended.apply(&c.learner)
+    };
     let mut a = Simulation::new(&c).unwrap();
     a.run(20_000);
     // Stop in the middle of a skill, so the frames carry what sharing tracks.
@@ -327,6 +346,7 @@ fn a_snapshot_with_sharing_on_continues_exactly_and_leaves_the_cache_out() {
     let text = Snapshot::new(a.clone(), None).to_json();
     assert!(text.contains(r#""share":"all""#));
     assert!(!text.contains("row_best"));
+    assert!(text.contains(r#""strata":"#));
     let mut b = Snapshot::from_json(&text).unwrap().simulation;
     assert!(b.nested().unwrap().tables.row_best.is_none(), "derived on load, not stored");
     a.run(5_000);
@@ -400,4 +420,55 @@ fn a_cache_built_for_one_mask_is_dropped_when_the_mask_changes() {
     sim.run(2_000);
     check_cache(sim.nested().unwrap(), "rebuilt for the new mask");
     let _ = RowBest::build; // the cache type is public for checks like these
+}
+
+#[test]
+fn a_skill_not_mastered_yet_is_open_to_the_top_level_only() {
+    let (a, b) = (go(2), floor(Floor::Blue));
+    for stratify in [None, Some(Stratify::default())] {
+        let mut t = tiny(LearnerConfig { stratify: stratify.clone(), ..params(Share::Off) });
+        t.set_q(a, 0, b, 4.0); // A = "position 2" rates calling "blue floor" above Stay
+        t.set_q(a, 0, STAY, 1.0);
+        t.n.runtime.forced_top = Some(a);
+        let top = t.n.model.available_locked(0, 0, 0, t.n.tables.locked());
+        assert_eq!(top >> b & 1, 1, "the top level may always choose it");
+        t.step(0, 0);
+        if stratify.is_some() {
+            assert_eq!(t.stack(), [a], "blue floor is not mastered: A stays");
+            // Eq. 11's max is over the same set: Q^A(0, Stay) = 1 + 0.5·(0.5·1 − 1 − 3) = −0.75.
+            assert_eq!(t.q(a, 0, STAY), -0.75);
+            assert_eq!(t.n.alone(0, a) >> b & 1, 0);
+        } else {
+            assert_eq!(t.stack()[..2], [a, b], "without stratification A calls it");
+        }
+    }
+}
+
+#[test]
+fn skills_are_mastered_from_their_own_returns_and_locked_ones_keep_running_from_the_top() {
+    let mut c = presets::preset("eq16").unwrap().upgraded();
+    c.learner = LearnerConfig { stratify: Some(Stratify::default()), ..Setting::Recommended.apply(&c.learner) };
+    let mut sim = Simulation::new(&c).unwrap();
+    sim.run(100_000);
+    let n = sim.nested().unwrap();
+    let strata = n.tables.strata.as_ref().unwrap();
+    let skills = n.model.skills();
+    let mastered: Vec<usize> = (0..skills).filter(|&s| strata.mastered(s)).collect();
+    // Q5 ("no light" off is never its own goal here) aside, the spatial skills
+    // reach their cells: several are mastered, and the never-reachable ones are not.
+    assert!(mastered.len() >= 5, "mastered {mastered:?}");
+    assert!(mastered.len() < skills, "some skill is still locked");
+    // A locked skill was still invoked (by the top level).
+    let locked_runs: u64 =
+        (0..skills).filter(|&s| !strata.mastered(s)).map(|s| n.stats.invocations[PRIMITIVES + s]).sum();
+    assert!(locked_runs > 0);
+    // The config names it; a version-1 document cannot.
+    let phases = r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#;
+    let e = Config::from_json(&format!(r#"{{"version": 1, "learner": {{"stratify": {{}}}}, {phases}}}"#)).unwrap_err();
+    assert!(e.to_string().contains("learner.stratify"), "{e}");
+    let v2 = Config::from_json(&format!(r#"{{"version": 2, {phases}}}"#)).unwrap();
+    assert_eq!(v2.learner.stratify, None);
+    assert_eq!(v2.with_setting("learner.stratify", "{}").unwrap().learner.stratify, Some(Stratify::default()));
+    let e = v2.with_setting("learner.stratify", r#"{"reach": 0.5, "keep": 0.8}"#).unwrap_err();
+    assert!(e.to_string().contains("learner.stratify.keep"), "{e}");
 }

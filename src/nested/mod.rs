@@ -10,6 +10,7 @@ mod model;
 mod runtime;
 mod share;
 mod step;
+pub mod strata;
 
 pub use model::Model;
 pub use runtime::{Frame, Runtime};
@@ -28,6 +29,7 @@ use crate::select;
 use crate::stats::Stats;
 use crate::world::{Layout, StateId, Transition, World};
 use crystal::Crystal;
+use strata::Strata;
 
 /// Learned values: Q^f(x, u) for every skill, B^u(x) for every choice, and the
 /// exploration counts.
@@ -41,11 +43,22 @@ pub struct Tables {
     /// Per-skill exploration scales (crystallisation); `None` when off.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub crystal: Option<Crystal>,
+    /// Which skills stratification has not judged mastered yet; `None` when off.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strata: Option<Strata>,
     /// Shared experience's cached row maxima, derived from `q` (never in a
     /// snapshot; built at the first learning step that needs it). Whoever
     /// writes `q` directly drops it ([`Nested::q_changed`]).
     #[serde(skip)]
     pub row_best: Option<RowBest>,
+}
+
+impl Tables {
+    /// The skills stratification keeps from other skills (0 when off).
+    #[inline]
+    pub fn locked(&self) -> u128 {
+        self.strata.as_ref().map_or(0, |s| s.locked)
+    }
 }
 
 /// Hooks a caller can watch a step through (traces, the structure graph).
@@ -111,6 +124,7 @@ impl Nested {
             b: vec![0.0; ns * nc],
             recency: Recency::new(1 + model.skills(), ns, nc),
             crystal: params.crystallise.as_ref().map(|_| Crystal::new(model.skills())),
+            strata: params.stratify.as_ref().map(|_| Strata::new(model.skills())),
             row_best: None,
         };
         Nested { stats: Stats::new(nc), model, tables, runtime: Runtime::new(seed) }
@@ -138,6 +152,18 @@ impl Nested {
             (None, c) => *c = None,
             (Some(_), c @ None) => *c = Some(Crystal::new(self.model.skills())),
             (Some(new), Some(c)) if old.crystallise.as_ref() != Some(new) => c.new_windows(),
+            _ => {}
+        }
+        match (&params.stratify, &mut self.tables.strata) {
+            (None, s) if s.is_some() => {
+                *s = None;
+                self.tables.row_best = None;
+            }
+            (Some(_), s @ None) => {
+                *s = Some(Strata::new(self.model.skills()));
+                self.tables.row_best = None;
+            }
+            (Some(new), Some(s)) if old.stratify.as_ref() != Some(new) => s.new_windows(),
             _ => {}
         }
         self.model.set_params(params);
@@ -168,6 +194,16 @@ impl Nested {
                 ));
             }
         }
+        match (&self.model.params.stratify, &self.tables.strata) {
+            (Some(rule), Some(s)) => s.check("learner.tables.strata", self.model.skills_mask, sk, rule)?,
+            (None, None) => {}
+            _ => {
+                return Err(ConfigError::new(
+                    "learner.tables.strata",
+                    "must be present exactly when learner.stratify is set",
+                ));
+            }
+        }
         self.stats.check("learner.stats", nc)?;
         self.runtime.check(&self.model)
     }
@@ -175,7 +211,7 @@ impl Nested {
     /// One primitive step, learning.
     pub fn step(&mut self, world: &mut World, rules: &RuleSet) -> Transition {
         if self.model.params.share != Share::Off && self.tables.row_best.is_none() {
-            self.tables.row_best = Some(RowBest::build(&self.model, &self.tables.q));
+            self.tables.row_best = Some(RowBest::build(&self.model, &self.tables.q, self.tables.locked()));
         }
         let mut access = Learning(&mut self.tables, &mut self.stats);
         advance(&self.model, &mut access, &mut self.runtime, world, rules, &mut ())
@@ -199,6 +235,12 @@ impl Nested {
         self.tables.row_best = None;
     }
 
+    /// The choices open to skill `skill` alone on the stack in `x`
+    /// (stratification included).
+    pub fn alone(&self, x: StateId, skill: Choice) -> u128 {
+        self.model.alone(x, skill, self.tables.locked())
+    }
+
     /// Q^f(x, ·) for skill choice `skill`.
     pub fn q_row(&self, skill: Choice, x: StateId) -> &[f64] {
         &self.tables.q[self.model.q_index(skill, x)..][..self.model.choices]
@@ -213,7 +255,7 @@ impl Nested {
     /// the stack, and its value max_u Q^f(x, u) over the available choices.
     pub fn greedy_choice(&self, skill: Choice, x: StateId, rng: &mut Pcg64Mcg) -> (Choice, f64) {
         let m = &self.model;
-        let avail = m.available(x, 1, 1 << skill);
+        let avail = self.alone(x, skill);
         let mut scores = [0.0; select::MAX_CHOICES];
         let scores = &mut scores[..m.choices];
         score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, scores);

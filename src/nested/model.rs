@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::choices::{Choice, PRIMITIVES, choice_count, is_primitive};
+use crate::choices::{Choice, PRIMITIVES, cell, choice_count, is_primitive};
 use crate::config::{BottomUpIn, LearnerConfig};
 use crate::select::low_bits;
 use crate::world::{Layout, StateId};
@@ -60,6 +60,14 @@ impl Model {
             .collect();
     }
 
+    /// The position skills, one per cell (not a field: the model is part
+    /// of every checksum and snapshot).
+    #[inline]
+    pub fn spatial_mask(&self) -> u128 {
+        let first = (PRIMITIVES..self.choices).find(|&u| cell(u).is_some()).unwrap_or(self.choices);
+        self.skills_mask & !low_bits(first)
+    }
+
     pub fn skills(&self) -> usize {
         self.choices - PRIMITIVES
     }
@@ -75,11 +83,21 @@ impl Model {
     /// feature does not already hold, and (by default) not already on the stack.
     #[inline]
     pub fn available(&self, x: StateId, depth: usize, stack_mask: u128) -> u128 {
+        self.available_locked(x, depth, stack_mask, 0)
+    }
+
+    /// [`Model::available`] with stratification: the skills in `locked` (not
+    /// mastered yet) are open to the top level only (depth 0).
+    #[inline]
+    pub fn available_locked(&self, x: StateId, depth: usize, stack_mask: u128, locked: u128) -> u128 {
         let mut skills = 0;
         if depth < self.params.max_depth as usize {
             skills = self.skills_mask & !self.holding[x as usize];
             if self.params.mask_stack {
                 skills &= !stack_mask;
+            }
+            if depth > 0 {
+                skills &= !locked;
             }
         }
         low_bits(PRIMITIVES) | skills
@@ -89,8 +107,8 @@ impl Model {
     /// uses for a skill that is not on the stack (shared experience), as in
     /// [`super::Nested::greedy_choice`].
     #[inline]
-    pub fn alone(&self, x: StateId, skill: Choice) -> u128 {
-        self.available(x, 1, 1 << skill)
+    pub fn alone(&self, x: StateId, skill: Choice, locked: u128) -> u128 {
+        self.available_locked(x, 1, 1 << skill, locked)
     }
 
     pub(super) fn q_index(&self, skill: Choice, x: StateId) -> usize {

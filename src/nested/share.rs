@@ -20,19 +20,21 @@ use crate::world::StateId;
 #[derive(Debug, Clone, PartialEq)]
 pub struct RowBest {
     best: Vec<u8>,
+    /// The skills stratification locked when it was built (part of the mask).
+    locked: u128,
 }
 
 impl RowBest {
     /// The cache for tables `q` (layout of [`Model::q_index`]).
-    pub fn build(m: &Model, q: &[f64]) -> RowBest {
+    pub fn build(m: &Model, q: &[f64], locked: u128) -> RowBest {
         let ns = m.layout.states();
         let mut best = vec![0u8; m.skills() * ns];
         for s in 0..m.skills() {
             for x in 0..ns as StateId {
-                best[s * ns + x as usize] = scan(m, q, PRIMITIVES + s, x);
+                best[s * ns + x as usize] = scan(m, q, PRIMITIVES + s, x, locked);
             }
         }
-        RowBest { best }
+        RowBest { best, locked }
     }
 
     #[inline]
@@ -41,7 +43,7 @@ impl RowBest {
     }
 
     /// max_u Q^skill(x, u) over the standard mask: the same value as
-    /// `select::max(row, m.alone(x, skill))`.
+    /// `select::max(row, m.alone(x, skill, locked))`.
     #[inline]
     pub fn max(&self, m: &Model, q: &[f64], skill: Choice, x: StateId) -> f64 {
         q[m.q_index(skill, x) + self.best[Self::key(m, skill, x)] as usize]
@@ -60,24 +62,29 @@ impl RowBest {
             // Every earlier available entry is below `old`, every later one
             // at most `old`: it stays the first maximum unless it fell.
             if new < old {
-                self.best[k] = scan(m, q, skill, x);
+                self.best[k] = scan(m, q, skill, x, self.locked);
             }
-        } else if m.alone(x, skill) >> u & 1 == 1 && (new > row[b] || (new == row[b] && u < b)) {
+        } else if m.alone(x, skill, self.locked) >> u & 1 == 1 && (new > row[b] || (new == row[b] && u < b)) {
             self.best[k] = u as u8;
         }
     }
 
     /// Whether every entry is what a scan of `q` finds (tests, checks).
-    pub fn matches(&self, m: &Model, q: &[f64]) -> bool {
-        *self == RowBest::build(m, q)
+    pub fn matches(&self, m: &Model, q: &[f64], locked: u128) -> bool {
+        *self == RowBest::build(m, q, locked)
+    }
+
+    /// The locked skills it was built for.
+    pub fn locked(&self) -> u128 {
+        self.locked
     }
 }
 
 /// The index the direct scan finds: the first available entry larger than
 /// every one before it.
-fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId) -> u8 {
+fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId, locked: u128) -> u8 {
     let row = &q[m.q_index(skill, x)..][..m.choices];
-    let avail = m.alone(x, skill);
+    let avail = m.alone(x, skill, locked);
     let mut best = (f64::NEG_INFINITY, 0);
     for (u, &v) in row.iter().enumerate() {
         if avail >> u & 1 == 1 && v > best.0 {

@@ -4,7 +4,7 @@
 //! the crediting of every decision the step finished, from the innermost
 //! chooser outward (Eqs. 7, 9–15). Every equation of the learner is here.
 
-use super::{Access, Frame, Model, Observer, Runtime, Tables};
+use super::{Access, Frame, Model, Observer, RowBest, Runtime, Tables};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
 use crate::config::{Discount, ExternalReward, Share};
 use crate::rules::RuleSet;
@@ -114,7 +114,7 @@ fn descend<A: Access, O: Observer>(
     loop {
         let depth = rt.stack.len();
         let chooser = chooser_of(&rt.stack);
-        let avail = m.available(x, depth, rt.stack_mask);
+        let avail = m.available_locked(x, depth, rt.stack_mask, acc.tables().locked());
         let u = match rt.forced_top.take() {
             Some(u) if depth == 0 => u,
             forced => {
@@ -208,8 +208,11 @@ fn credit<A: Access, O: Observer>(
             // experience for the skills other than its chooser.
             let primitive = is_primitive(ret.choice);
             match p.share {
-                Share::Primitives | Share::All if primitive => share_primitive(m, t, &rt.stack, &ret, tr, scores),
-                Share::Returns | Share::All if !primitive && ret.updates_b => {
+                Share::Primitives | Share::All if primitive => {
+                    share_primitive(m, t, &rt.stack, &ret, tr, m.skills_mask, scores)
+                }
+                Share::Spatial if primitive => share_primitive(m, t, &rt.stack, &ret, tr, m.spatial_mask(), scores),
+                Share::Returns | Share::Spatial | Share::All if !primitive && ret.updates_b => {
                     share_return(m, t, rt.stack_mask, &ret, tr)
                 }
                 _ => {}
@@ -232,7 +235,8 @@ fn credit<A: Access, O: Observer>(
                 0.0
             } else {
                 let qi = m.q_index(f.skill, tr.next);
-                select::max_with(&t.q[qi..][..m.choices], m.available(tr.next, level, rt.stack_mask), scores)
+                let avail = m.available_locked(tr.next, level, rt.stack_mask, t.locked());
+                select::max_with(&t.q[qi..][..m.choices], avail, scores)
             };
             learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, k, next);
         }
@@ -254,11 +258,18 @@ fn credit<A: Access, O: Observer>(
         let own_end = holds || level - 1 == cut;
         if A::LEARN && own_end {
             let (t, stats) = acc.learn();
-            if let (Some(c), Some(rule)) = (&mut t.crystal, &p.crystallise) {
-                let skill = f.skill - PRIMITIVES;
-                if c.record(skill, f.sum, stats.steps + 1, rule) {
-                    t.recency.restart(1 + skill);
-                }
+            let skill = f.skill - PRIMITIVES;
+            if let (Some(c), Some(rule)) = (&mut t.crystal, &p.crystallise)
+                && c.record(skill, f.sum, stats.steps + 1, rule)
+            {
+                t.recency.restart(1 + skill);
+            }
+            if let (Some(s), Some(rule)) = (&mut t.strata, &p.stratify)
+                && s.record(skill, holds, rule)
+                && t.row_best.is_some()
+            {
+                // The standard mask changed: the cached maxima are rebuilt.
+                t.row_best = Some(RowBest::build(m, &t.q, s.locked));
             }
         }
         ret = Returned {
@@ -323,18 +334,26 @@ fn feature(m: &Model, skill: Choice, arrival: StateId) -> (bool, f64) {
 }
 
 /// Shared experience, a primitive step (x, a → x′): Q^f(x, a) of every skill
-/// f other than the one that chose a, whose feature does not hold in x, is
+/// f in `with` other than the one that chose a, whose feature does not hold in x, is
 /// updated as if f had chosen a — f's own r_FEAT at x′ (Eq. 7), 0 for the max
 /// when f's feature holds at x′, else Eq. 11's max over f's available set at
 /// x′: for a skill on the stack, the one it will choose from (its depth and
 /// the skills below it); for one off the stack, the set it would have alone
 /// on the stack (the cached row maximum).
-fn share_primitive(m: &Model, t: &mut Tables, stack: &[Frame], ret: &Returned, tr: &Transition, scores: &mut [f64]) {
+fn share_primitive(
+    m: &Model,
+    t: &mut Tables,
+    stack: &[Frame],
+    ret: &Returned,
+    tr: &Transition,
+    with: u128,
+    scores: &mut [f64],
+) {
     let chooser = stack.last().map(|f| f.skill);
     let x = ret.invoked;
     let r_ext = tr.reward;
     for f in PRIMITIVES..m.choices {
-        if Some(f) == chooser || m.holds(f, x) {
+        if with >> f & 1 == 0 || Some(f) == chooser || m.holds(f, x) {
             continue;
         }
         let (holds, r_feat) = feature(m, f, tr.arrival);
@@ -343,7 +362,7 @@ fn share_primitive(m: &Model, t: &mut Tables, stack: &[Frame], ret: &Returned, t
         } else if let Some(i) = stack.iter().rposition(|g| g.skill == f) {
             let below = stack[..=i].iter().fold(0u128, |mk, g| mk | 1 << g.skill);
             let qi = m.q_index(f, tr.next);
-            select::max_with(&t.q[qi..][..m.choices], m.available(tr.next, i + 1, below), scores)
+            select::max_with(&t.q[qi..][..m.choices], m.available_locked(tr.next, i + 1, below, t.locked()), scores)
         } else {
             t.row_best.as_ref().expect("built when shared experience is on").max(m, &t.q, f, tr.next)
         };
@@ -364,7 +383,7 @@ fn share_return(m: &Model, t: &mut Tables, below: u128, ret: &Returned, tr: &Tra
     let c = ret.choice;
     let x0 = ret.invoked;
     // c available to a skill alone in x₀ (c ≠ f is excluded below).
-    if m.available(x0, 1, 0) >> c & 1 == 0 {
+    if m.available_locked(x0, 1, 0, t.locked()) >> c & 1 == 0 {
         return;
     }
     let skip = below | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;

@@ -26,6 +26,14 @@ const CRYSTAL = [
   ['fade', 'fade', 'Factor on the skill\'s exploration scale per window without improvement, in [0, 1].', 'any'],
 ];
 
+const SHARE = [
+  ['off', 'off (the paper\'s)'],
+  ['primitives', 'primitive steps'],
+  ['returns', 'skill returns'],
+  ['spatial', 'returns + steps for places'],
+  ['all', 'steps and returns'],
+];
+
 const NUMBERS = [
   ['eta_q', 'η_Q', 'Learning rate of the Q tables (Eq. 12). Paper: 0.2. Range [0, 1].', 'any'],
   ['eta_b', 'η_B', 'Learning rate of the bottom-up responses B (Eq. 15). Paper: 0.01. Range [0, 1].', 'any'],
@@ -72,6 +80,13 @@ export class LearnerPanel {
       this.crystalInputs[key] = input;
       crystalGrid.append(el('label', { for: input.id, title, text }), input);
     }
+    this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
+    this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
+    this.stratify = el('input', { id: 'learner-stratify', type: 'checkbox', title: 'Stratification (paper §4): a skill is a choice for other skills only once it is mastered (of its last 50 returns, 90 % reached its feature; locked again below 50 %); the top level may always choose it, so it keeps learning. Off: every skill is open to every skill.' });
+    this.stratify.addEventListener('change', () => this.edit((l) => {
+      // On: the engine's default rule (an empty object takes every default).
+      l.stratify = this.stratify.checked ? {} : null;
+    }));
     const crystalRoot = el('div', { class: 'crystal-view', id: 'crystal-view' });
     /** The crystallised skills and the log; main.js refreshes it with the analysis views. */
     this.crystals = new CrystalView(crystalRoot, { experiment });
@@ -103,7 +118,9 @@ export class LearnerPanel {
       el('div', { class: 'row' }, el('label', { for: 'learner-initial_q', text: 'initial Q' }), this.initialKind, this.initialValue),
       el('p', { class: 'hint' }, this.initialStart, ' A new initial Q takes effect at the next reset of the learner ("Reset learner"); the tables keep their values until then.'),
       el('div', { class: 'row' }, this.crystallise, el('label', { for: 'learner-crystallise', text: 'crystallisation (exploration fades, paper §4)' })),
-      crystalGrid);
+      crystalGrid,
+      el('div', { class: 'row' }, el('label', { for: 'learner-share', text: 'shared experience' }), this.share),
+      el('div', { class: 'row' }, this.stratify, el('label', { for: 'learner-stratify', text: 'stratification (mastered skills only, below the top)' })));
     root.append(
       settingBox,
       el('div', { class: 'row' }, el('label', { for: 'learner-kind', text: 'Learner' }), this.kind),
@@ -181,6 +198,8 @@ export class LearnerPanel {
       input.disabled = rule === null;
       input.value = rule === null ? '' : rule[key];
     }
+    this.share.value = l.share ?? 'off';
+    this.stratify.checked = (l.stratify ?? null) !== null;
     const p = this.paperWorld;
     const larger = p && config.world.width * config.world.height > p.width * p.height;
     this.scaleHint.hidden = !(larger && name === 'paper-literal' && !flat);
