@@ -1,0 +1,41 @@
+// The learner panel's shared-experience select and stratification checkbox
+// (docs/DESIGN.md §8): each edits the running learner live, the share link
+// following; off again, the link leaves both out (absent means off).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open, runSteps, steps } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env.close(); });
+
+const linked = (page) => page.evaluate(async () => {
+  const m = await import('/pkg/nestedq.js');
+  return JSON.parse(m.decodeLink(location.hash));
+});
+const learner = (page) => page.evaluate(() => window.playground.experiment.config.learner);
+
+test('shared experience and stratification are set live and travel in the link', async () => {
+  const { page, errors } = await open(env.browser, env.base);
+  await runSteps(page, 1000);
+  assert.equal(await page.locator('#learner-share').inputValue(), 'off');
+  assert.equal(await page.locator('#learner-stratify').isChecked(), false);
+
+  await page.selectOption('#learner-share', 'spatial');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.share === 'spatial');
+  assert.equal((await linked(page)).learner.share, 'spatial');
+  await page.check('#learner-stratify');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.stratify != null);
+  // An empty rule takes the engine's defaults.
+  assert.deepEqual((await linked(page)).learner.stratify, { window: 50, reach: 0.9, keep: 0.5 });
+  assert.equal(await steps(page), 1000, 'live: the learner is kept');
+  await runSteps(page, 1000);
+
+  await page.uncheck('#learner-stratify');
+  await page.selectOption('#learner-share', 'off');
+  await page.waitForFunction(() => (window.playground.experiment.config.learner.share ?? 'off') === 'off');
+  const l = (await linked(page)).learner;
+  assert.equal('share' in l || 'stratify' in l, false, `off: left out of the link, got ${JSON.stringify(l)}`);
+  assert.equal((await learner(page)).stratify ?? null, null);
+  assert.deepEqual(errors, []);
+});
