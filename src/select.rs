@@ -114,6 +114,16 @@ pub fn max_with(values: &[f64], available: u128, scratch: &mut [f64]) -> f64 {
     row.iter().fold(f64::NEG_INFINITY, |b, &v| if v > b { v } else { b })
 }
 
+/// The index [`max`] takes its value from: the first available entry larger
+/// than every one before it, which is the first available entry equal (==)
+/// to the maximum. `scratch` as in [`max_with`].
+#[inline]
+pub fn first_max_index(values: &[f64], available: u128, scratch: &mut [f64]) -> usize {
+    let best = max_with(values, available, scratch);
+    // `scratch` holds the row with the unavailable entries at −∞.
+    scratch[..values.len()].iter().position(|&v| v == best).expect("some choice is available")
+}
+
 /// A mask with the low `n` bits set.
 pub fn low_bits(n: usize) -> u128 {
     if n >= 128 { u128::MAX } else { (1u128 << n) - 1 }
@@ -140,5 +150,19 @@ mod tests {
         }
         assert_eq!(max(&scores, avail), 3.0);
         assert_eq!(max_with(&scores, avail, &mut [0.0; 5]), 3.0);
+    }
+
+    #[test]
+    fn the_first_max_index_is_where_the_scan_takes_its_value_from() {
+        let mut scratch = [0.0; MAX_CHOICES];
+        let values = [-0.0, 0.0, -1.0, 0.0, 2.0, 2.0];
+        assert_eq!(first_max_index(&values, 0b001111, &mut scratch), 0, "−0.0 first: 0.0 is not larger");
+        assert_eq!(first_max_index(&values, 0b001110, &mut scratch), 1);
+        assert_eq!(first_max_index(&values, 0b111111, &mut scratch), 4, "the first of equal maxima");
+        assert_eq!(first_max_index(&values, 0b100100, &mut scratch), 5, "masked entries never win");
+        for avail in 1..64u128 {
+            let u = first_max_index(&values, avail, &mut scratch);
+            assert_eq!(values[u].to_bits(), max(&values, avail).to_bits(), "mask {avail:b}");
+        }
     }
 }

@@ -297,7 +297,7 @@ fn check_cache(n: &Nested, what: &str) {
     for f in PRIMITIVES..n.model.choices {
         for x in 0..ns {
             let direct = select::max(n.q_row(f, x), n.alone(x, f));
-            let cached = cache.max(&n.model, &n.tables.q, f, x);
+            let cached = cache.max(&n.model, f, x);
             assert_eq!(cached.to_bits(), direct.to_bits(), "{what}: Q{f} in {x}");
         }
     }

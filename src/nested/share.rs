@@ -20,6 +20,8 @@ use crate::world::StateId;
 #[derive(Debug, Clone, PartialEq)]
 pub struct RowBest {
     best: Vec<u8>,
+    /// The value at `best` (the same f64): read without touching the Q table.
+    value: Vec<f64>,
     /// The skills stratification locked when it was built (part of the mask).
     locked: u128,
 }
@@ -29,12 +31,15 @@ impl RowBest {
     pub fn build(m: &Model, q: &[f64], locked: u128) -> RowBest {
         let ns = m.layout.states();
         let mut best = vec![0u8; m.skills() * ns];
+        let mut value = vec![0.0; m.skills() * ns];
         for s in 0..m.skills() {
             for x in 0..ns as StateId {
-                best[s * ns + x as usize] = scan(m, q, PRIMITIVES + s, x, locked);
+                let k = s * ns + x as usize;
+                best[k] = scan(m, q, PRIMITIVES + s, x, locked);
+                value[k] = q[m.q_index(PRIMITIVES + s, x) + best[k] as usize];
             }
         }
-        RowBest { best, locked }
+        RowBest { best, value, locked }
     }
 
     #[inline]
@@ -45,8 +50,8 @@ impl RowBest {
     /// max_u Q^skill(x, u) over the standard mask: the same value as
     /// `select::max(row, m.alone(x, skill, locked))`.
     #[inline]
-    pub fn max(&self, m: &Model, q: &[f64], skill: Choice, x: StateId) -> f64 {
-        q[m.q_index(skill, x) + self.best[Self::key(m, skill, x)] as usize]
+    pub fn max(&self, m: &Model, skill: Choice, x: StateId) -> f64 {
+        self.value[Self::key(m, skill, x)]
     }
 
     /// Q^skill(x, u) has just changed from `old` to its value in `q`. An
@@ -55,17 +60,22 @@ impl RowBest {
     #[inline]
     pub fn wrote(&mut self, m: &Model, q: &[f64], skill: Choice, x: StateId, u: Choice, old: f64) {
         let k = Self::key(m, skill, x);
-        let row = &q[m.q_index(skill, x)..][..m.choices];
+        let new = q[m.q_index(skill, x) + u];
         let b = self.best[k] as usize;
-        let new = row[u];
         if u == b {
             // Every earlier available entry is below `old`, every later one
             // at most `old`: it stays the first maximum unless it fell.
             if new < old {
                 self.best[k] = scan(m, q, skill, x, self.locked);
+                self.value[k] = q[m.q_index(skill, x) + self.best[k] as usize];
+            } else {
+                self.value[k] = new;
             }
-        } else if m.alone(x, skill, self.locked) >> u & 1 == 1 && (new > row[b] || (new == row[b] && u < b)) {
+        } else if (new > self.value[k] || (new == self.value[k] && u < b))
+            && m.alone(x, skill, self.locked) >> u & 1 == 1
+        {
             self.best[k] = u as u8;
+            self.value[k] = new;
         }
     }
 
@@ -85,12 +95,8 @@ impl RowBest {
 fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId, locked: u128) -> u8 {
     let row = &q[m.q_index(skill, x)..][..m.choices];
     let avail = m.alone(x, skill, locked);
-    let mut best = (f64::NEG_INFINITY, 0);
-    for (u, &v) in row.iter().enumerate() {
-        if avail >> u & 1 == 1 && v > best.0 {
-            best = (v, u);
-        }
-    }
-    debug_assert_eq!(best.0.to_bits(), select::max(row, avail).to_bits());
-    best.1 as u8
+    let mut scratch = [0.0; select::MAX_CHOICES];
+    let u = select::first_max_index(row, avail, &mut scratch);
+    debug_assert_eq!(row[u].to_bits(), select::max(row, avail).to_bits());
+    u as u8
 }

@@ -349,22 +349,26 @@ fn share_primitive(
     with: u128,
     scores: &mut [f64],
 ) {
-    let chooser = stack.last().map(|f| f.skill);
+    let chooser = stack.last().map_or(0, |f| 1u128 << f.skill);
+    let on_stack = stack.iter().fold(0u128, |mk, g| mk | 1 << g.skill);
     let x = ret.invoked;
     let r_ext = tr.reward;
+    let learners = with & !chooser & !m.holding[x as usize];
     for f in PRIMITIVES..m.choices {
-        if with >> f & 1 == 0 || Some(f) == chooser || m.holds(f, x) {
+        if learners >> f & 1 == 0 {
             continue;
         }
         let (holds, r_feat) = feature(m, f, tr.arrival);
         let next = if holds {
             0.0
-        } else if let Some(i) = stack.iter().rposition(|g| g.skill == f) {
+        } else if on_stack >> f & 1 == 1
+            && let Some(i) = stack.iter().rposition(|g| g.skill == f)
+        {
             let below = stack[..=i].iter().fold(0u128, |mk, g| mk | 1 << g.skill);
             let qi = m.q_index(f, tr.next);
             select::max_with(&t.q[qi..][..m.choices], m.available_locked(tr.next, i + 1, below, t.locked()), scores)
         } else {
-            t.row_best.as_ref().expect("built when shared experience is on").max(m, &t.q, f, tr.next)
+            t.row_best.as_ref().expect("built when shared experience is on").max(m, f, tr.next)
         };
         let (total, disc) = totals(m, ret, r_ext, r_feat);
         learn_q(m, t, f, x, ret.choice, total, disc, 1, next);
@@ -397,7 +401,7 @@ fn share_return(m: &Model, t: &mut Tables, below: u128, ret: &Returned, tr: &Tra
         let next = if holds {
             0.0
         } else {
-            t.row_best.as_ref().expect("built when shared experience is on").max(m, &t.q, f, tr.next)
+            t.row_best.as_ref().expect("built when shared experience is on").max(m, f, tr.next)
         };
         let (total, disc) = totals(m, ret, r_ext, r_feat);
         learn_q(m, t, f, x0, c, total, disc, k, next);
