@@ -1,13 +1,13 @@
 //! Writes seed inputs for the fuzz targets (fuzz/): every preset as a
 //! configuration and as a link, small snapshots mid-run (version 2 with
-//! walls and crystallisation state too), and the version-1 link of
+//! walls and crystallisation state too, and one with shared experience and stratification), and the version-1 link of
 //! tests/fixtures/v1/ (its snapshot, 97 KB, is the same format as `nested`).
 //! `cargo run --example fuzz_seeds -- fuzz/seeds` (the Makefile's `fuzz`).
 
 use std::fs;
 use std::path::Path;
 
-use nestedq::config::{Crystallise, InitialQ, LearnerConfig};
+use nestedq::config::{Crystallise, InitialQ, LearnerConfig, Share, Stratify};
 use nestedq::snapshot::Snapshot;
 use nestedq::world::{Colour, Configuration, Panel, WorldConfig};
 use nestedq::{Simulation, link, presets};
@@ -64,6 +64,19 @@ fn main() -> std::io::Result<()> {
     fs::write(out.join("snapshot").join("nested-v2"), Snapshot::new(sim, None).to_json())?;
     fs::write(out.join("config").join("walls-v2"), config.to_json())?;
     fs::write(out.join("link").join("walls-v2"), link::encode(&config))?;
+    // The same with shared experience and stratification (a short window, so
+    // some skill is judged), whose state the snapshot also carries.
+    config.learner = LearnerConfig {
+        share: Share::All,
+        stratify: Some(Stratify { window: 2, ..Stratify::default() }),
+        ..config.learner.clone()
+    };
+    let mut sim = Simulation::new(&config).expect("a valid configuration");
+    sim.run(150);
+    let text = Snapshot::new(sim, None).to_json();
+    Snapshot::from_json(&text).expect("the seed snapshot loads: the fuzzer starts from a valid input");
+    fs::write(out.join("snapshot").join("share-stratify-v2"), text)?;
+    fs::write(out.join("link").join("share-stratify-v2"), link::encode(&config))?;
     fs::write(out.join("link").join("v1"), include_str!("../tests/fixtures/v1/eq16-seed7.link"))?;
     println!("seeds written under {}", out.display());
     Ok(())
