@@ -38,6 +38,7 @@ pub mod rng_text;
 pub mod rules;
 pub mod select;
 pub mod session;
+pub mod shapes;
 pub mod sim;
 pub mod snapshot;
 pub mod stats;

@@ -10,7 +10,10 @@
 //! it changes no run and no checksum, and only lets a reader say that the
 //! link was made by another engine (whose run may differ). Links written
 //! before the tag existed have none and open as before. A link may be given
-//! whole (`http://…/#v1.…`), as a hash (`#v1.…`) or bare.
+//! whole (`http://…/#v1.…`), as a hash (`#v1.…`) or bare. The page may add
+//! its own parameters after the payload, each after a `&` (`#v1.…~tag&seeds=8`,
+//! the Seeds panel's N): they are the page's, outside the configuration, and
+//! the engine ignores everything from the first `&` on.
 
 use base64::Engine;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
@@ -68,11 +71,14 @@ fn split(link: &str) -> Result<(&str, Option<&str>), ConfigError> {
         Some(i) => &link[i + 1..],
         None => link,
     };
-    if payload.is_empty() {
-        return Err(err("is empty: expected `v1.` followed by the encoded experiment".into()));
-    }
     if payload.len() > MAX_LINK_CHARS {
         return Err(err(format!("is {} characters long; at most {MAX_LINK_CHARS} are accepted", payload.len())));
+    }
+    // The page's parameters (`&seeds=8`) are not the engine's: no payload or
+    // tag character is `&`.
+    let payload = payload.split_once('&').map_or(payload, |(p, _)| p);
+    if payload.is_empty() {
+        return Err(err("is empty: expected `v1.` followed by the encoded experiment".into()));
     }
     let Some((payload, tag)) = payload.split_once('~') else { return Ok((payload, None)) };
     let tag_char = |c: char| c.is_ascii_alphanumeric() || matches!(c, '.' | '+' | '-' | '_');
@@ -193,6 +199,19 @@ mod tests {
         assert_eq!(decode(&other).unwrap(), c);
         assert_eq!(engine(&other).unwrap().as_deref(), Some("9.9.9+0000000"));
         assert_eq!(engine("v1.x~<i>").unwrap_err().field, "link");
+    }
+
+    #[test]
+    fn the_page_parameters_after_an_ampersand_change_nothing() {
+        let c = presets::preset("eq16").unwrap();
+        let link = encode(&c);
+        for with in [format!("{link}&seeds=8"), format!("http://x/#{link}&seeds=64&other=1"), format!("#{link}&")] {
+            assert_eq!(decode(&with).unwrap(), c, "{with}");
+            assert_eq!(engine(&with).unwrap().as_deref(), Some(version::TAG));
+        }
+        let (untagged, _) = link.split_once('~').unwrap();
+        assert_eq!(decode(&format!("{untagged}&seeds=8")).unwrap(), c);
+        assert_eq!(decode("&seeds=8").unwrap_err().field, "link");
     }
 
     #[test]

@@ -1,16 +1,24 @@
 //! Parameter sweeps: the cross product of settings × seeds as numbered runs,
-//! sharding them for a batch scheduler's array job (every N-th run), and
-//! merging the shards' JSON lines back into one summary. Pure arithmetic and
-//! aggregation; `nestedq sweep` and `nestedq merge` do the running and files.
+//! sharding them for a batch scheduler's array job (every N-th run), the one
+//! JSON line each run leaves ([`line`]), and merging the shards' lines back
+//! into one summary. `nestedq sweep` and `nestedq merge` do the threads and
+//! files; [`SeedRun`] runs one line step by step, with bounded curves, for the
+//! page's Seeds panel (one Web Worker per seed), and writes the same line.
 
 use std::collections::BTreeMap;
+use std::ops::RangeInclusive;
 
 use serde::Serialize;
 use serde_json::Value;
 
-use crate::config::{Config, LearnerConfig};
+use crate::choices::Choice;
+use crate::config::{Config, LearnerConfig, MAX_SEED};
 use crate::error::ConfigError;
 use crate::experiments::aggregate::Spread;
+use crate::shapes::{self, TraceShape};
+use crate::sim::Simulation;
+use crate::stats::Stats;
+use crate::summary::{self, RunSummary};
 
 /// One `--set PATH=V1,V2,…` axis of the grid.
 #[derive(Debug, Clone, PartialEq)]
@@ -79,9 +87,33 @@ impl RunSpec {
     }
 }
 
-/// The cross product of the axes (the last axis varies fastest) × seeds
-/// 1..=`seeds` (fastest of all), numbered from 0.
-pub fn grid(axes: &[Axis], seeds: u64) -> Vec<RunSpec> {
+/// The seeds `first ..= first + count − 1`, refused (naming `first_field`)
+/// when the last would pass [`MAX_SEED`] (2^53 − 1, what a JavaScript number
+/// holds exactly), or naming `count_field` when `count` is not in
+/// `[1, max_count]`.
+pub fn seed_range(
+    first: u64,
+    count: u64,
+    max_count: u64,
+    (first_field, count_field): (&str, &str),
+) -> Result<RangeInclusive<u64>, ConfigError> {
+    crate::error::check_int(count_field, count, 1, max_count)?;
+    let most = MAX_SEED - (count - 1);
+    if first > most {
+        return Err(ConfigError::new(
+            first_field,
+            format!(
+                "must be at most {most} for {count} seeds (the last seed, first + {} − 1, may be at most 2^53 − 1 = {MAX_SEED}), got {first}",
+                count
+            ),
+        ));
+    }
+    Ok(first..=first + count - 1)
+}
+
+/// The cross product of the axes (the last axis varies fastest) × `seeds`
+/// (fastest of all), numbered from 0.
+pub fn grid(axes: &[Axis], seeds: RangeInclusive<u64>) -> Vec<RunSpec> {
     let mut combos: Vec<Vec<(String, Value)>> = vec![Vec::new()];
     for a in axes {
         combos = combos
@@ -97,7 +129,7 @@ pub fn grid(axes: &[Axis], seeds: u64) -> Vec<RunSpec> {
     }
     combos
         .into_iter()
-        .flat_map(|settings| (1..=seeds).map(move |seed| (seed, settings.clone())))
+        .flat_map(|settings| seeds.clone().map(move |seed| (seed, settings.clone())))
         .enumerate()
         .map(|(index, (seed, settings))| RunSpec { index, seed, settings })
         .collect()
@@ -137,6 +169,19 @@ impl Shard {
     pub fn select(&self, runs: Vec<RunSpec>) -> Vec<RunSpec> {
         runs.into_iter().filter(|r| self.takes(r.index)).collect()
     }
+}
+
+/// The JSON line of one sweep run, the one record `nestedq merge` reads: the
+/// `run --json` object ([`RunSummary`]) plus `index` (the run's place in the
+/// sweep), `of` (the sweep's runs) and `settings` (its axes' values). Both
+/// `nestedq sweep` and the page's Seeds panel write it with this.
+pub fn line(spec: &RunSpec, of: usize, summary: &RunSummary) -> Value {
+    let mut v = serde_json::to_value(summary).expect("summaries serialise");
+    let o = v.as_object_mut().expect("a summary is an object");
+    o.insert("index".into(), spec.index.into());
+    o.insert("of".into(), of.into());
+    o.insert("settings".into(), spec.settings_json());
+    v
 }
 
 /// One group of a merged sweep: the runs that share their settings.
@@ -240,6 +285,242 @@ pub fn summary_table(m: &Merged) -> String {
     s
 }
 
+// ---------------------------------------------------------------------------
+// One run of a sweep, step by step (the page's Seeds panel).
+
+/// Seeds the page's Seeds panel runs at most.
+pub const MAX_PAGE_SEEDS: u64 = 64;
+/// Steps the Seeds panel runs at most over all its seeds (N × the
+/// experiment's steps): about ten minutes on two cores at the page's speed.
+pub const MAX_PAGE_TOTAL_STEPS: u64 = 2_000_000_000;
+
+/// The seeds the Seeds panel runs for `config` (its seed `s`, then s+1, …,
+/// s+N−1): `count` must be in `[1, MAX_PAGE_SEEDS]` (naming `seeds`), the
+/// last seed at most 2^53 − 1 (naming `seed`), and `count` runs of
+/// `config` at most [`MAX_PAGE_TOTAL_STEPS`] steps in all (naming `phases`).
+pub fn page_seeds(config: &Config, count: u64) -> Result<RangeInclusive<u64>, ConfigError> {
+    let seeds = seed_range(config.seed, count, MAX_PAGE_SEEDS, ("seed", "seeds"))?;
+    let total = config.total_steps().saturating_mul(count);
+    if total > MAX_PAGE_TOTAL_STEPS {
+        return Err(ConfigError::new(
+            "phases",
+            format!(
+                "{count} seeds × {} steps = {total} steps, more than the page runs ({MAX_PAGE_TOTAL_STEPS} in all): \
+                 run fewer seeds or shorter phases here, or all of them with `nestedq sweep --link … --first-seed {} --seeds {count}`",
+                config.total_steps(),
+                config.seed
+            ),
+        ));
+    }
+    Ok(seeds)
+}
+
+/// Points of the reward-over-time curve a [`SeedRun`] keeps.
+pub const SEED_REWARD_POINTS: u64 = 100;
+/// Points of the greedy-reward-over-time curve a [`SeedRun`] keeps.
+pub const SEED_GREEDY_POINTS: u64 = 20;
+/// Greedy steps behind each point of that curve but the last (which is the
+/// summary's [`summary::GREEDY_STEPS`]-step figure).
+pub const SEED_GREEDY_STEPS: u64 = 1_000;
+/// Points per choice of the performance curves a [`SeedRun`] keeps.
+pub const SEED_PERFORMANCE_POINTS: usize = 64;
+
+/// The greedy policy's reward per step at one point of a run, beside the
+/// optimum of the rules then in force (`None`: too large to solve).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GreedyPoint {
+    pub step: u64,
+    pub greedy: f64,
+    pub optimum: Option<f64>,
+}
+
+/// Every choice's mean performance over time (Figs. 5–6), at most
+/// [`SEED_PERFORMANCE_POINTS`] points: `values[choice][i]` covers the steps
+/// from `starts[i]` (`None`: it returned nothing there).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PerformanceCurves {
+    pub starts: Vec<u64>,
+    pub values: Vec<Vec<Option<f64>>>,
+}
+
+/// What one seed left: its sweep [`line`] (as the JSON text `nestedq sweep`
+/// writes), its trace shapes and the curves the Seeds panel draws.
+#[derive(Debug, Clone, Serialize)]
+pub struct SeedRow {
+    pub seed: u64,
+    pub line: String,
+    pub shapes: Vec<TraceShape>,
+    /// `(step at the end of the chunk, mean r_EXT per step in it)`.
+    pub reward: Vec<(u64, f64)>,
+    pub greedy: Vec<GreedyPoint>,
+    pub performance: PerformanceCurves,
+}
+
+/// One run of a sweep taken in slices: the same steps as `nestedq sweep`
+/// (so the same checksum and the same line), with bounded curves recorded on
+/// the way. Slicing never changes the run.
+#[derive(Debug, Clone)]
+pub struct SeedRun {
+    spec: RunSpec,
+    of: usize,
+    sim: Simulation,
+    total: u64,
+    /// Stats at the start of the last 10% ([`summary::run_reporting`]'s window).
+    window: Option<Stats>,
+    reward: Vec<(u64, f64)>,
+    /// (step, reward sum) where the current reward chunk began.
+    chunk_start: (u64, f64),
+    greedy: Vec<GreedyPoint>,
+    /// The optimum under each phase's rules, once asked for.
+    optima: Vec<Option<Option<f64>>>,
+}
+
+impl SeedRun {
+    /// Run `spec` of a sweep of `of` runs over `base`, at step 0.
+    pub fn new(base: &Config, spec: RunSpec, of: usize) -> Result<SeedRun, ConfigError> {
+        let config = spec.config(base)?;
+        let sim = Simulation::new(&config)?;
+        let phases = config.phases.len();
+        let mut run = SeedRun {
+            spec,
+            of,
+            total: config.total_steps(),
+            sim,
+            window: None,
+            reward: Vec::new(),
+            chunk_start: (0, 0.0),
+            greedy: Vec::new(),
+            optima: vec![None; phases],
+        };
+        run.mark();
+        Ok(run)
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.spec.seed
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.sim.steps()
+    }
+
+    /// Steps of the whole run (every phase).
+    pub fn total(&self) -> u64 {
+        self.total
+    }
+
+    pub fn done(&self) -> bool {
+        self.sim.steps() >= self.total
+    }
+
+    /// The step where the `k`-th of `points` evenly spaced points falls.
+    fn point(&self, k: u64, points: u64) -> u64 {
+        (self.total as u128 * k as u128 / points as u128) as u64
+    }
+
+    /// The next step at which something is recorded.
+    fn next_mark(&self) -> u64 {
+        let now = self.sim.steps();
+        let next = |points: u64| {
+            let k = (now as u128 * points as u128 / self.total.max(1) as u128) as u64;
+            (k..=points).map(|k| self.point(k, points)).find(|&s| s > now).unwrap_or(self.total)
+        };
+        let w = self.total - self.total / 10;
+        let mut m = next(SEED_REWARD_POINTS).min(next(SEED_GREEDY_POINTS)).min(self.total);
+        if now < w {
+            m = m.min(w);
+        }
+        m
+    }
+
+    /// Records whatever falls on the current step.
+    fn mark(&mut self) {
+        let now = self.sim.steps();
+        if self.window.is_none() && now == self.total - self.total / 10 {
+            self.window = Some(self.sim.stats().clone());
+        }
+        let on = |points: u64| (1..=points).any(|k| self.point(k, points) == now);
+        let (on_reward, on_greedy) = (on(SEED_REWARD_POINTS), on(SEED_GREEDY_POINTS));
+        if now > self.chunk_start.0 && (on_reward || now == self.total) {
+            let sum = self.sim.stats().reward_sum;
+            self.reward.push((now, (sum - self.chunk_start.1) / (now - self.chunk_start.0) as f64));
+            self.chunk_start = (now, sum);
+        }
+        if now > 0 && now < self.total && on_greedy && self.greedy.last().is_none_or(|g| g.step < now) {
+            let greedy = self.sim.greedy_reward_per_step(SEED_GREEDY_STEPS);
+            let optimum = self.optimum();
+            self.greedy.push(GreedyPoint { step: now, greedy, optimum });
+        }
+    }
+
+    /// The optimum under the rules in force (solved once per phase).
+    fn optimum(&mut self) -> Option<f64> {
+        let phase = self.sim.phase();
+        let (world, rules) = (&self.sim.config().world, self.sim.rules());
+        *self.optima[phase].get_or_insert_with(|| crate::optimum::optimal_reward_per_step(world, rules).ok())
+    }
+
+    /// Runs at most `steps` more steps (never past the end); true when the
+    /// run is complete.
+    pub fn advance(&mut self, mut steps: u64) -> bool {
+        while steps > 0 && !self.done() {
+            let n = (self.next_mark() - self.sim.steps()).min(steps);
+            self.sim.run(n);
+            steps -= n;
+            self.mark();
+        }
+        self.done()
+    }
+
+    /// The sweep line of the finished run ([`line`]); `None` before the end.
+    pub fn summary(&self) -> Option<RunSummary> {
+        self.done().then(|| summary::summarize(&self.sim, self.window.as_ref().expect("the window precedes the end")))
+    }
+
+    /// The finished run's row; `None` before the end.
+    pub fn row(&self) -> Option<SeedRow> {
+        let s = self.summary()?;
+        let mut greedy = self.greedy.clone();
+        greedy.push(GreedyPoint {
+            step: self.total,
+            greedy: s.greedy_reward_per_step,
+            optimum: s.optimum_reward_per_step,
+        });
+        Some(SeedRow {
+            seed: self.spec.seed,
+            line: serde_json::to_string(&line(&self.spec, self.of, &s)).expect("values serialise"),
+            shapes: shapes::of_run(&s, &self.sim.config().world),
+            reward: self.reward.clone(),
+            greedy,
+            performance: self.performance(),
+        })
+    }
+
+    fn performance(&self) -> PerformanceCurves {
+        let stats = self.sim.stats();
+        let now = stats.steps.saturating_sub(1);
+        let curves: Vec<Vec<crate::history::Point>> =
+            (0..stats.history.choices()).map(|u: Choice| stats.history.curve(u, now)).collect();
+        let len = curves.first().map_or(0, Vec::len);
+        let per = len.div_ceil(SEED_PERFORMANCE_POINTS).max(1);
+        let starts = (0..len).step_by(per).map(|i| curves[0][i].start).collect();
+        let values = curves
+            .iter()
+            .map(|c| {
+                c.chunks(per)
+                    .map(|ps| {
+                        let n: u64 = ps.iter().map(|p| p.count).sum();
+                        let sum: f64 = ps.iter().map(|p| p.mean.unwrap_or(0.0) * p.count as f64).sum();
+                        (n > 0).then(|| sum / n as f64)
+                    })
+                    .collect()
+            })
+            .collect();
+        PerformanceCurves { starts, values }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -253,7 +534,7 @@ mod tests {
 
     #[test]
     fn grid_is_the_cross_product_of_settings_and_seeds() {
-        let g = grid(&axes(), 10);
+        let g = grid(&axes(), 1..=10);
         assert_eq!(g.len(), 3 * 2 * 10);
         assert!(g.iter().enumerate().all(|(i, r)| r.index == i));
         assert_eq!(g[0].settings, vec![("learner.eta_q".into(), json!(0.05)), ("learner.kappa".into(), json!(0.05))]);
@@ -265,7 +546,7 @@ mod tests {
 
     #[test]
     fn every_run_is_in_exactly_one_shard() {
-        let runs = grid(&axes(), 10);
+        let runs = grid(&axes(), 1..=10);
         for n in 1..=7 {
             let mut seen = vec![0; runs.len()];
             for i in 0..n {
@@ -322,5 +603,62 @@ mod tests {
         // The same shard twice is harmless; a clash is not.
         assert_eq!(merge([shard0.clone(), shard0.clone()].concat()).unwrap().lines.len(), 2);
         assert!(merge(vec![line(0, 0.1, -0.2), line(0, 0.1, -0.9)]).is_err());
+    }
+
+    fn short(name: &str, steps: u64) -> Config {
+        let mut c = presets::preset(name).unwrap();
+        let n = c.phases.len() as u64;
+        for p in &mut c.phases {
+            p.steps = steps / n;
+        }
+        c
+    }
+
+    #[test]
+    fn a_seed_run_in_slices_writes_the_line_the_sweep_writes() {
+        for (name, steps, slice) in [("eq16", 20_003, 777), ("transfer", 6_000, 1_000), ("eq16", 7, 3)] {
+            let base = short(name, steps);
+            let spec = grid(&[], 5..=7).remove(1);
+            let mut run = SeedRun::new(&base, spec.clone(), 3).unwrap();
+            assert!(run.row().is_none());
+            while !run.advance(slice) {}
+            assert_eq!(run.steps(), base.total_steps());
+            let row = run.row().unwrap();
+            let (_, s) = summary::run(&spec.config(&base).unwrap()).unwrap();
+            let cli = super::line(&spec, 3, &s);
+            assert_eq!(serde_json::from_str::<Value>(&row.line).unwrap(), cli, "{name}");
+            assert_eq!(row.line, serde_json::to_string(&cli).unwrap());
+            assert_eq!((cli["seed"].as_u64(), cli["index"].as_u64(), cli["of"].as_u64()), (Some(6), Some(1), Some(3)));
+            assert!(row.reward.len() <= SEED_REWARD_POINTS as usize && !row.reward.is_empty());
+            assert_eq!(row.reward.last().unwrap().0, base.total_steps());
+            assert!(row.greedy.len() <= SEED_GREEDY_POINTS as usize + 1);
+            assert_eq!(row.greedy.last().unwrap().greedy, s.greedy_reward_per_step);
+            assert!(row.performance.values.iter().all(|v| v.len() == row.performance.starts.len()));
+            assert!(row.performance.starts.len() <= SEED_PERFORMANCE_POINTS);
+            assert_eq!(row.shapes.len(), s.traces.as_ref().unwrap().len());
+            assert!(row.shapes.iter().all(|t| t.paper.is_some()), "the paper's world names its shapes");
+            // The last 10% is the same window as the CLI's.
+            assert_eq!(serde_json::from_str::<Value>(&row.line).unwrap()["reward_per_step"], cli["reward_per_step"]);
+        }
+    }
+
+    #[test]
+    fn seed_ranges_are_refused_past_2_to_the_53_naming_the_field() {
+        assert_eq!(seed_range(7, 3, 64, ("seed", "seeds")).unwrap(), 7..=9);
+        assert_eq!(seed_range(MAX_SEED, 1, 64, ("seed", "seeds")).unwrap(), MAX_SEED..=MAX_SEED);
+        let e = seed_range(MAX_SEED - 2, 4, 64, ("--first-seed", "--seeds")).unwrap_err();
+        assert_eq!(e.field, "--first-seed");
+        assert!(e.message.contains(&format!("at most {}", MAX_SEED - 3)) && e.message.contains("2^53"), "{e}");
+        for n in [0, 65] {
+            let e = seed_range(1, n, 64, ("seed", "seeds")).unwrap_err();
+            assert_eq!(e.field, "seeds");
+            assert!(e.message.contains("[1, 64]"), "{e}");
+        }
+        let mut c = presets::preset("eq16").unwrap();
+        assert_eq!(page_seeds(&c, 8).unwrap(), 1..=8);
+        c.phases[0].steps = 1_000_000_000_000;
+        let e = page_seeds(&c, 2).unwrap_err();
+        assert_eq!(e.field, "phases");
+        assert!(e.message.contains("nestedq sweep") && e.message.contains("2000000000"), "{e}");
     }
 }

@@ -18,7 +18,7 @@ use crate::error::{ConfigError, from_json_at};
 use crate::rules::RuleSet;
 use crate::session::Session;
 use crate::world::WorldConfig;
-use crate::{link, presets};
+use crate::{link, presets, shapes, sweep};
 
 thread_local! {
     /// The message of the panic that stopped the engine, if one did.
@@ -301,6 +301,85 @@ impl Playground {
     pub fn force_panic(&mut self, message: &str) {
         panic!("{message}");
     }
+}
+
+/// One seed of the page's Seeds panel ([`sweep::SeedRun`]), run in a Web
+/// Worker with its own instance of this module: the experiment a share link
+/// describes with its seed replaced, every phase at its length.
+#[wasm_bindgen]
+pub struct SeedRun(sweep::SeedRun);
+
+#[wasm_bindgen]
+impl SeedRun {
+    /// The `index`-th of the `of` seeds s, s+1, …, s+of−1 of the experiment
+    /// `link` describes (s its seed): the run, and the line, that `nestedq
+    /// sweep --link <link> --first-seed s --seeds <of>` makes for that seed.
+    #[wasm_bindgen(constructor)]
+    pub fn new(link: &str, index: u32, of: u32) -> Result<SeedRun, JsError> {
+        let base = link::decode(link).map_err(js_error)?;
+        let seeds = sweep::seed_range(base.seed, of.into(), u64::MAX, ("seed", "seeds")).map_err(js_error)?;
+        let spec = sweep::grid(&[], seeds)
+            .into_iter()
+            .nth(index as usize)
+            .ok_or_else(|| js_error(ConfigError::new("index", format!("must be below {of}, got {index}"))))?;
+        Ok(SeedRun(sweep::SeedRun::new(&base, spec, of as usize).map_err(js_error)?))
+    }
+
+    pub fn seed(&self) -> f64 {
+        self.0.seed() as f64
+    }
+    pub fn steps(&self) -> f64 {
+        self.0.steps() as f64
+    }
+    /// Steps of the whole run (every phase).
+    pub fn total(&self) -> f64 {
+        self.0.total() as f64
+    }
+
+    /// Runs at most `steps` more steps; true once the run is complete.
+    pub fn advance(&mut self, steps: u32) -> bool {
+        self.0.advance(steps.into())
+    }
+
+    /// The finished run's row (`{ seed, line, shapes, reward, greedy,
+    /// performance }`, `line` the sweep's JSON line as text), or `null`
+    /// before the end.
+    pub fn row(&self) -> JsValue {
+        to_js(&self.0.row())
+    }
+}
+
+/// What only the browser tests use; `make site` does not build it.
+#[cfg(feature = "test-hooks")]
+#[wasm_bindgen]
+impl SeedRun {
+    /// Panics with `message`, as a bug inside [`SeedRun::advance`] would.
+    #[wasm_bindgen(js_name = forcePanic)]
+    pub fn force_panic(&mut self, message: &str) {
+        panic!("{message}");
+    }
+}
+
+/// The seeds the Seeds panel runs for the experiment `link` describes, `count`
+/// of them from its seed ([`sweep::page_seeds`]): refused naming `seeds`
+/// outside [1, 64], `seed` past 2^53 − 1, `phases` when too long to run.
+#[wasm_bindgen(js_name = pageSeeds)]
+pub fn page_seeds(link: &str, count: f64) -> Result<Vec<f64>, JsError> {
+    let config = link::decode(link).map_err(js_error)?;
+    let max = sweep::MAX_PAGE_SEEDS;
+    if count.fract() != 0.0 || !(1.0..=max as f64).contains(&count) {
+        return Err(js_error(ConfigError::new("seeds", format!("must be an integer in [1, {max}], got {count}"))));
+    }
+    Ok(sweep::page_seeds(&config, count as u64).map_err(js_error)?.map(|s| s as f64).collect())
+}
+
+/// The trace-shape table over seeds ([`shapes::count`]) of the rows'
+/// shapes, given as JSON (an array of each row's `shapes`):
+/// `[[trace, [{ sequence, reached, paper?, seeds }]]]`.
+#[wasm_bindgen(js_name = shapeTable)]
+pub fn shape_table(shapes_json: &str) -> Result<JsValue, JsError> {
+    let runs: Vec<Vec<shapes::TraceShape>> = parse("shapes", shapes_json)?;
+    Ok(to_js(&shapes::count(runs.iter().map(Vec::as_slice))))
 }
 
 /// Every preset's name, in the paper's order.

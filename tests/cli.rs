@@ -149,6 +149,26 @@ fn sweep_shards_merge_back_into_the_whole_sweep() {
 }
 
 #[test]
+fn sweep_first_seed_runs_seeds_from_it_and_each_line_is_run_json_of_that_seed() {
+    let link = ok(&["link", "--preset", "eq16", "--steps", "2000", "--seed", "41"]);
+    let link = link.trim();
+    // The page's own parameters after `&` are outside the experiment.
+    let page_link = format!("http://127.0.0.1/#{link}&seeds=3");
+    let out = ok(&["sweep", "--link", &page_link, "--first-seed", "41", "--seeds", "3"]);
+    let lines: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(
+        lines.iter().map(|l| (l["index"].as_u64(), l["seed"].as_u64())).collect::<Vec<_>>(),
+        [(Some(0), Some(41)), (Some(1), Some(42)), (Some(2), Some(43))]
+    );
+    for l in &lines {
+        let seed = l["seed"].to_string();
+        let run: serde_json::Value =
+            serde_json::from_str(&ok(&["run", "--link", link, "--seed", &seed, "--json"])).unwrap();
+        assert_eq!(run["checksum"], l["checksum"], "seed {seed}");
+    }
+}
+
+#[test]
 fn run_link_runs_the_experiment_the_link_describes() {
     let link = ok(&["config", "--preset", "eq16", "--link"]);
     let link = link.trim();
@@ -164,7 +184,12 @@ fn run_link_runs_the_experiment_the_link_describes() {
 
 #[test]
 fn bad_flags_are_refused_naming_the_flag_and_range() {
-    let cases: [(&[&str], &[&str]); 13] = [
+    let cases: [(&[&str], &[&str]); 15] = [
+        (
+            &["sweep", "--steps", "100", "--first-seed", "9007199254740990", "--seeds", "3"],
+            &["--first-seed", "at most 9007199254740989", "2^53"],
+        ),
+        (&["reproduce", "--first-seed", "9007199254740991", "--seeds", "2"], &["--first-seed", "2^53"]),
         (&["sweep", "--steps", "100", "--shard", "3/2"], &["--shard", "[0, 1]"]),
         (&["sweep", "--steps", "100", "--shard", "0/0"], &["--shard", "≥ 1"]),
         (&["sweep", "--steps", "100", "--seeds", "0"], &["--seeds", "1..=100000"]),

@@ -9,6 +9,7 @@ use serde::Serialize;
 use super::claims;
 use super::runs::{Eq16Record, RewardCurve};
 use crate::choices::Choice;
+use crate::shapes::{self, PaperShape};
 use crate::summary::RunSummary;
 
 /// Mean and spread of some numbers.
@@ -80,31 +81,31 @@ pub struct ShapeCount {
     pub sequence: String,
     pub functional: bool,
     pub exact: bool,
+    /// Whether the trace reached its feature.
+    pub reached: bool,
     pub seeds: usize,
 }
 
 /// For each of the four traces ("Q9 World1", …), which depth-2 sequences
-/// occurred over the seeds, most common first (ties by sequence).
+/// occurred over the seeds, most common first (ties by sequence): the
+/// any-world count of [`crate::shapes::count`], named as the paper does.
 pub fn shape_counts(eq16: &[Eq16Record]) -> Vec<(String, Vec<ShapeCount>)> {
-    let mut by: BTreeMap<String, BTreeMap<(String, bool, bool), usize>> = BTreeMap::new();
-    for r in eq16 {
-        for t in r.summary.traces.iter().flatten() {
-            let label = format!("Q{} {}", t.top, t.world);
-            let sh = claims::shape(t);
-            *by.entry(label)
-                .or_default()
-                .entry((claims::second_level_text(t), sh.functional, sh.exact))
-                .or_default() += 1;
-        }
-    }
-    by.into_iter()
-        .map(|(label, m)| {
-            let mut v: Vec<ShapeCount> = m
+    let runs: Vec<Vec<shapes::TraceShape>> =
+        eq16.iter().map(|r| r.summary.traces.iter().flatten().map(|t| shapes::of_trace(t, true)).collect()).collect();
+    shapes::count(runs.iter().map(Vec::as_slice))
+        .into_iter()
+        .map(|(label, counts)| {
+            let counts = counts
                 .into_iter()
-                .map(|((sequence, functional, exact), seeds)| ShapeCount { sequence, functional, exact, seeds })
+                .map(|c| ShapeCount {
+                    sequence: c.sequence,
+                    functional: matches!(c.paper, Some(PaperShape::Exact | PaperShape::Functional)),
+                    exact: c.paper == Some(PaperShape::Exact),
+                    reached: c.reached,
+                    seeds: c.seeds,
+                })
                 .collect();
-            v.sort_by(|a, b| b.seeds.cmp(&a.seeds).then_with(|| a.sequence.cmp(&b.sequence)));
-            (label, v)
+            (label, counts)
         })
         .collect()
 }

@@ -125,9 +125,12 @@ enum Command {
     /// Run every experiment of the paper over many seeds, in parallel, and
     /// write a report: claims table, trace tables, figures (SVG).
     Reproduce {
-        /// Seeds 1..=N for every experiment.
+        /// N seeds for every experiment: first-seed, first-seed + 1, …
         #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=10_000))]
         seeds: u64,
+        /// The first seed (the last, first-seed + seeds − 1, at most 2^53 − 1).
+        #[arg(long, default_value_t = 1)]
+        first_seed: u64,
         /// Directory for index.md, claims.json and the figures (created if missing).
         #[arg(long, default_value = "report")]
         out: PathBuf,
@@ -149,9 +152,13 @@ enum Command {
         /// are JSON, or bare words as strings (world.after_completion=stay,start).
         #[arg(long = "set", value_name = "PATH=V1,V2,…")]
         sets: Vec<String>,
-        /// Seeds 1..=N for every combination.
+        /// N seeds for every combination: first-seed, first-seed + 1, …
         #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
         seeds: u64,
+        /// The first seed (the last, first-seed + seeds − 1, at most 2^53 − 1);
+        /// the page's Seeds panel runs seeds from its experiment's seed.
+        #[arg(long, default_value_t = 1)]
+        first_seed: u64,
         /// I/N: run only every N-th run, starting at run I (0 ≤ I < N), e.g.
         /// one task of a Slurm array job; `merge` puts the shards together.
         #[arg(long, value_name = "I/N")]
@@ -300,17 +307,25 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Reproduce { seeds, out, steps_scale, setting } => {
+        Command::Reproduce { seeds, first_seed, out, steps_scale, setting } => {
+            sweep_seeds(first_seed, seeds)?;
             let args: Vec<String> = std::env::args().skip(1).collect();
             let command = format!("nestedq {}", args.join(" "));
-            reproduce::run(reproduce::Args { seeds, out, steps_scale, setting: setting.setting(), command })
+            reproduce::run(reproduce::Args { seeds, first_seed, out, steps_scale, setting: setting.setting(), command })
         }
-        Command::Sweep { experiment, sets, seeds, shard, out } => {
+        Command::Sweep { experiment, sets, seeds, first_seed, shard, out } => {
             let base = experiment.config()?;
-            sweep::run(sweep::Args { base, sets, seeds, shard, out })
+            sweep::run(sweep::Args { base, sets, seeds, first_seed, shard, out })
         }
         Command::Merge { files, out } => sweep::merge(&files, out.as_ref()),
     }
+}
+
+/// Refuses `--first-seed` when the last seed would pass 2^53 − 1.
+fn sweep_seeds(first: u64, count: u64) -> Result<(), String> {
+    nestedq::sweep::seed_range(first, count, u64::MAX, ("--first-seed", "--seeds"))
+        .map(|_| ())
+        .map_err(|e| e.to_string())
 }
 
 /// [`summary::run`] with a progress bar of its steps on a terminal.

@@ -15,6 +15,8 @@ use crate::{figures, report};
 
 pub struct Args {
     pub seeds: u64,
+    /// Seeds `first_seed ..= first_seed + seeds − 1`.
+    pub first_seed: u64,
     pub out: PathBuf,
     pub steps_scale: f64,
     pub setting: Setting,
@@ -45,7 +47,7 @@ fn commit() -> Option<String> {
 
 pub fn run(a: Args) -> Result<(), String> {
     let started = Instant::now();
-    let seeds: Vec<u64> = (1..=a.seeds).collect();
+    let seeds: Vec<u64> = (a.first_seed..=a.first_seed + a.seeds - 1).collect();
     let jobs: Vec<(Experiment, u64)> =
         Experiment::HEAVIEST_FIRST.iter().flat_map(|&e| seeds.iter().map(move |&s| (e, s))).collect();
     let (_multi, bars) = progress(a.seeds);
@@ -73,6 +75,7 @@ pub fn run(a: Args) -> Result<(), String> {
         version: env!("CARGO_PKG_VERSION").to_string(),
         commit: commit(),
         seeds: a.seeds,
+        first_seed: a.first_seed,
         steps_scale: a.steps_scale,
         setting: a.setting,
     };

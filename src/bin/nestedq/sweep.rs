@@ -14,6 +14,7 @@ pub struct Args {
     pub base: Config,
     pub sets: Vec<String>,
     pub seeds: u64,
+    pub first_seed: u64,
     pub shard: Option<String>,
     pub out: Option<PathBuf>,
 }
@@ -22,7 +23,9 @@ pub fn run(a: Args) -> Result<(), String> {
     let axes: Vec<Axis> =
         a.sets.iter().map(|s| sweep::parse_axis(s, &a.base)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
     let shard = a.shard.as_deref().map(Shard::parse).transpose().map_err(|e| e.to_string())?.unwrap_or(Shard::ALL);
-    let all = sweep::grid(&axes, a.seeds);
+    let seeds =
+        sweep::seed_range(a.first_seed, a.seeds, u64::MAX, ("--first-seed", "--seeds")).map_err(|e| e.to_string())?;
+    let all = sweep::grid(&axes, seeds);
     let of = all.len();
     let mine = shard.select(all);
     let configs: Vec<Config> =
@@ -33,12 +36,7 @@ pub fn run(a: Args) -> Result<(), String> {
         .zip(&configs)
         .map(|(spec, c)| {
             let (_, s) = summary::run_reporting(c, |n| bar.inc(n)).map_err(|e| e.to_string())?;
-            let mut v = serde_json::to_value(&s).expect("summaries serialise");
-            let o = v.as_object_mut().expect("a summary is an object");
-            o.insert("index".into(), spec.index.into());
-            o.insert("of".into(), of.into());
-            o.insert("settings".into(), spec.settings_json());
-            Ok(serde_json::to_string(&v).expect("values serialise"))
+            Ok(serde_json::to_string(&sweep::line(spec, of, &s)).expect("values serialise"))
         })
         .collect::<Result<_, String>>()?;
     bar.finish_and_clear();
