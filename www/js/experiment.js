@@ -36,6 +36,8 @@ export class Experiment extends EventTarget {
     this.compareFlat = false;
     /** The panic's message once the engine has panicked, else null. */
     this.panicked = null;
+    /** The page's own parameters after the link in the hash ('&seeds=8'): outside the configuration, kept across runs. */
+    this.hashSuffix = '';
   }
 
   // ---- Every call into the engine ---------------------------------------
@@ -232,15 +234,20 @@ export class Experiment extends EventTarget {
 
   /** The page's own address (origin and path, wherever it is served) with the experiment in its hash. */
   url() {
-    return location.origin + location.pathname + '#' + this.link();
+    return location.origin + location.pathname + '#' + this.link() + this.hashSuffix;
   }
 
   updateHash() {
-    const hash = '#' + this.link();
+    const hash = '#' + this.link() + this.hashSuffix;
     if (location.hash !== hash) history.replaceState(null, '', hash);
   }
 
   // ---- The engine's facts, not tied to this run -------------------------
+
+  /** The seeds the Seeds panel runs for this experiment, `n` of them from its seed; throws naming seeds, seed or phases. */
+  pageSeeds(n) { return [...this.engine(() => nq.pageSeeds(this.link(), n))]; }
+  /** The trace-shape table over seeds of the rows' `shapes`: [[trace, [{ sequence, reached, paper, seeds }]]]. */
+  shapeTable(shapes) { return this.engine(() => nq.shapeTable(JSON.stringify(shapes))); }
 
   presetNames() { return this.engine(() => nq.presetNames()); }
   /** A preset's whole configuration as a JS object. */

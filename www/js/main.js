@@ -25,6 +25,12 @@ import { Structure } from './views/structure.js';
 import { SkillDetail } from './views/skillDetail.js';
 import { ExportImport } from './views/exportImport.js';
 import { Captions } from './views/captions.js';
+import { SeedsPanel } from './seeds/panel.js';
+import { SeedReward } from './views/seedReward.js';
+import { SeedSkill } from './views/seedSkill.js';
+import { SeedNear } from './views/seedNear.js';
+import { SeedShapes } from './views/seedShapes.js';
+import { SeedTable } from './views/seedTable.js';
 
 /** Analysis views refresh at most this often while playing. */
 const ANALYSIS_MS = 500;
@@ -77,6 +83,16 @@ const analysis = [
   new Heatmap($('#heatmap'), { experiment: exp }),
   new SkillPlot($('#skill-plot'), { experiment: exp }),
   new BottomUp($('#bottom-up'), { experiment: exp }),
+];
+
+// Many seeds at once, in Web Workers (seeds/); its views re-render from the panel.
+const seeds = new SeedsPanel($('#seeds-panel'), { experiment: exp, report });
+seeds.views = [
+  new SeedReward($('#seeds-reward'), { seeds }),
+  new SeedSkill($('#seeds-skill'), { seeds }),
+  new SeedNear($('#seeds-near'), { seeds }),
+  new SeedShapes($('#seeds-shapes-view'), { experiment: exp, seeds }),
+  new SeedTable($('#seeds-rows'), { seeds, onOpen: (seed) => { seeds.open(seed); $('#h-world').scrollIntoView({ block: 'start' }); } }),
 ];
 
 let dirty = true;
@@ -153,5 +169,5 @@ openFromHash();
 window.addEventListener('hashchange', openFromHash);
 
 // Read-only hooks for the browser tests and the benchmark.
-window.playground = { experiment: exp, runner, curves };
+window.playground = { experiment: exp, runner, curves, seeds };
 document.body.dataset.ready = '1';
