@@ -141,6 +141,12 @@ bench-memory: wasm setup-npm setup-browser
 bench-browser: wasm setup-npm setup-browser
 	node bench/browser.mjs
 
+# The Seeds panel in Chromium: 2 workers against 1, the main view's frame
+# rate while workers run, memory of 8 rooms seeds (README figures).
+.PHONY: bench-seeds
+bench-seeds: wasm setup-npm setup-browser
+	node bench/seeds.mjs
+
 run: setup
 	$(CARGO) run --release -- run --preset eq16
 

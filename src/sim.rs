@@ -221,10 +221,23 @@ impl Simulation {
     /// A 64-bit FNV-1a digest of the whole simulation (world and its RNG,
     /// tables, statistics, the learner's RNG and stack): two runs with equal
     /// checksums went the same way. The text hashed is serde_json's, whose
-    /// float formatting is exact and the same on every platform.
+    /// float formatting is exact and the same on every platform. The text is
+    /// hashed as it is written, never held (for an 8 × 8 world it is ~74 MB).
     pub fn checksum(&self) -> u64 {
-        let text = serde_json::to_string(self).expect("a Simulation always serialises");
-        text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+        /// FNV-1a over the bytes written to it.
+        struct Fnv(u64);
+        impl std::io::Write for Fnv {
+            fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+                self.0 = bytes.iter().fold(self.0, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3));
+                Ok(bytes.len())
+            }
+            fn flush(&mut self) -> std::io::Result<()> {
+                Ok(())
+            }
+        }
+        let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+        serde_json::to_writer(&mut h, self).expect("a Simulation always serialises");
+        h.0
     }
 
     /// Mean r_EXT per step of the greedy policy over `steps` steps, on a copy

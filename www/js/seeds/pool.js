@@ -24,6 +24,8 @@ export class SeedPool extends EventTarget {
     this.next = 0;
     this.started = null;
     this.cancelled = false;
+    /** The engine's compiled module, from the first worker, for the others. */
+    this.module = null;
   }
 
   start() {
@@ -36,13 +38,16 @@ export class SeedPool extends EventTarget {
     this.running.set(state.index, worker);
     state.status = 'running';
     worker.onmessage = ({ data }) => {
-      if (data.type === 'progress') {
+      if (data.type === 'module') {
+        this.module ??= data.module;
+      } else if (data.type === 'progress') {
         state.steps = data.steps;
         state.total = data.total;
         this.emit('progress', state);
       } else if (data.type === 'row') {
         state.status = 'done';
         state.row = data.row;
+        state.memory = data.memory;
         this.finish(state, 'row');
       } else if (data.type === 'error') {
         this.fail(state, data.message);
@@ -53,7 +58,7 @@ export class SeedPool extends EventTarget {
       e.preventDefault();
       this.fail(state, e.message || 'the worker stopped (out of memory?)');
     };
-    worker.postMessage({ link: this.link, index: state.index, of: this.states.length, fail: state.seed === this.failSeed });
+    worker.postMessage({ link: this.link, index: state.index, of: this.states.length, module: this.module, fail: state.seed === this.failSeed });
   }
 
   fail(state, message) {

@@ -3,8 +3,12 @@
 // experiment of a share link with the seed replaced, every phase at its
 // length, in slices, posting its progress; then posts its row and is
 // terminated by the pool (never reused: wasm memory only grows).
-// In: { link, index, of, slice, fail }. Out: { type: 'progress', steps,
-// total } …, then { type: 'row', row } or { type: 'error', message }.
+// The compiled engine (a WebAssembly.Module) is shared: the first worker
+// compiles it and posts it back ({ type: 'module' }), later ones get it in
+// their message, so they start on the code the engine has already tiered up.
+// In: { link, index, of, module, slice, fail }. Out: { type: 'progress', steps,
+// total } …, then { type: 'row', row, memory } (memory: the instance's bytes,
+// which only grow, so its peak) or { type: 'error', message }.
 // `fail` is the test-only way to make a worker fail: honoured only when the
 // engine was built with its test hooks (SeedRun.forcePanic), never in site/.
 import init, { SeedRun, lastPanic } from '../../pkg/nestedq.js';
@@ -12,11 +16,24 @@ import init, { SeedRun, lastPanic } from '../../pkg/nestedq.js';
 /** Steps between two progress messages. */
 const SLICE = 50_000;
 
-self.onmessage = async ({ data }) => {
-  const { link, index, of, slice = SLICE, fail = false } = data;
-  let run = null;
+/** The engine's module, compiled from the same file the page loads. */
+async function compile() {
+  const url = new URL('../../pkg/nestedq_bg.wasm', import.meta.url);
   try {
-    await init();
+    return await WebAssembly.compileStreaming(fetch(url));
+  } catch {
+    return WebAssembly.compile(await (await fetch(url)).arrayBuffer()); // a server without the wasm MIME type
+  }
+}
+
+self.onmessage = async ({ data }) => {
+  const { link, index, of, module = null, slice = SLICE, fail = false } = data;
+  let run = null;
+  let wasm = null;
+  try {
+    const compiled = module ?? await compile();
+    if (module === null) self.postMessage({ type: 'module', module: compiled });
+    wasm = await init({ module_or_path: compiled });
     run = new SeedRun(link, index, of);
     const total = run.total();
     self.postMessage({ type: 'progress', steps: 0, total });
@@ -25,7 +42,7 @@ self.onmessage = async ({ data }) => {
       self.postMessage({ type: 'progress', steps: run.steps(), total });
     }
     self.postMessage({ type: 'progress', steps: total, total });
-    self.postMessage({ type: 'row', row: run.row() });
+    self.postMessage({ type: 'row', row: run.row(), memory: wasm.memory.buffer.byteLength });
   } catch (e) {
     let panic = null;
     try { panic = lastPanic() ?? null; } catch { /* the instance is gone */ }
