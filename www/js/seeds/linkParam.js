@@ -5,7 +5,12 @@
 /** The raw `seeds=` value in `hash` (a string), or null when there is none. */
 export function seedsParam(hash) {
   const m = /&seeds=([^&]*)/.exec(hash);
-  return m ? decodeURIComponent(m[1]) : null;
+  if (!m) return null;
+  try {
+    return decodeURIComponent(m[1]);
+  } catch {
+    return m[1]; // a malformed escape: refused as it stands
+  }
 }
 
 /** The hash suffix that carries N. */
