@@ -16,6 +16,8 @@ const RUNS = Number(process.env.RUNS ?? 3);
 const SEEDS = 16;
 const STEPS = 200_000;
 const FPS_SECONDS = Number(process.env.FPS_SECONDS ?? 5);
+/** RATIO_ONLY=1: only the speed-up (part 1), to repeat it when the machine is quiet. */
+const RATIO_ONLY = process.env.RATIO_ONLY === '1';
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -78,6 +80,15 @@ try {
   const t2 = median(times[2]);
   console.log(`${SEEDS} seeds × ${STEPS / 1000} k eq16 steps, median of ${RUNS}: 1 worker ${t1.toFixed(2)} s (${((SEEDS * STEPS) / t1 / 1e6).toFixed(2)} M steps/s), 2 workers ${t2.toFixed(2)} s; ratio ${(t1 / t2).toFixed(2)} (target ≥ 1.7: ${t1 / t2 >= 1.7 ? 'met' : 'NOT met'})`);
 
+  if (RATIO_ONLY) {
+    console.log(`load average after ${load()}`);
+    console.log(JSON.stringify({ ratio: t1 / t2, one_worker_s: times[1], two_workers_s: times[2] }));
+  } else await framesAndMemory(page, errors, { t1, t2, times });
+} finally {
+  await env.close();
+}
+
+async function framesAndMemory(page, errors, { t1, t2, times }) {
   // 2. Frame rate of the main view at "fast" while max(1, cores − 1) workers run seeds.
   const workers = await page.evaluate(() => Math.max(1, (navigator.hardwareConcurrency || 2) - 1));
   const fpsRuns = [];
@@ -116,6 +127,4 @@ try {
   console.log(JSON.stringify({ ratio: t1 / t2, one_worker_s: times[1], two_workers_s: times[2], fps: fpsRuns, memory: mem.memory, row_bytes: mem.rowBytes, heap_before: heap0, heap_after: mem.heap }));
   if (errors.length || fresh.errors.length) console.log('page errors:', errors, fresh.errors);
   await fresh.context.close();
-} finally {
-  await env.close();
 }
