@@ -148,6 +148,7 @@ export class SeedsPanel {
     this.cancelButton.disabled = false;
     this.bar.hidden = false;
     this.stale.hidden = true;
+    (this.root.closest('.card') ?? this.root).classList.remove('stale');
     this.list.replaceChildren(...pool.states.map((s) => el('li', { 'data-progress-seed': s.seed })));
     pool.start();
     this.progress();

@@ -32,6 +32,10 @@ export class SeedShapes {
       return;
     }
     const counts = this.exp.shapeTable(rows.map((row) => row.shapes));
+    if (counts.length === 0) {
+      this.note.textContent = 'No traces: this learner has no skills to trace.';
+      return;
+    }
     const paper = rows.some((row) => row.shapes.some((t) => t.paper));
     this.table.append(el('tr', {},
       el('th', { text: 'trace' }), el('th', { text: 'depth-2 sequence' }), el('th', { text: 'reached' }),

@@ -35,7 +35,7 @@ export class SeedSkill {
     const rows = r?.rows ?? [];
     if (rows.length === 0 || u === undefined) {
       this.plot.clear();
-      this.note.textContent = 'No finished seed yet.';
+      this.note.textContent = rows.length === 0 ? 'No finished seed yet.' : 'No skill to show: this learner has only primitives.';
       return;
     }
     const curves = rows.map((row) => row.performance.starts.map((x, i) => [x, row.performance.values[u]?.[i] ?? null]));
