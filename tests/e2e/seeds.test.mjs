@@ -123,6 +123,7 @@ test('a row opens its seed in the main view, whose run ends on the row\'s checks
   await page.fill('#seeds-n', '2');
   await page.click('#seeds-rerun');
   assert.ok(await page.locator('#seeds-stale').isHidden());
+  assert.doesNotMatch(await page.locator('.seeds-card').getAttribute('class'), /\bstale\b/);
   assert.equal((await rows(page)).length, 0, 'the new run starts from no rows');
   await page.click('#seeds-cancel');
   assert.deepEqual(errors, []);
@@ -224,6 +225,22 @@ test('bad input is refused naming the range: N outside 1–64, a last seed past 
   assert.deepEqual(long.errors, []);
   await page.context().close();
   await long.context.close();
+});
+
+test('a flat learner\'s seeds: rows and reward bands, and the skill views say there is no skill', async () => {
+  const { page, errors, context } = await open(env.browser, env.base);
+  const c = await presetConfig(page, 'eq16');
+  c.learner.kind = 'flat';
+  c.phases[0].steps = 5_000;
+  await page.goto(`${env.base}${await linkFor(page, c)}`);
+  await page.waitForSelector('body[data-ready="1"]');
+  await runSeeds(page, 2);
+  assert.equal((await rows(page)).length, 2);
+  assert.match(await text(page, '#seeds-skill-note'), /only primitives/);
+  assert.match(await text(page, '#seeds-shapes-view'), /no skills to trace/);
+  assert.match(await text(page, '#seeds-reward-note'), /over 2 seeds/);
+  assert.deepEqual(errors, []);
+  await context.close();
 });
 
 test('only the worker imports the engine under seeds/, and nothing there touches the page\'s handle', () => {
