@@ -79,6 +79,8 @@ try {
   const t1 = median(times[1]);
   const t2 = median(times[2]);
   console.log(`${SEEDS} seeds × ${STEPS / 1000} k eq16 steps, median of ${RUNS}: 1 worker ${t1.toFixed(2)} s (${((SEEDS * STEPS) / t1 / 1e6).toFixed(2)} M steps/s), 2 workers ${t2.toFixed(2)} s; ratio ${(t1 / t2).toFixed(2)} (target ≥ 1.7: ${t1 / t2 >= 1.7 ? 'met' : 'NOT met'})`);
+  // Other work on the machine slows either half of a pair: the fastest of each and the paired ratios say how much.
+  console.log(`  fastest: 1 worker ${Math.min(...times[1]).toFixed(2)} s, 2 workers ${Math.min(...times[2]).toFixed(2)} s, ratio ${(Math.min(...times[1]) / Math.min(...times[2])).toFixed(2)}; paired ratios ${times[1].map((t, i) => (t / times[2][i]).toFixed(2)).join(', ')}`);
 
   if (RATIO_ONLY) {
     console.log(`load average after ${load()}`);
