@@ -17,12 +17,15 @@
 //! chooser's feature holds, a max over the available choices only, and r_EVT
 //! as the reinforcement of the arrival step.
 
+#[path = "common/row_world.rs"]
+mod row_world;
+
 use nestedq::choices::{Choice, PRIMITIVES, description, skill_choice};
 use nestedq::config::{Discount, LearnerConfig};
 use nestedq::nested::Nested;
-use nestedq::rules::{Completion, Rule, RuleSet};
+use nestedq::rules::RuleSet;
 use nestedq::select::low_bits;
-use nestedq::world::{Action, Configuration, Floor, Light, Placement, Sensors, StateId, Switching, World, WorldConfig};
+use nestedq::world::{Action, Floor, Light, Sensors, StateId, World};
 
 const UP: Choice = Action::Up as Choice;
 const RIGHT: Choice = Action::Right as Choice;
@@ -61,24 +64,7 @@ struct Tiny {
 
 fn tiny(width: u32, params: LearnerConfig) -> Tiny {
     params.validate().expect("valid parameters");
-    let config = WorldConfig {
-        width,
-        height: 1,
-        start: 0,
-        configurations: vec![Configuration { name: "Plain".into(), panels: vec![] }],
-        initial_configuration: 0,
-        lights: vec![Light::None],
-        switching: Switching::Fixed,
-        after_completion: Placement::Stay,
-        walls: vec![],
-    };
-    let world = World::new(&config, 1).expect("a valid world");
-    let rules = RuleSet {
-        rules: vec![Rule { light: None, floor: None, position: Some(1), reward: 0.5, completes: false }],
-        default_reward: -1.0,
-        completion: Completion::MarkedRules,
-    };
-    rules.validate("rules", config.cells()).expect("valid rules");
+    let (world, rules) = row_world::row_world(width);
     let n = Nested::new(world.layout(), &params, 0.0, 7);
     let t = Tiny { world, rules, n };
     for p in 0..width {

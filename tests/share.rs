@@ -10,13 +10,16 @@
 //! the 3 cells; "no light" and "white floor" hold everywhere, so they never
 //! run and nothing is shared with them.
 
+#[path = "common/row_world.rs"]
+mod row_world;
+
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
 use nestedq::config::{Config, LearnerConfig, Setting, Share, Stratify};
 use nestedq::nested::{Nested, RowBest};
-use nestedq::rules::{Completion, Rule, RuleSet};
+use nestedq::rules::RuleSet;
 use nestedq::select;
 use nestedq::snapshot::Snapshot;
-use nestedq::world::{Action, Configuration, Floor, Light, Placement, Switching, World, WorldConfig};
+use nestedq::world::{Action, Floor, Light, World};
 use nestedq::{Simulation, presets};
 
 const UP: Choice = Action::Up as Choice;
@@ -60,23 +63,7 @@ struct Tiny {
 
 fn tiny(params: LearnerConfig) -> Tiny {
     params.validate().expect("valid parameters");
-    let config = WorldConfig {
-        width: 3,
-        height: 1,
-        start: 0,
-        configurations: vec![Configuration { name: "Plain".into(), panels: vec![] }],
-        initial_configuration: 0,
-        lights: vec![Light::None],
-        switching: Switching::Fixed,
-        after_completion: Placement::Stay,
-        walls: vec![],
-    };
-    let world = World::new(&config, 1).expect("a valid world");
-    let rules = RuleSet {
-        rules: vec![Rule { light: None, floor: None, position: Some(1), reward: 0.5, completes: false }],
-        default_reward: -1.0,
-        completion: Completion::MarkedRules,
-    };
+    let (world, rules) = row_world::row_world(3);
     let n = Nested::new(world.layout(), &params, 0.0, 7);
     assert_eq!(n.model.choices, PRIMITIVES + 9);
     Tiny { world, rules, n }

@@ -8,6 +8,21 @@ export function experimentKey(config) {
   return JSON.stringify({ ...config, seed: 0 });
 }
 
+/** Runs started in this page, so two runs' results never share a stamp. */
+let runs = 0;
+
+/**
+ * The rows `view` should draw, or null when it has drawn them already: it
+ * keeps the stamp (`results.stamp` and `extra`, a choice of its own) it
+ * last drew in `view.shown`.
+ */
+export function rowsToDraw(view, results, extra = '') {
+  const key = results ? `${results.stamp}/${extra}` : null;
+  if (key === view.shown) return null;
+  view.shown = key;
+  return results?.rows ?? [];
+}
+
 export class SeedResults {
   constructor({ config, link, seeds, choices }) {
     this.config = config;
@@ -21,6 +36,12 @@ export class SeedResults {
     this.failed = new Map();
     this.stale = false;
     this.version = 0;
+    this.run = ++runs;
+  }
+
+  /** Changes whenever the rows do, and from one run to the next. */
+  get stamp() {
+    return `${this.run}.${this.version}`;
   }
 
   add(row) {

@@ -3,6 +3,7 @@
 import { el } from '../dom.js';
 import { nearOptimum } from '../seeds/bands.js';
 import { ResponsivePlot, pngButton, axes } from './plotTools.js';
+import { rowsToDraw } from '../seeds/results.js';
 
 /** How close to the optimum counts as near (the claims' NEAR_OPTIMUM_WITHIN). */
 export const WITHIN = 0.05;
@@ -19,10 +20,8 @@ export class SeedNear {
 
   render() {
     const r = this.seeds.results;
-    const key = r ? `${r.version}` : null;
-    if (key === this.shown) return;
-    this.shown = key;
-    const rows = r?.rows ?? [];
+    const rows = rowsToDraw(this, r);
+    if (rows === null) return;
     const { x, share } = nearOptimum(rows, WITHIN);
     if (rows.length === 0 || share.every((s) => s === null)) {
       this.plot.plot?.destroy();

@@ -4,6 +4,7 @@
 import { el } from '../dom.js';
 import { band } from '../seeds/bands.js';
 import { BandPlot } from './seedBandPlot.js';
+import { rowsToDraw } from '../seeds/results.js';
 
 /** The optimum at each x: that of the rules in force there (the first greedy point at or after it). */
 export function optimumAt(xs, greedy) {
@@ -21,10 +22,8 @@ export class SeedReward {
 
   render() {
     const r = this.seeds.results;
-    const key = r ? `${r.version}` : null;
-    if (key === this.shown) return;
-    this.shown = key;
-    const rows = r?.rows ?? [];
+    const rows = rowsToDraw(this, r);
+    if (rows === null) return;
     if (rows.length === 0) {
       this.plot.clear();
       this.note.textContent = 'No finished seed yet.';

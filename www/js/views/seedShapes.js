@@ -6,6 +6,7 @@
 // (the same function as the CLI's report).
 import { el } from '../dom.js';
 import { shapeText } from '../seeds/exportRows.js';
+import { rowsToDraw } from '../seeds/results.js';
 
 /** Depth-2 calls shown per sequence (the whole one in its tooltip). */
 const SHOWN_CALLS = 12;
@@ -22,10 +23,8 @@ export class SeedShapes {
 
   render() {
     const r = this.seeds.results;
-    const key = r ? `${r.version}` : null;
-    if (key === this.shown) return;
-    this.shown = key;
-    const rows = r?.rows ?? [];
+    const rows = rowsToDraw(this, r);
+    if (rows === null) return;
     this.table.replaceChildren();
     if (rows.length === 0) {
       this.note.textContent = 'No finished seed yet.';

@@ -6,6 +6,7 @@ import { band } from '../seeds/bands.js';
 import { BandPlot } from './seedBandPlot.js';
 import { ChoicePicker } from './choicePicker.js';
 import { keySkills, label } from './worldText.js';
+import { rowsToDraw } from '../seeds/results.js';
 
 export class SeedSkill {
   constructor(root, { seeds }) {
@@ -29,10 +30,8 @@ export class SeedSkill {
     const r = this.seeds.results;
     if (r) this.picker.update(r.choices, r.config.world);
     const u = this.picker.value;
-    const key = r ? `${r.version}/${u}` : null;
-    if (key === this.shown) return;
-    this.shown = key;
-    const rows = r?.rows ?? [];
+    const rows = rowsToDraw(this, r, u);
+    if (rows === null) return;
     if (rows.length === 0 || u === undefined) {
       this.plot.clear();
       this.note.textContent = rows.length === 0 ? 'No finished seed yet.' : 'No skill to show: this learner has only primitives.';

@@ -5,6 +5,7 @@
 // data-checksum (failed ones data-failed-seed) for the tests.
 import { el, fmt } from '../dom.js';
 import { shapeText } from '../seeds/exportRows.js';
+import { rowsToDraw } from '../seeds/results.js';
 
 /** Depth-2 calls shown per trace (the CSV has them all). */
 const SHOWN_CALLS = 8;
@@ -21,9 +22,7 @@ export class SeedTable {
   render() {
     const r = this.seeds.results;
     const current = this.seeds.currentSeed;
-    const key = r ? `${r.version}/${current}` : null;
-    if (key === this.shown) return;
-    this.shown = key;
+    if (rowsToDraw(this, r, current) === null) return;
     this.table.replaceChildren(el('tr', {},
       el('th', { text: 'seed' }), el('th', { text: 'reward/step', title: 'Mean external reward per step over the last 10% of training.' }),
       el('th', { text: 'greedy', title: 'Mean external reward per step of the greedy policy, learning frozen (10,000 steps).' }),
