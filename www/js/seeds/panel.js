@@ -15,7 +15,7 @@ import { seedsParam, seedsSuffix } from './linkParam.js';
 export const DEFAULT_SEEDS = 8;
 const MAX_SEEDS = 64;
 /** The seed views refresh at most this often while seeds finish. */
-const RENDER_MS = 500;
+const RENDER_MS = 1500;
 
 /** Workers by default: every core but one for the main view, at most N. */
 export function defaultWorkers(n, cores = navigator.hardwareConcurrency || 2) {

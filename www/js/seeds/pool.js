@@ -1,8 +1,10 @@
-// Runs seeds in Web Workers, at most `workers` at a time: one worker per
-// running seed (./worker.js, its own engine instance), terminated when its
-// seed finishes, fails or is cancelled — never reused, since a wasm
-// instance's memory never shrinks. A failed worker's message goes to its
-// seed; the others carry on. Events (detail = the seed's state):
+// Runs seeds in Web Workers, at most `workers` at a time (./worker.js, each
+// its own engine instance). A worker whose seed finished takes the next
+// queued seed of the same run — the same world, so its memory (a wasm
+// instance's never shrinks) stays what one seed needs — and is terminated
+// when the queue is empty, when its seed fails or on cancel: never kept for
+// another run. A failed worker's message goes to its seed; the others carry
+// on. Events (detail = the seed's state):
 //   'progress'  a seed advanced;  'row'  a seed finished (state.row);
 //   'failed'    a seed's worker failed (state.error);
 //   'done'      every seed finished or failed (not after cancel()).
@@ -35,29 +37,36 @@ export class SeedPool extends EventTarget {
 
   launch(state) {
     const worker = new Worker(WORKER_URL, { type: 'module' });
-    this.running.set(state.index, worker);
-    state.status = 'running';
     worker.onmessage = ({ data }) => {
+      const current = worker.seedState;
       if (data.type === 'module') {
         this.module ??= data.module;
       } else if (data.type === 'progress') {
-        state.steps = data.steps;
-        state.total = data.total;
-        this.emit('progress', state);
+        current.steps = data.steps;
+        current.total = data.total;
+        this.emit('progress', current);
       } else if (data.type === 'row') {
-        state.status = 'done';
-        state.row = data.row;
-        state.memory = data.memory;
-        this.finish(state, 'row');
+        current.status = 'done';
+        current.row = data.row;
+        current.memory = data.memory;
+        this.finish(current, 'row');
       } else if (data.type === 'error') {
-        this.fail(state, data.message);
+        this.fail(current, data.message);
       }
     };
     // A worker that could not start or died (e.g. out of memory) without a message of its own.
     worker.onerror = (e) => {
       e.preventDefault();
-      this.fail(state, e.message || 'the worker stopped (out of memory?)');
+      this.fail(worker.seedState, e.message || 'the worker stopped (out of memory?)');
     };
+    this.assign(worker, state);
+  }
+
+  /** Starts `state`'s seed on `worker` (a new one, or one whose seed finished). */
+  assign(worker, state) {
+    worker.seedState = state;
+    this.running.set(state.index, worker);
+    state.status = 'running';
     worker.postMessage({ link: this.link, index: state.index, of: this.states.length, module: this.module, fail: state.seed === this.failSeed });
   }
 
@@ -69,12 +78,18 @@ export class SeedPool extends EventTarget {
   }
 
   finish(state, type) {
-    this.running.get(state.index)?.terminate();
+    const worker = this.running.get(state.index);
     this.running.delete(state.index);
     this.emit(type, state);
-    if (this.cancelled) return;
-    if (this.next < this.states.length) this.launch(this.states[this.next++]);
-    else if (this.running.size === 0) this.emit('done', null);
+    if (this.cancelled) return worker?.terminate();
+    const more = this.next < this.states.length;
+    // A failed worker's instance may be broken (a trap): it is never reused.
+    if (more && type === 'row' && worker) this.assign(worker, this.states[this.next++]);
+    else {
+      worker?.terminate();
+      if (more) this.launch(this.states[this.next++]);
+      else if (this.running.size === 0) this.emit('done', null);
+    }
   }
 
   /** Terminates every running worker; queued seeds never start. */

@@ -1,8 +1,10 @@
 // One seed of the Seeds panel, in its own Web Worker with its own instance
 // of the engine (the same wasm-bindgen module the page loads). It runs the
 // experiment of a share link with the seed replaced, every phase at its
-// length, in slices, posting its progress; then posts its row and is
-// terminated by the pool (never reused: wasm memory only grows).
+// length, in slices, posting its progress; then posts its row and frees the
+// run. The pool may send it the next seed of the same run (the same world,
+// so the instance's memory, which only grows, stays one seed's) and
+// terminates it when the run is over or its seed failed.
 // The compiled engine (a WebAssembly.Module) is shared: the first worker
 // compiles it and posts it back ({ type: 'module' }), later ones get it in
 // their message, so they start on the code the engine has already tiered up.
@@ -26,14 +28,22 @@ async function compile() {
   }
 }
 
+/** This worker's engine instance, made by its first seed and kept for the next ones. */
+let instance = null;
+
+/** Instantiates the engine from the pool's compiled module, or compiles it and posts it to the pool. */
+async function start(module) {
+  const compiled = module ?? await compile();
+  if (module === null) self.postMessage({ type: 'module', module: compiled });
+  return init({ module_or_path: compiled });
+}
+
 self.onmessage = async ({ data }) => {
   const { link, index, of, module = null, slice = SLICE, fail = false } = data;
   let run = null;
   let wasm = null;
   try {
-    const compiled = module ?? await compile();
-    if (module === null) self.postMessage({ type: 'module', module: compiled });
-    wasm = await init({ module_or_path: compiled });
+    wasm = instance ??= await start(module);
     run = new SeedRun(link, index, of);
     const total = run.total();
     self.postMessage({ type: 'progress', steps: 0, total });
@@ -43,6 +53,7 @@ self.onmessage = async ({ data }) => {
     }
     self.postMessage({ type: 'progress', steps: total, total });
     self.postMessage({ type: 'row', row: run.row(), memory: wasm.memory.buffer.byteLength });
+    run.free();
   } catch (e) {
     let panic = null;
     try { panic = lastPanic() ?? null; } catch { /* the instance is gone */ }
