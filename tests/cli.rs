@@ -277,6 +277,10 @@ fn reproduce_beyond_measures_every_world_under_both_settings_and_claim_7() {
     assert!(md.contains("| 8×8 | paper-literal |") && md.contains("| rooms (8×8, walls) | recommended |"));
     assert!(md.contains("## Claim 7"));
     assert!(md.contains("reproduce --beyond --seeds 2"), "the command is recorded");
+    let svg = std::fs::read_to_string(out.join("beyond_steps_to_threshold.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).expect("the figure is well-formed SVG");
+    assert!(plotted(&doc) >= 20, "a dot per seed: {} points", plotted(&doc));
+    assert!(md.contains("(beyond_steps_to_threshold.svg)"), "the report shows the figure");
 }
 
 #[test]

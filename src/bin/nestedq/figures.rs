@@ -531,3 +531,74 @@ pub fn write_all(dir: &Path, r: &Results, typical: usize) -> Res<Vec<Figure>> {
         transfer(dir, r)?,
     ])
 }
+
+/// `reproduce --beyond`: each seed's steps to threshold, per world and
+/// setting, on a log axis, with the median marked.
+pub fn beyond_steps(
+    dir: &Path,
+    outcomes: &[nestedq::experiments::beyond::SeedOutcome],
+    rows: &[nestedq::experiments::beyond::Row],
+    schedule: nestedq::experiments::beyond::Schedule,
+) -> Res<Figure> {
+    use nestedq::config::Setting;
+    let file = "beyond_steps_to_threshold.svg";
+    let lo = outcomes.iter().map(|o| o.steps_to_threshold(schedule)).min().unwrap_or(1).max(1) as f64 / 1.5;
+    let hi = schedule.budget as f64 * 1.5;
+    let n = rows.len();
+    render(dir, file, (900, 90 + 34 * n as u32), |root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption("Training steps until the greedy policy is within 0.05 of the optimum", (FONT, 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(250)
+            .build_cartesian_2d((lo..hi).log_scale(), -0.5..n as f64 - 0.5)
+            .map_err(err(file))?;
+        let label = |y: &f64| {
+            let i = y.round() as usize;
+            rows.get(n.wrapping_sub(1).wrapping_sub(i))
+                .filter(|_| (y - y.round()).abs() < 1e-9)
+                .map_or(String::new(), |r| format!("{}, {}", r.world.name(), r.setting.name()))
+        };
+        chart
+            .configure_mesh()
+            .disable_y_mesh()
+            .y_labels(n)
+            .y_label_formatter(&label)
+            .x_label_formatter(&|x| steps_label(*x))
+            .x_desc("steps (log scale); seeds that never got there sit at the budget")
+            .label_style((FONT, 13))
+            .draw()
+            .map_err(err(file))?;
+        let colour = |s: Setting| if s == Setting::PaperLiteral { ORANGE } else { BLUE };
+        for (i, r) in rows.iter().enumerate() {
+            let y = (n - 1 - i) as f64;
+            let seeds: Vec<_> = outcomes.iter().filter(|o| o.world == r.world && o.setting == r.setting).collect();
+            let k = seeds.len().max(1) as f64;
+            chart
+                .draw_series(seeds.iter().enumerate().map(|(j, o)| {
+                    // A small vertical jitter by seed index, so equal values stay visible.
+                    let dy = (j as f64 / k - 0.5) * 0.5;
+                    Circle::new((o.steps_to_threshold(schedule) as f64, y + dy), 3, colour(r.setting).mix(0.6).filled())
+                }))
+                .map_err(err(file))?;
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(r.steps[1], y - 0.4), (r.steps[1], y + 0.4)],
+                    BLACK.stroke_width(2),
+                )))
+                .map_err(err(file))?;
+        }
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(schedule.budget as f64, -0.5), (schedule.budget as f64, n as f64 - 0.5)],
+                GREY.stroke_width(1),
+            )))
+            .map_err(err(file))?;
+        Ok(())
+    })?;
+    Ok(Figure {
+        file: file.into(),
+        title: "Steps to a near-optimal greedy policy".into(),
+        caption: "One dot per seed (orange paper-literal, blue recommended), the black tick the median; the grey line is the budget.".into(),
+    })
+}
