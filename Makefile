@@ -160,7 +160,7 @@ fidelity: setup
 # The example reproduction report committed under docs/report/: every
 # experiment of the paper over 20 seeds, claims table, traces, SVG figures
 # (index.md, about 1 minute); then beyond the paper, both learner settings in
-# five worlds with a 30 M-step budget (beyond.md, about 10 minutes on 2 cores).
+# five worlds with a 30 M-step budget (beyond.md, about 2 minutes on 2 cores).
 .PHONY: report
 report: setup
 	$(CARGO) run --release -- reproduce --seeds 20 --out docs/report
