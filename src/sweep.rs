@@ -29,10 +29,16 @@ pub struct Axis {
 }
 
 /// The dotted path of a setting: a learner field may be named alone
-/// (`eta_q` → `learner.eta_q`, `initial_q` too: the recommended learner lists
-/// every field); anything else must be a full path.
+/// (`eta_q` → `learner.eta_q`, `initial_q`, `share` and `stratify` too);
+/// anything else must be a full path.
 pub fn expand_path(name: &str) -> String {
-    let learner = serde_json::to_value(LearnerConfig::recommended()).expect("learner settings serialise");
+    // Every learner field, the ones written only when on included.
+    let every = LearnerConfig {
+        share: crate::config::Share::All,
+        stratify: Some(crate::config::Stratify::default()),
+        ..LearnerConfig::recommended()
+    };
+    let learner = serde_json::to_value(every).expect("learner settings serialise");
     if !name.contains('.') && learner.get(name).is_some() { format!("learner.{name}") } else { name.to_string() }
 }
 
@@ -40,6 +46,28 @@ pub fn expand_path(name: &str) -> String {
 /// `"stay"`), else the bare word as a string (`stay`).
 pub fn parse_value(text: &str) -> Value {
     serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()))
+}
+
+/// `V1,V2,…` split at the commas outside JSON objects, arrays and strings,
+/// so a value may itself be JSON with commas (`{"window":20,"reach":0.9}`).
+fn split_values(text: &str) -> Vec<&str> {
+    let (mut parts, mut from, mut depth, mut in_string, mut escaped) = (Vec::new(), 0, 0usize, false, false);
+    for (i, c) in text.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' if in_string => escaped = true,
+            '"' => in_string = !in_string,
+            '{' | '[' if !in_string => depth += 1,
+            '}' | ']' if !in_string => depth = depth.saturating_sub(1),
+            ',' if !in_string && depth == 0 => {
+                parts.push(&text[from..i]);
+                from = i + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(&text[from..]);
+    parts
 }
 
 /// Parses `PATH=V1,V2,…` and checks every value against `base`, so a bad
@@ -53,7 +81,7 @@ pub fn parse_axis(arg: &str, base: &Config) -> Result<Axis, ConfigError> {
     if path.is_empty() {
         return Err(err(format!("no setting named in \"{arg}\"")));
     }
-    let values: Vec<Value> = values.split(',').map(|v| parse_value(v.trim())).collect();
+    let values: Vec<Value> = split_values(values).into_iter().map(|v| parse_value(v.trim())).collect();
     for v in &values {
         base.with_setting(&path, &v.to_string()).map_err(|e| err(format!("{path}={v}: {e}")))?;
     }
@@ -577,6 +605,10 @@ mod tests {
         let e = parse_axis("gamma=0.5,1", &base).unwrap_err();
         assert!(e.message.contains("learner.gamma") && e.message.contains("[0, 1)"), "{e}");
         assert!(parse_axis("world.after_completion=stay,start", &base).is_ok());
+        // JSON values keep their own commas; the axis splits only between values.
+        let a = parse_axis(r#"stratify={"window":20,"reach":0.9,"keep":0.5},null"#, &base).unwrap();
+        assert_eq!(a.values, [serde_json::json!({"window": 20, "reach": 0.9, "keep": 0.5}), Value::Null]);
+        assert_eq!(split_values(r#""a,b",[1,2],{"k":"}"},3"#), [r#""a,b""#, "[1,2]", r#"{"k":"}"}"#, "3"]);
     }
 
     fn line(index: u64, eta: f64, greedy: f64) -> Value {

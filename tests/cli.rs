@@ -346,3 +346,22 @@ fn a_reader_that_stops_early_ends_the_output_quietly() {
     assert!(o.status.success(), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn sweep_values_may_be_json_with_commas_of_their_own() {
+    let out = ok(&[
+        "sweep",
+        "--preset",
+        "eq16",
+        "--steps",
+        "200",
+        "--seeds",
+        "1",
+        "--set",
+        r#"stratify={"window":20,"reach":0.9,"keep":0.5},null"#,
+    ]);
+    let lines: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(lines.len(), 2, "two values of one axis: {out}");
+    assert_eq!(lines[0]["settings"]["learner.stratify"]["window"], 20, "a bare learner field name expands");
+    assert_eq!(lines[1]["settings"]["learner.stratify"], serde_json::Value::Null);
+}

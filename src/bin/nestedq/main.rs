@@ -156,7 +156,8 @@ enum Command {
         experiment: Experiment,
         /// PATH=V1,V2,…: a setting and its values; repeat for more axes. A
         /// learner field may be named alone (eta_q = learner.eta_q); values
-        /// are JSON, or bare words as strings (world.after_completion=stay,start).
+        /// are JSON (commas inside a JSON value are its own), or bare words as
+        /// strings (world.after_completion=stay,start).
         #[arg(long = "set", value_name = "PATH=V1,V2,…")]
         sets: Vec<String>,
         /// N seeds for every combination: first-seed, first-seed + 1, …
