@@ -19,23 +19,14 @@
 
 #[path = "common/row_world.rs"]
 mod row_world;
+use row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, description, skill_choice};
 use nestedq::config::{Discount, LearnerConfig};
 use nestedq::nested::Nested;
 use nestedq::rules::RuleSet;
 use nestedq::select::low_bits;
-use nestedq::world::{Action, Floor, Light, Sensors, StateId, World};
-
-const UP: Choice = Action::Up as Choice;
-const RIGHT: Choice = Action::Right as Choice;
-const STAY: Choice = Action::Stay as Choice;
-
-/// The skill whose feature is "position p" (Eq. 2: three lights, three floors,
-/// then one feature per cell).
-fn go(p: usize) -> Choice {
-    skill_choice(6 + p)
-}
+use nestedq::world::{Floor, Light, Sensors, StateId, World};
 
 /// The skill whose feature is "blue floor": never reachable here (no panels).
 fn blue_floor() -> Choice {
@@ -113,18 +104,6 @@ impl Tiny {
     fn stack(&self) -> Vec<(Choice, u32)> {
         self.n.runtime.stack.iter().map(|f| (f.skill, f.steps)).collect()
     }
-}
-
-/// The entries of `after` that differ from `before`, by index.
-fn changes(before: &[f64], after: &[f64]) -> Vec<(usize, f64)> {
-    before.iter().zip(after).enumerate().filter(|(_, (b, a))| b != a).map(|(i, (_, &a))| (i, a)).collect()
-}
-
-/// Asserts that exactly the entries `want` changed, to those values.
-fn assert_changes(what: &str, before: &[f64], after: &[f64], want: &[(usize, f64)]) {
-    let mut want = want.to_vec();
-    want.sort_by_key(|&(i, _)| i);
-    assert_eq!(changes(before, after), want, "{what}: the entries that changed");
 }
 
 #[test]

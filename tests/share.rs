@@ -12,6 +12,7 @@
 
 #[path = "common/row_world.rs"]
 mod row_world;
+use row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
 use nestedq::config::{Config, LearnerConfig, Setting, Share, Stratify};
@@ -19,16 +20,9 @@ use nestedq::nested::{Nested, RowBest};
 use nestedq::rules::RuleSet;
 use nestedq::select;
 use nestedq::snapshot::Snapshot;
-use nestedq::world::{Action, Floor, Light, World};
+use nestedq::world::{Floor, Light, World};
 use nestedq::{Simulation, presets};
 
-const UP: Choice = Action::Up as Choice;
-const RIGHT: Choice = Action::Right as Choice;
-const STAY: Choice = Action::Stay as Choice;
-
-fn go(p: usize) -> Choice {
-    skill_choice(6 + p)
-}
 fn light(l: Light) -> Choice {
     skill_choice(l as usize)
 }
@@ -90,17 +84,6 @@ impl Tiny {
     fn stack(&self) -> Vec<Choice> {
         self.n.runtime.stack.iter().map(|f| f.skill).collect()
     }
-}
-
-/// The entries of `after` that differ from `before`, by index, sorted.
-fn changes(before: &[f64], after: &[f64]) -> Vec<(usize, f64)> {
-    before.iter().zip(after).enumerate().filter(|(_, (b, a))| b != a).map(|(i, (_, &a))| (i, a)).collect()
-}
-
-fn assert_changes(what: &str, before: &[f64], after: &[f64], want: &[(usize, f64)]) {
-    let mut want = want.to_vec();
-    want.sort_by_key(|&(i, _)| i);
-    assert_eq!(changes(before, after), want, "{what}: the entries that changed");
 }
 
 #[test]

@@ -117,6 +117,12 @@ export async function shot(page, name) {
   await page.screenshot({ path: `${ARTIFACTS}${name}.png`, fullPage: true });
 }
 
+/** The configuration the page's share link holds, decoded by the page's engine. */
+export const linked = (page) => page.evaluate(async () => {
+  const m = await import('/pkg/nestedq.js');
+  return JSON.parse(m.decodeLink(location.hash));
+});
+
 /** A preset's configuration as the engine writes it (a JS object), read in `page`. */
 export async function presetConfig(page, name) {
   return JSON.parse(await page.evaluate(async (n) => {

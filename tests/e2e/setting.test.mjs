@@ -8,16 +8,12 @@
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS } from './helpers.mjs';
+import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS, linked } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
 after(async () => { await env.close(); });
 
-const linked = (page) => page.evaluate(async () => {
-  const m = await import('/pkg/nestedq.js');
-  return JSON.parse(m.decodeLink(location.hash));
-});
 const settings = (page) => page.evaluate(() => window.playground.experiment.learnerSettings());
 const running = (page) => page.locator('#learner-setting').evaluate((s) => s.dataset.running);
 

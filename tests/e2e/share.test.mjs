@@ -3,16 +3,12 @@
 // following; off again, the link leaves both out (absent means off).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps } from './helpers.mjs';
+import { start, open, runSteps, steps, linked } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
 after(async () => { await env.close(); });
 
-const linked = (page) => page.evaluate(async () => {
-  const m = await import('/pkg/nestedq.js');
-  return JSON.parse(m.decodeLink(location.hash));
-});
 const learner = (page) => page.evaluate(() => window.playground.experiment.config.learner);
 
 test('shared experience and stratification are set live and travel in the link', async () => {

@@ -6,7 +6,7 @@
 // wall cannot put the animat there.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, shot, versionOneLinkFor } from './helpers.mjs';
+import { start, open, runSteps, steps, text, shot, versionOneLinkFor, linked } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -14,11 +14,6 @@ after(async () => { await env.close(); });
 
 const ROOMS_WALLS = [4, 12, 20, 36, 44, 52, 60];
 
-/** The configuration the page's share link holds, decoded by the page's engine. */
-const linked = (page) => page.evaluate(async () => {
-  const m = await import('/pkg/nestedq.js');
-  return JSON.parse(m.decodeLink(location.hash));
-});
 
 /** The wall colour the page draws with, as [r, g, b]. */
 const wallColour = (page) => page.evaluate(async () => {
