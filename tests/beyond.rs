@@ -6,7 +6,7 @@ use std::cell::Cell;
 
 use nestedq::Simulation;
 use nestedq::config::Setting;
-use nestedq::experiments::beyond::{self, Clock, Schedule, SeedOutcome, World};
+use nestedq::experiments::beyond::{self, Clock, Schedule, SeedOutcome, Target, World};
 
 /// A clock that advances one second each time it is read: a training chunk
 /// (read before and after) then lasts exactly one second.
@@ -89,9 +89,10 @@ fn a_greedy_policy_that_always_stays_loops_from_the_first_configuration_and_ligh
 #[test]
 fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
     let schedule = Schedule { budget: 400_000, every: 20_000, eval: 2_000 };
+    let paper = Target::new(World::Paper).unwrap();
     let mut reached = 0;
     for seed in 1..=4 {
-        let o = beyond::run_seed(World::Paper, Setting::Recommended, seed, schedule, &Ticks(Cell::new(0.0))).unwrap();
+        let o = beyond::run_seed(&paper, Setting::Recommended, seed, schedule, &Ticks(Cell::new(0.0))).unwrap();
         // One tick-second per training chunk, none for the evaluations.
         assert_eq!(o.seconds_trained, (o.steps_trained / schedule.every) as f64, "seed {seed}");
         match o.reached_at {
@@ -116,7 +117,8 @@ fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
 #[test]
 fn a_trial_is_a_pure_function_of_its_seed() {
     let schedule = Schedule { budget: 100_000, every: 25_000, eval: 1_000 };
-    let run = || beyond::run_seed(World::Grid6x4, Setting::Recommended, 3, schedule, &Ticks(Cell::new(0.0))).unwrap();
+    let grid = Target::new(World::Grid6x4).unwrap();
+    let run = || beyond::run_seed(&grid, Setting::Recommended, 3, schedule, &Ticks(Cell::new(0.0))).unwrap();
     assert_eq!(run(), run());
 }
 

@@ -132,17 +132,33 @@ impl SeedOutcome {
     }
 }
 
+/// A world with its optimum reward per step, solved once for every seed and
+/// setting (they change neither the world nor the rules).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Target {
+    pub world: World,
+    pub optimum: f64,
+}
+
+impl Target {
+    pub fn new(world: World) -> Result<Target, ConfigError> {
+        let config = world.config(Setting::PaperLiteral, 1);
+        let rules = &config.phases.last().expect("a configuration has a phase").rules;
+        Ok(Target { world, optimum: optimum::optimal_reward_per_step(&config.world, rules)? })
+    }
+}
+
 /// Trains one seed as the module documentation says, timing only training.
 pub fn run_seed(
-    world: World,
+    target: &Target,
     setting: Setting,
     seed: u64,
     schedule: Schedule,
     clock: &dyn Clock,
 ) -> Result<SeedOutcome, ConfigError> {
+    let Target { world, optimum } = *target;
     let config = world.config(setting, seed);
     let rules = config.phases.last().expect("a configuration has a phase").rules.clone();
-    let optimum = optimum::optimal_reward_per_step(&config.world, &rules)?;
     let mut sim = Simulation::new(&config)?;
     let mut trained = 0.0;
     let mut streak: Option<(u64, f64)> = None;

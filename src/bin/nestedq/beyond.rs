@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use nestedq::config::Setting;
-use nestedq::experiments::beyond::{self, Clock, Row, Schedule, SeedOutcome, World};
+use nestedq::experiments::beyond::{self, Clock, Row, Schedule, SeedOutcome, Target, World};
 use nestedq::experiments::runs::{Experiment, Record};
 use rayon::prelude::*;
 
@@ -84,13 +84,16 @@ pub fn run(a: Args) -> Result<(), String> {
             .expect("the template is valid")
             .progress_chars("=> "),
     );
+    let targets: Vec<Target> =
+        World::ALL.par_iter().map(|&w| Target::new(w)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    let target = |w: World| targets.iter().find(|t| t.world == w).expect("every world has a target");
     let done: Vec<Done> = jobs
         .par_iter()
         .map(|job| {
             let d = match *job {
                 Job::Trial(world, setting, seed) => {
                     let clock = Wall(Instant::now());
-                    Done::Trial(Box::new(beyond::run_seed(world, setting, seed, schedule, &clock)?))
+                    Done::Trial(Box::new(beyond::run_seed(target(world), setting, seed, schedule, &clock)?))
                 }
                 Job::Routes(setting, seed) => match Experiment::Routes.run(seed, a.steps_scale, setting)? {
                     Record::Routes(r) => Done::Routes(setting, r.built_on_9),
