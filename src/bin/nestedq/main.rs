@@ -287,16 +287,6 @@ fn quiet_stdout_errors() {
     }));
 }
 
-/// Writes `text` to stdout as [`quiet_stdout_errors`] treats `println!`:
-/// a closed pipe is not an error, any other failure is named.
-fn write_stdout(text: &str) -> Result<(), String> {
-    use std::io::Write;
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        r => r.map_err(|e| format!("writing to stdout: {e}")),
-    }
-}
-
 fn main() -> ExitCode {
     quiet_stdout_errors();
     match run(Cli::parse()) {

@@ -43,7 +43,7 @@ pub fn run(a: Args) -> Result<(), String> {
     text.push('\n');
     match &a.out {
         Some(p) => std::fs::write(p, text).map_err(|e| format!("--out {}: {e}", p.display()))?,
-        None => crate::write_stdout(&text)?,
+        None => print!("{text}"), // a closed pipe or a failed write: see main's quiet_stdout_errors
     }
     eprintln!("{} of {of} runs (shard {}/{})", mine.len(), shard.index, shard.count);
     Ok(())
