@@ -136,6 +136,8 @@ test('Cancel terminates the workers: the finished rows stay, nothing more arrive
   await page.fill('#seeds-workers', '2');
   await page.click('#seeds-run');
   await page.waitForFunction(() => window.playground.seeds.pool.states.some((s) => s.steps > 0));
+  // The display follows the workers within a quarter of a second (PROGRESS_MS).
+  await page.waitForFunction(() => /steps;/.test(document.querySelector('#seeds-status').textContent));
   assert.match(await text(page, '#seeds-status'), /of 4 seeds, .* steps; about .* left/);
   assert.equal(await page.evaluate(() => window.playground.seeds.pool.running.size), 2, 'two workers run at once');
   await page.click('#seeds-cancel');

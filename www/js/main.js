@@ -3,6 +3,7 @@
 // the time-sliced loop. Each view lives in its own module under views/ (the
 // contract they share: views/README.md).
 import init from '../pkg/nestedq.js';
+import { compileEngine } from './engineModule.js';
 import { $ } from './dom.js';
 import { Experiment, EnginePanic, DEFAULT_PRESET } from './experiment.js';
 import { Runner } from './loop.js';
@@ -47,8 +48,11 @@ function report(fn) {
   }
 }
 
+/** The engine's module: this page's instance and every Seeds worker's. */
+let engine;
 try {
-  await init();
+  engine = await compileEngine();
+  await init({ module_or_path: engine });
 } catch (e) {
   message.error(`The engine could not be loaded (${e.message}). Build it with "make wasm" and reload.`);
   throw e;
@@ -86,7 +90,7 @@ const analysis = [
 ];
 
 // Many seeds at once, in Web Workers (seeds/); its views re-render from the panel.
-const seeds = new SeedsPanel($('#seeds-panel'), { experiment: exp, report });
+const seeds = new SeedsPanel($('#seeds-panel'), { experiment: exp, report, engine });
 seeds.views = [
   new SeedReward($('#seeds-reward'), { seeds }),
   new SeedSkill($('#seeds-skill'), { seeds }),

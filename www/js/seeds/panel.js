@@ -16,6 +16,8 @@ export const DEFAULT_SEEDS = 8;
 const MAX_SEEDS = 64;
 /** The seed views refresh at most this often while seeds finish. */
 const RENDER_MS = 1500;
+/** The progress display refreshes at most this often while seeds run. */
+const PROGRESS_MS = 250;
 
 /** Workers by default: every core but one for the main view, at most N. */
 export function defaultWorkers(n, cores = navigator.hardwareConcurrency || 2) {
@@ -28,9 +30,13 @@ function seconds(s) {
 }
 
 export class SeedsPanel {
-  /** `report` runs a function showing its error; `views` (set later) are re-rendered on every change. */
-  constructor(root, { experiment, report }) {
+  /**
+   * `report` runs a function showing its error; `engine`: the page's compiled
+   * engine module, for the workers; `views` (set later) are re-rendered on every change.
+   */
+  constructor(root, { experiment, report, engine = null }) {
     this.exp = experiment;
+    this.engine = engine;
     this.report = report;
     this.root = root;
     this.views = [];
@@ -138,11 +144,11 @@ export class SeedsPanel {
     this.results = new SeedResults({ config: structuredClone(this.exp.config), link, seeds, choices: this.exp.choices() });
     this.exp.hashSuffix = seedsSuffix(n);
     this.exp.updateHash();
-    const pool = new SeedPool({ link, seeds, workers, failSeed: this.failSeed });
+    const pool = new SeedPool({ link, seeds, workers, module: this.engine, failSeed: this.failSeed });
     this.pool = pool;
-    pool.addEventListener('progress', () => this.progress());
-    pool.addEventListener('row', (e) => { this.results.add(e.detail.row); this.progress(); this.renderSoon(); });
-    pool.addEventListener('failed', (e) => { this.results.fail(e.detail.seed, e.detail.error); this.progress(); this.renderSoon(); });
+    pool.addEventListener('progress', () => this.progressSoon());
+    pool.addEventListener('row', (e) => { this.results.add(e.detail.row); this.progressSoon(); this.renderSoon(); });
+    pool.addEventListener('failed', (e) => { this.results.fail(e.detail.seed, e.detail.error); this.progressSoon(); this.renderSoon(); });
     pool.addEventListener('done', () => this.finished());
     this.runButton.disabled = true;
     this.cancelButton.disabled = false;
@@ -178,7 +184,14 @@ export class SeedsPanel {
     this.renderNow();
   }
 
+  /** Shows the progress within PROGRESS_MS: workers report many times a second, the display need not. */
+  progressSoon() {
+    this.progressTimer ??= setTimeout(() => { this.progressTimer = null; this.progress(); }, PROGRESS_MS);
+  }
+
   progress() {
+    clearTimeout(this.progressTimer);
+    this.progressTimer = null;
     const pool = this.pool;
     const { done, total, left } = pool.progress();
     this.bar.value = total ? done / total : 0;

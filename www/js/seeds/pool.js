@@ -14,9 +14,11 @@ export class SeedPool extends EventTarget {
   /**
    * `link`: the experiment (engine link, no page parameters); `seeds`: the
    * seeds s…s+N−1 (the index of each is its place in the list); `workers`:
-   * how many run at once; `failSeed`: a seed made to fail (test hook).
+   * how many run at once; `module`: the compiled engine for the workers
+   * (null: the first worker compiles it and posts it back for the others);
+   * `failSeed`: a seed made to fail (test hook).
    */
-  constructor({ link, seeds, workers, failSeed = null }) {
+  constructor({ link, seeds, workers, module = null, failSeed = null }) {
     super();
     this.link = link;
     this.workers = Math.max(1, Math.min(workers, seeds.length));
@@ -26,8 +28,8 @@ export class SeedPool extends EventTarget {
     this.next = 0;
     this.started = null;
     this.cancelled = false;
-    /** The engine's compiled module, from the first worker, for the others. */
-    this.module = null;
+    /** The engine's compiled module, for the workers. */
+    this.module = module;
   }
 
   start() {

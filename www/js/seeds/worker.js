@@ -5,35 +5,26 @@
 // run. The pool may send it the next seed of the same run (the same world,
 // so the instance's memory, which only grows, stays one seed's) and
 // terminates it when the run is over or its seed failed.
-// The compiled engine (a WebAssembly.Module) is shared: the first worker
-// compiles it and posts it back ({ type: 'module' }), later ones get it in
-// their message, so they start on the code the engine has already tiered up.
+// The compiled engine (a WebAssembly.Module) is shared: the page's own
+// (../engineModule.js) comes in the message; a worker given none compiles it
+// and posts it back ({ type: 'module' }) for the later ones.
 // In: { link, index, of, module, slice, fail }. Out: { type: 'progress', steps,
 // total } …, then { type: 'row', row, memory } (memory: the instance's bytes,
 // which only grow, so its peak) or { type: 'error', message }.
 // `fail` is the test-only way to make a worker fail: honoured only when the
 // engine was built with its test hooks (SeedRun.forcePanic), never in site/.
 import init, { SeedRun, lastPanic } from '../../pkg/nestedq.js';
+import { compileEngine } from '../engineModule.js';
 
 /** Steps between two progress messages. */
 const SLICE = 50_000;
-
-/** The engine's module, compiled from the same file the page loads. */
-async function compile() {
-  const url = new URL('../../pkg/nestedq_bg.wasm', import.meta.url);
-  try {
-    return await WebAssembly.compileStreaming(fetch(url));
-  } catch {
-    return WebAssembly.compile(await (await fetch(url)).arrayBuffer()); // a server without the wasm MIME type
-  }
-}
 
 /** This worker's engine instance, made by its first seed and kept for the next ones. */
 let instance = null;
 
 /** Instantiates the engine from the pool's compiled module, or compiles it and posts it to the pool. */
 async function start(module) {
-  const compiled = module ?? await compile();
+  const compiled = module ?? await compileEngine();
   if (module === null) self.postMessage({ type: 'module', module: compiled });
   return init({ module_or_path: compiled });
 }
