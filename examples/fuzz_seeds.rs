@@ -1,6 +1,6 @@
 //! Writes seed inputs for the fuzz targets (fuzz/): every preset as a
 //! configuration and as a link, small snapshots mid-run (version 2 with
-//! walls and crystallisation state too, and one with shared experience and stratification), and the version-1 link of
+//! walls and crystallisation state too, and one with shared experience that stops at a completion and stratification), and the version-1 link of
 //! tests/fixtures/v1/ (its snapshot, 97 KB, is the same format as `nested`).
 //! `cargo run --example fuzz_seeds -- fuzz/seeds` (the Makefile's `fuzz`).
 
@@ -69,6 +69,7 @@ fn main() -> std::io::Result<()> {
     config.learner = LearnerConfig {
         share: Share::All,
         stratify: Some(Stratify { window: 2, ..Stratify::default() }),
+        share_across_completion: false,
         ..config.learner.clone()
     };
     let mut sim = Simulation::new(&config).expect("a valid configuration");

@@ -127,6 +127,22 @@ pub struct LearnerConfig {
     /// the paper's algorithm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stratify: Option<Stratify>,
+    /// Whether shared experience includes a step that completes the task and
+    /// a run during which the task was completed (version 2, docs/DESIGN.md
+    /// §8). After a completion the animat is put back (or stays) and the next
+    /// configuration and light are drawn: where that jump leads, and whether
+    /// a step completes at all, depends on the configuration, which the state
+    /// does not show, so for the skills that did not take the step it teaches
+    /// a short cut that exists in one configuration only. `true` (absent):
+    /// shared like any other step, as the option was first built, so every
+    /// document written before it runs as it did; `false`: such experience is
+    /// only the skills' own that took it.
+    #[serde(skip_serializing_if = "is_true")]
+    pub share_across_completion: bool,
+}
+
+fn is_true(b: &bool) -> bool {
+    *b
 }
 
 /// The stratification rule (docs/DESIGN.md §8). After every `window` returns
@@ -342,6 +358,7 @@ impl Default for LearnerConfig {
             crystallise: None,
             share: Share::Off,
             stratify: None,
+            share_across_completion: true,
         }
     }
 }
@@ -541,6 +558,7 @@ impl Config {
             ("world.walls", !self.world.walls.is_empty()),
             ("learner.share", self.learner.share != Share::Off),
             ("learner.stratify", self.learner.stratify.is_some()),
+            ("learner.share_across_completion", !self.learner.share_across_completion),
         ]
         .into_iter()
         .find_map(|(field, set)| set.then_some(field))
@@ -565,6 +583,7 @@ impl Config {
         if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
             learner.entry("share").or_insert(serde_json::json!("off"));
             learner.entry("stratify").or_insert(serde_json::Value::Null);
+            learner.entry("share_across_completion").or_insert(serde_json::json!(true));
         }
         let mut slot = &mut tree;
         for part in path.split('.') {

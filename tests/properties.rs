@@ -131,6 +131,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 reach,
                 keep: reach * k,
             })),
+            proptest::bool::ANY,
         ),
     )
         .prop_map(
@@ -139,7 +140,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
-                (initial_q, crystallise, share, stratify),
+                (initial_q, crystallise, share, stratify, share_across_completion),
             )| {
                 LearnerConfig {
                     kind,
@@ -160,6 +161,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     crystallise,
                     share,
                     stratify,
+                    share_across_completion,
                 }
             },
         )
@@ -267,6 +269,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         crystallise: Some(Crystallise { window: 2, improve: 100.0, reopen: 0.0, fade: 0.0 }),
         share: Share::All,
         stratify: Some(Stratify { window: 1, reach: 1.0, keep: 0.0 }),
+        share_across_completion: false,
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

@@ -260,6 +260,81 @@ fn a_run_cut_off_because_an_outer_skill_ended_updates_no_other_skill() {
     assert_changes("one step", &q0, &t.n.tables.q, &want);
 }
 
+/// The tiny world with arriving in cell 1 completing the task (the animat
+/// stays there: `after_completion` is `stay`), and sharing that stops at a
+/// completion or not.
+fn completing(share: Share, across: bool) -> Tiny {
+    let mut t = tiny(LearnerConfig { share_across_completion: across, ..params(share) });
+    t.rules.rules[0].completes = true;
+    t.rules.validate("rules", 3).expect("valid rules");
+    t
+}
+
+#[test]
+fn a_step_that_completes_the_task_is_shared_only_when_sharing_crosses_completions() {
+    for across in [true, false] {
+        let mut t = completing(Share::Primitives, across);
+        let a = go(2);
+        t.set_q(a, 0, RIGHT, 2.0);
+        t.set_q(a, 1, UP, 0.75);
+        t.n.runtime.forced_top = Some(a);
+        let q0 = t.n.tables.q.clone();
+        t.step(0, 1); // r_EXT = 0.5, and the task is completed on arrival
+        assert_eq!(t.stack(), [a], "A's feature does not hold in 1: it goes on");
+        // A's own decision as in the first test: Q^A(0, Right) = 0.4375.
+        let mut want = vec![(t.qi(a, 0, RIGHT), 0.4375)];
+        if across {
+            // Shared as any other step: "position 1" −0.25, the never-holding skills −0.75.
+            want.push((t.qi(go(1), 0, RIGHT), -0.25));
+            for f in never() {
+                want.push((t.qi(f, 0, RIGHT), -0.75));
+            }
+        }
+        assert_changes(&format!("across {across}"), &q0, &t.n.tables.q, &want);
+    }
+}
+
+#[test]
+fn a_run_that_ends_on_or_passes_a_completion_is_shared_only_when_sharing_crosses_completions() {
+    for across in [true, false] {
+        // Ends on it: the top level calls A = "position 2", A calls B =
+        // "position 1"; B stays once, then steps Right into cell 1, its
+        // feature, completing the task (the run of the returns test above).
+        let mut t = completing(Share::Returns, across);
+        let (a, b, c) = (go(2), go(1), floor(Floor::Blue));
+        t.set_q(a, 0, b, 2.0);
+        t.set_q(b, 0, STAY, 1.0);
+        t.set_q(b, 0, RIGHT, 0.5);
+        t.set_q(a, 1, RIGHT, 0.75);
+        t.set_q(a, 1, b, 5.0);
+        t.set_q(c, 1, UP, 0.75);
+        t.n.runtime.forced_top = Some(a);
+        t.step(0, 0);
+        t.step(0, 1);
+        assert_eq!(t.stack(), [a]);
+        // A learns B's run as its own decision either way: −0.78125.
+        assert_eq!(t.q(a, 0, b), -0.78125, "across {across}");
+        // "blue floor" off the stack: −1.78125 when shared (the returns test), else untouched.
+        assert_eq!(t.q(c, 0, b), if across { -1.78125 } else { 0.0 }, "across {across}");
+
+        // Passes it: the top level calls B = "position 2", which goes Right
+        // twice, 0 → 1 (completing the task) → 2, its feature.
+        let mut t = completing(Share::Returns, across);
+        let b = go(2);
+        t.set_q(b, 0, RIGHT, 1.0);
+        t.set_q(b, 1, RIGHT, 1.0);
+        t.n.runtime.forced_top = Some(b);
+        t.step(0, 1);
+        t.step(1, 2);
+        assert!(t.stack().is_empty());
+        // Shared, the never-holding skills get −1.5 (the run-past-a-feature
+        // test above); a run during which the task was completed, not at all.
+        for f in never() {
+            assert_eq!(t.q(f, 0, b), if across { -1.5 } else { 0.0 }, "across {across}: {f}");
+        }
+    }
+}
+
 fn check_cache(n: &Nested, what: &str) {
     let cache = n.tables.row_best.as_ref().expect("built at the first step");
     assert!(cache.matches(&n.model, &n.tables.q, n.tables.locked()), "{what}: the cache is what a fresh scan finds");
@@ -375,6 +450,29 @@ fn sharing_is_a_version_2_option_off_when_absent_and_settable_with_set() {
     // The named settings leave it alone.
     let on = LearnerConfig { share: Share::All, ..LearnerConfig::recommended() };
     assert_eq!(Setting::Recommended.apply(&on).share, Share::All);
+}
+
+#[test]
+fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field() {
+    let phases = r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#;
+    // Absent: true, as sharing was first built, and a document at true does not name it.
+    let c = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "spatial"}}, {phases}}}"#)).unwrap();
+    assert!(c.learner.share_across_completion);
+    assert!(!c.to_json().contains("share_across_completion"));
+    let off = format!(r#"{{"version": 2, "learner": {{"share": "spatial", "share_across_completion": false}}, {phases}}}"#);
+    let c = Config::from_json(&off).unwrap();
+    assert!(!c.learner.share_across_completion);
+    assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "round trip");
+    let e = Config::from_json(&off.replace(r#""version": 2"#, r#""version": 1"#).replace(r#""share": "spatial", "#, ""))
+        .unwrap_err();
+    assert!(e.to_string().contains("learner.share_across_completion") && e.to_string().contains("version 2"), "{e}");
+    let e = Config::from_json(&off.replace("false", "0")).unwrap_err();
+    assert!(e.to_string().contains("learner.share_across_completion"), "{e}");
+    // `--set` and the named settings.
+    let base = presets::preset("rooms").unwrap();
+    assert!(!base.with_setting("learner.share_across_completion", "false").unwrap().learner.share_across_completion);
+    let on = LearnerConfig { share_across_completion: false, ..LearnerConfig::recommended() };
+    assert!(!Setting::Recommended.apply(&on).share_across_completion, "the named settings leave it alone");
 }
 
 #[test]

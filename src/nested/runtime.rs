@@ -35,10 +35,19 @@ pub struct Frame {
     pub(super) held: u128,
     #[serde(default, skip_serializing_if = "is_zero")]
     pub(super) above: u128,
+    /// Shared experience that stops at a completion only
+    /// (`share_across_completion: false`; false, and left out of snapshots,
+    /// otherwise): the task was completed at an arrival of this run.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub(super) crossed: bool,
 }
 
 fn is_zero(m: &u128) -> bool {
     *m == 0
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// The executing part of a learner: the call stack and the tie-breaking RNG.

@@ -30,6 +30,19 @@ struct Returned {
     /// run before its last, and the skills pushed above it (zero for a primitive).
     held: u128,
     above: u128,
+    /// Shared experience that stops at a completion: the task was completed
+    /// at an arrival of the run before its last.
+    crossed: bool,
+}
+
+impl Returned {
+    /// Whether this choice's experience may be shared: always, unless
+    /// `share_across_completion` is off and the task was completed during the
+    /// run or on its last arrival (docs/DESIGN.md §8).
+    #[inline]
+    fn shareable(&self, m: &Model, tr: &Transition) -> bool {
+        m.params.share_across_completion || !(self.crossed || tr.completed)
+    }
 }
 
 /// Eq. 8's argument for each choice: B^u(x) at the top level; Q^f(x, u) +
@@ -88,8 +101,10 @@ pub(super) fn advance<A: Access, O: Observer>(
     if A::LEARN && m.params.share != Share::Off {
         // The runs still going have passed this arrival (shared experience).
         let h = m.holding[tr.arrival as usize];
+        let crossed = tr.completed && !m.params.share_across_completion;
         for f in &mut rt.stack {
             f.held |= h;
+            f.crossed |= crossed;
         }
     }
     if A::LEARN {
@@ -151,6 +166,7 @@ fn descend<A: Access, O: Observer>(
             dec_start: 0,
             held: 0,
             above: 0,
+            crossed: false,
         });
         rt.stack_mask |= 1 << u;
     }
@@ -193,6 +209,7 @@ fn credit<A: Access, O: Observer>(
         reached: true,
         held: 0,
         above: 0,
+        crossed: false,
     };
     loop {
         if A::LEARN {
@@ -208,6 +225,7 @@ fn credit<A: Access, O: Observer>(
             // experience for the skills other than its chooser.
             let primitive = is_primitive(ret.choice);
             match p.share {
+                _ if !ret.shareable(m, tr) => {}
                 Share::Primitives | Share::All if primitive => {
                     share_primitive(m, t, &rt.stack, &ret, tr, m.skills_mask, scores)
                 }
@@ -282,6 +300,7 @@ fn credit<A: Access, O: Observer>(
             reached: holds,
             held: f.held,
             above: f.above,
+            crossed: f.crossed,
         };
     }
 }

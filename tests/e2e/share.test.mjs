@@ -1,6 +1,7 @@
-// The learner panel's shared-experience select and stratification checkbox
-// (docs/DESIGN.md §8): each edits the running learner live, the share link
-// following; off again, the link leaves both out (absent means off).
+// The learner panel's shared-experience select, its "across completions"
+// checkbox and the stratification checkbox (docs/DESIGN.md §8): each edits
+// the running learner live, the share link following; back at their
+// defaults, the link leaves them out (absent means the default).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, linked } from './helpers.mjs';
@@ -20,6 +21,17 @@ test('shared experience and stratification are set live and travel in the link',
   await page.selectOption('#learner-share', 'spatial');
   await page.waitForFunction(() => window.playground.experiment.config.learner.share === 'spatial');
   assert.equal((await linked(page)).learner.share, 'spatial');
+  // Sharing across completions: on when absent, a checkbox that only means
+  // something while sharing is on; unchecked, it travels in the link.
+  assert.equal(await page.locator('#learner-share-across-completion').isChecked(), true);
+  assert.equal(await page.locator('#learner-share-across-completion').isEnabled(), true);
+  assert.equal('share_across_completion' in (await linked(page)).learner, false);
+  await page.uncheck('#learner-share-across-completion');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.share_across_completion === false);
+  assert.equal((await linked(page)).learner.share_across_completion, false);
+  await page.check('#learner-share-across-completion');
+  await page.waitForFunction(() => (window.playground.experiment.config.learner.share_across_completion ?? true) === true);
+  assert.equal('share_across_completion' in (await linked(page)).learner, false, 'on again: left out of the link');
   await page.check('#learner-stratify');
   await page.waitForFunction(() => window.playground.experiment.config.learner.stratify != null);
   // An empty rule takes the engine's defaults.
@@ -33,5 +45,6 @@ test('shared experience and stratification are set live and travel in the link',
   const l = (await linked(page)).learner;
   assert.equal('share' in l || 'stratify' in l, false, `off: left out of the link, got ${JSON.stringify(l)}`);
   assert.equal((await learner(page)).stratify ?? null, null);
+  assert.equal(await page.locator('#learner-share-across-completion').isDisabled(), true, 'sharing off: nothing to cross');
   assert.deepEqual(errors, []);
 });

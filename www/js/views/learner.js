@@ -82,6 +82,8 @@ export class LearnerPanel {
     }
     this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
+    this.acrossCompletion = el('input', { id: 'learner-share-across-completion', type: 'checkbox', title: 'Whether shared experience includes the step that completes the task, and a run during which it was completed (docs/DESIGN.md §8). After a completion the animat is put back and the next configuration and light are drawn: where that jump leads depends on the configuration, which the state does not show, so other skills learn from it a short cut that exists in one configuration only (measured: position skills that loop between two cells). Unchecked: such experience is only the own of the skills that took it.' });
+    this.acrossCompletion.addEventListener('change', () => this.edit((l) => { l.share_across_completion = this.acrossCompletion.checked; }));
     this.stratify = el('input', { id: 'learner-stratify', type: 'checkbox', title: 'Stratification (paper §4): a skill is a choice for other skills only once it is mastered (of its last 50 returns, 90 % reached its feature; locked again below 50 %); the top level may always choose it, so it keeps learning. Off: every skill is open to every skill.' });
     this.stratify.addEventListener('change', () => this.edit((l) => {
       // On: the engine's default rule (an empty object takes every default).
@@ -120,6 +122,7 @@ export class LearnerPanel {
       el('div', { class: 'row' }, this.crystallise, el('label', { for: 'learner-crystallise', text: 'crystallisation (exploration fades, paper §4)' })),
       crystalGrid,
       el('div', { class: 'row' }, el('label', { for: 'learner-share', text: 'shared experience' }), this.share),
+      el('div', { class: 'row' }, this.acrossCompletion, el('label', { for: 'learner-share-across-completion', text: 'sharing includes the steps that complete the task' })),
       el('div', { class: 'row' }, this.stratify, el('label', { for: 'learner-stratify', text: 'stratification (mastered skills only, below the top)' })));
     root.append(
       settingBox,
@@ -199,6 +202,8 @@ export class LearnerPanel {
       input.value = rule === null ? '' : rule[key];
     }
     this.share.value = l.share ?? 'off';
+    this.acrossCompletion.checked = l.share_across_completion ?? true;
+    this.acrossCompletion.disabled = this.share.value === 'off';
     this.stratify.checked = (l.stratify ?? null) !== null;
     const p = this.paperWorld;
     const larger = p && config.world.width * config.world.height > p.width * p.height;
