@@ -129,11 +129,11 @@ pub struct LearnerConfig {
     pub stratify: Option<Stratify>,
     /// Whether shared experience includes a step that completes the task and
     /// a run during which the task was completed (version 2, docs/DESIGN.md
-    /// §8). After a completion the animat is put back (or stays) and the next
-    /// configuration and light are drawn: where that jump leads, and whether
-    /// a step completes at all, depends on the configuration, which the state
-    /// does not show, so for the skills that did not take the step it teaches
-    /// a short cut that exists in one configuration only. `true` (absent):
+    /// §8). Such a step carries the task's reward and is followed by the
+    /// completion's jump (the animat put back, the next configuration and
+    /// light drawn); both depend on the configuration, which the state does
+    /// not show, so for the skills that did not take the step it tells of a
+    /// reward and a short cut that exist in one configuration only. `true` (absent):
     /// shared like any other step, as the option was first built, so every
     /// document written before it runs as it did; `false`: such experience is
     /// only the skills' own that took it.

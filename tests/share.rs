@@ -459,12 +459,14 @@ fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field
     let c = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "spatial"}}, {phases}}}"#)).unwrap();
     assert!(c.learner.share_across_completion);
     assert!(!c.to_json().contains("share_across_completion"));
-    let off = format!(r#"{{"version": 2, "learner": {{"share": "spatial", "share_across_completion": false}}, {phases}}}"#);
+    let off =
+        format!(r#"{{"version": 2, "learner": {{"share": "spatial", "share_across_completion": false}}, {phases}}}"#);
     let c = Config::from_json(&off).unwrap();
     assert!(!c.learner.share_across_completion);
     assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "round trip");
-    let e = Config::from_json(&off.replace(r#""version": 2"#, r#""version": 1"#).replace(r#""share": "spatial", "#, ""))
-        .unwrap_err();
+    let e =
+        Config::from_json(&off.replace(r#""version": 2"#, r#""version": 1"#).replace(r#""share": "spatial", "#, ""))
+            .unwrap_err();
     assert!(e.to_string().contains("learner.share_across_completion") && e.to_string().contains("version 2"), "{e}");
     let e = Config::from_json(&off.replace("false", "0")).unwrap_err();
     assert!(e.to_string().contains("learner.share_across_completion"), "{e}");
