@@ -11,9 +11,14 @@ use crate::world::WorldConfig;
 /// The configuration format this build writes. It reads every version from
 /// 1: version 1 is the paper-literal learner without walls, exactly as it
 /// ran before version 2; version 2 adds `learner.initial_q`,
-/// `learner.crystallise` and `world.walls`, and a version-2 document that
-/// leaves a learner field out gets [`LearnerConfig::recommended`]'s value.
-pub const CONFIG_VERSION: u32 = 2;
+/// `learner.crystallise`, `learner.share`, `learner.stratify`,
+/// `learner.share_across_completion` and `world.walls`, and a version-2
+/// document that leaves a learner field out gets
+/// [`LearnerConfig::recommended_v2`]'s value; version 3 has the same fields,
+/// and a version-3 document that leaves one out gets
+/// [`LearnerConfig::recommended`]'s (shared experience on). Each version's
+/// defaults stay what they were, so every document replays as it did.
+pub const CONFIG_VERSION: u32 = 3;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -197,27 +202,46 @@ impl Share {
     }
 }
 
-/// The two named settings of the version-2 learner fields: the paper's
-/// algorithm, and the recommended defaults for larger worlds.
+/// The named settings of the learner fields beyond the paper (initial_q,
+/// crystallise, share, share_across_completion): the paper's algorithm, the
+/// recommended defaults for larger worlds (version 3), and version 2's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Setting {
     /// Q starts at 0, exploration never fades: the paper's algorithm.
     PaperLiteral,
-    /// [`LearnerConfig::recommended`]: diameter start values, crystallisation.
+    /// [`LearnerConfig::recommended`]: diameter start values, crystallisation,
+    /// shared experience (returns, and steps for the position skills) that
+    /// stops at a completion. The defaults of a version-3 document.
     Recommended,
+    /// [`LearnerConfig::recommended_v2`]: diameter start values,
+    /// crystallisation, no sharing. The defaults of a version-2 document.
+    RecommendedV2,
 }
 
 impl Setting {
-    pub const ALL: [Setting; 2] = [Setting::PaperLiteral, Setting::Recommended];
+    pub const ALL: [Setting; 3] = [Setting::PaperLiteral, Setting::Recommended, Setting::RecommendedV2];
 
-    /// `learner` with this setting's version-2 fields (every other field kept).
-    pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
-        let from = match self {
+    /// The whole learner of this setting (every other field at its default).
+    pub fn learner(self) -> LearnerConfig {
+        match self {
             Setting::PaperLiteral => LearnerConfig::paper_literal(),
             Setting::Recommended => LearnerConfig::recommended(),
-        };
-        LearnerConfig { initial_q: from.initial_q, crystallise: from.crystallise, ..learner.clone() }
+            Setting::RecommendedV2 => LearnerConfig::recommended_v2(),
+        }
+    }
+
+    /// `learner` with this setting's fields (initial_q, crystallise, share,
+    /// share_across_completion); every other field, stratify included, kept.
+    pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
+        let from = self.learner();
+        LearnerConfig {
+            initial_q: from.initial_q,
+            crystallise: from.crystallise,
+            share: from.share,
+            share_across_completion: from.share_across_completion,
+            ..learner.clone()
+        }
     }
 
     /// The name used on the command line and in the page.
@@ -225,6 +249,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => "paper-literal",
             Setting::Recommended => "recommended",
+            Setting::RecommendedV2 => "recommended-v2",
         }
     }
 }
@@ -370,10 +395,15 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-2 defaults: the paper's learner with Q starting at the
-    /// diameter bound and crystallisation on (measured in README "Learning
-    /// that scales").
+    /// The version-3 defaults: version 2's plus shared experience (`spatial`)
+    /// that stops at a completion (measured in README "Learning that scales").
     pub fn recommended() -> LearnerConfig {
+        LearnerConfig { share: Share::Spatial, share_across_completion: false, ..LearnerConfig::recommended_v2() }
+    }
+
+    /// The version-2 defaults: the paper's learner with Q starting at the
+    /// diameter bound and crystallisation on.
+    pub fn recommended_v2() -> LearnerConfig {
         LearnerConfig {
             initial_q: InitialQ::Diameter,
             crystallise: Some(Crystallise::default()),
@@ -381,7 +411,16 @@ impl LearnerConfig {
         }
     }
 
-    /// Which setting this learner's version-2 fields are, if either.
+    /// The learner fields a document of `version` gets for those it leaves out.
+    pub fn defaults_for(version: u32) -> LearnerConfig {
+        match version {
+            0 | 1 => LearnerConfig::paper_literal(),
+            2 => LearnerConfig::recommended_v2(),
+            _ => LearnerConfig::recommended(),
+        }
+    }
+
+    /// Which named setting this learner's fields are, if any.
     pub fn setting(&self) -> Option<Setting> {
         Setting::ALL.into_iter().find(|s| s.apply(self) == *self)
     }
@@ -490,22 +529,32 @@ impl Config {
     }
 
     /// Parses and validates a configuration document (a file, a link, the
-    /// page's import) of any version this build reads. A version-2 document
-    /// that leaves a learner field out gets [`LearnerConfig::recommended`]'s
-    /// value; a version-1 document gets the paper's. Errors name the
-    /// offending field.
+    /// page's import) of any version this build reads. A document that
+    /// leaves a learner field out gets its version's default
+    /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
+    /// [`LearnerConfig::recommended_v2`]'s for 2, [`LearnerConfig::recommended`]'s
+    /// for 3). Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
         let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
         let version = match tree.get("version") {
-            None => return Err(ConfigError::new("version", "missing: the configuration format's version (1 or 2)")),
+            None => {
+                return Err(ConfigError::new(
+                    "version",
+                    format!(
+                        "missing: the configuration format's version ({OLDEST_CONFIG_VERSION} to {CONFIG_VERSION})"
+                    ),
+                ));
+            }
             Some(v) => v.as_u64(),
         };
         if version.is_some_and(|v| v >= 2)
             && let Some(doc) = tree.as_object_mut()
         {
             let learner = doc.entry("learner").or_insert_with(|| serde_json::json!({}));
+            let defaults =
+                LearnerConfig::defaults_for(version.map_or(CONFIG_VERSION, |v| u32::try_from(v).unwrap_or(u32::MAX)));
             if let (Some(given), serde_json::Value::Object(defaults)) =
-                (learner.as_object_mut(), serde_json::to_value(LearnerConfig::recommended()).expect("serialises"))
+                (learner.as_object_mut(), serde_json::to_value(defaults).expect("serialises"))
             {
                 for (k, v) in defaults {
                     given.entry(k).or_insert(v);
@@ -518,9 +567,9 @@ impl Config {
     }
 
     /// The configuration as a document [`Config::from_json`] reads back to
-    /// the same value: a version-2 document lists every version-2 learner
-    /// field, even at the paper's value, since leaving one out means the
-    /// recommended default.
+    /// the same value: a version-2 or 3 document lists every learner field
+    /// whose absence would mean its version's default instead, even at the
+    /// paper's value.
     pub fn to_document(&self) -> serde_json::Value {
         if self.version >= 2 {
             self.full_tree()
@@ -536,6 +585,11 @@ impl Config {
         if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
             learner.entry("initial_q").or_insert(serde_json::json!("zero"));
             learner.entry("crystallise").or_insert(serde_json::Value::Null);
+            if self.version >= 3 {
+                // Left out, these would mean version 3's defaults (sharing on).
+                learner.entry("share").or_insert(serde_json::json!("off"));
+                learner.entry("share_across_completion").or_insert(serde_json::json!(true));
+            }
         }
         if let Some(world) = tree.get_mut("world").and_then(|w| w.as_object_mut()) {
             world.entry("walls").or_insert(serde_json::json!([]));

@@ -13,7 +13,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::choices::Choice;
-use crate::config::{Config, Crystallise, InitialQ, LearnerConfig, MAX_SEED, Setting};
+use crate::config::{Config, Crystallise, InitialQ, LearnerConfig, MAX_SEED, Setting, Share};
 use crate::error::{ConfigError, from_json_at};
 use crate::rules::RuleSet;
 use crate::session::Session;
@@ -394,9 +394,10 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
     Ok(presets::preset(name).map_err(js_error)?.to_json())
 }
 
-/// The named learner settings, `[{ name, initial_q, crystallise }]`: the
-/// version-2 learner fields of the paper's algorithm ("paper-literal") and of
-/// the defaults for larger worlds ("recommended").
+/// The named learner settings, `[{ name, initial_q, crystallise, share,
+/// share_across_completion }]`: the fields beyond the paper of the paper's
+/// algorithm ("paper-literal"), of the defaults for larger worlds
+/// ("recommended", version 3's) and of version 2's ("recommended-v2").
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]
@@ -404,12 +405,20 @@ pub fn learner_settings() -> JsValue {
         name: &'static str,
         initial_q: InitialQ,
         crystallise: Option<Crystallise>,
+        share: Share,
+        share_across_completion: bool,
     }
     let all: Vec<Fields> = Setting::ALL
         .iter()
         .map(|&s| {
-            let l = s.apply(&LearnerConfig::default());
-            Fields { name: s.name(), initial_q: l.initial_q, crystallise: l.crystallise }
+            let l = s.learner();
+            Fields {
+                name: s.name(),
+                initial_q: l.initial_q,
+                crystallise: l.crystallise,
+                share: l.share,
+                share_across_completion: l.share_across_completion,
+            }
         })
         .collect();
     to_js(&all)

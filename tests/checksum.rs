@@ -33,10 +33,23 @@ fn native_checksums_match_the_constants_the_browser_is_held_to() {
     assert_eq!(nested, EQ16_SEED7_20K, "got {nested:#018x}");
     let flat = checksum("transfer", 3, LearnerKind::Flat, 20_000);
     assert_eq!(flat, FLAT_TRANSFER_SEED3_20K, "got {flat:#018x}");
-    // Version 2: walls, diameter start values and crystallisation.
+    // Version 3 (the preset as this build writes it): walls, diameter start
+    // values, crystallisation, shared experience that stops at a completion.
     let mut c = presets::preset("rooms").unwrap();
     c.seed = 7;
+    assert_eq!(c.version, 3);
     let mut sim = Simulation::new(&Config::from_json(&c.to_json()).unwrap()).unwrap();
+    sim.run(20_000);
+    let rooms = sim.checksum();
+    assert_eq!(rooms, ROOMS_V3_SEED7_20K, "got {rooms:#018x}");
+    // Version 2, as a version-2 document leaving its learner out: version 2's
+    // recommended learner, exactly as before version 3.
+    let mut doc: serde_json::Value = serde_json::from_str(&c.to_json()).unwrap();
+    doc["version"] = 2.into();
+    doc.as_object_mut().unwrap().remove("learner");
+    let v2 = Config::from_json(&doc.to_string()).unwrap();
+    assert_eq!(v2.learner, nestedq::config::LearnerConfig::recommended_v2());
+    let mut sim = Simulation::new(&v2).unwrap();
     sim.run(20_000);
     let rooms = sim.checksum();
     assert_eq!(rooms, ROOMS_SEED7_20K, "got {rooms:#018x}");

@@ -154,20 +154,16 @@ fn routes_to_positions_4_and_14_are_sometimes_built_on_position_9() {
     assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs, Setting::PaperLiteral), 20);
 }
 
-/// The recommended learner (diameter start values, crystallisation) on the
-/// paper's experiments: every claim holds at the same rate but claim 2, the
-/// order of mastery, which is an effect of the paper's optimistic start
-/// values (with Q starting below the true values the find-panel skills are
-/// mastered as early as the spatial ones: measured 0–3 of 10 seeds, README
-/// "Learning that scales"). Claim 2's row is printed, not asserted.
-#[test]
-fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
-    let r = train(Setting::Recommended);
+/// Asserts every claim of the table under `setting` at the paper-literal
+/// rate but those in `printed` (and claim 7, which has its own test), whose
+/// rows are printed, not asserted.
+fn every_claim_but(setting: Setting, printed: &[&Claim]) {
+    let r = train(setting);
     for claim in &CLAIMS {
         if claim.check == claims::ROUTES_ON_9.check {
             continue;
         }
-        if claim.check == claims::SPATIAL_FIRST.check {
+        if printed.iter().any(|p| p.check == claim.check) {
             let row = claim.row(&r);
             println!(
                 "claim {} (not asserted): {}: {}/{}; {}",
@@ -178,6 +174,28 @@ fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
         let total = claim.row(results()).total;
         assert_claim(claim, &r, total);
     }
+}
+
+/// Version 2's recommended learner (diameter start values, crystallisation)
+/// on the paper's experiments: every claim holds at the same rate but claim
+/// 2, the order of mastery, which is an effect of the paper's optimistic
+/// start values (with Q starting below the true values the find-panel skills
+/// are mastered as early as the spatial ones: measured 0–3 of 10 seeds,
+/// README "Learning that scales").
+#[test]
+fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
+    every_claim_but(Setting::RecommendedV2, &[&claims::SPATIAL_FIRST]);
+}
+
+/// Version 3's recommended learner (version 2's plus shared experience that
+/// stops at a completion): the same, and claim 8's first half is not shown
+/// either — eq18 learned from scratch is no longer slow enough for the
+/// transfer to beat it in the first tenth (measured: transfer −0.038 ± 0.021,
+/// scratch −0.057 ± 0.059 per step, 4 of 10 seeds; paper-literal scratch
+/// −0.619). Q9 is still kept through the switch (claim 8's second half).
+#[test]
+fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery_and_the_transfer_lead() {
+    every_claim_but(Setting::Recommended, &[&claims::SPATIAL_FIRST, &claims::TRANSFER_FASTER]);
 }
 
 #[test]

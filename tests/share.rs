@@ -444,12 +444,16 @@ fn sharing_is_a_version_2_option_off_when_absent_and_settable_with_set() {
     assert!(e.to_string().contains("learner.share") && e.to_string().contains("version 2"), "{e}");
     // `--set learner.share=all` (sweep) goes through with_setting.
     let base = presets::preset("rooms").unwrap();
-    assert_eq!(base.learner.share, Share::Off);
+    assert_eq!(base.learner.share, Share::Spatial, "rooms runs version 3's recommended learner");
     assert_eq!(base.with_setting("learner.share", r#""all""#).unwrap().learner.share, Share::All);
     assert!(base.with_setting("learner.share", r#""some""#).is_err());
-    // The named settings leave it alone.
-    let on = LearnerConfig { share: Share::All, ..LearnerConfig::recommended() };
-    assert_eq!(Setting::Recommended.apply(&on).share, Share::All);
+    // The named settings set it: off for the paper's algorithm and for
+    // version 2's defaults, `spatial` for version 3's; stratification they leave alone.
+    let on = LearnerConfig { share: Share::All, stratify: Some(Stratify::default()), ..LearnerConfig::recommended() };
+    assert_eq!(Setting::Recommended.apply(&on).share, Share::Spatial);
+    assert_eq!(Setting::RecommendedV2.apply(&on).share, Share::Off);
+    assert_eq!(Setting::PaperLiteral.apply(&on).share, Share::Off);
+    assert_eq!(Setting::PaperLiteral.apply(&on).stratify, Some(Stratify::default()));
 }
 
 #[test]
@@ -473,8 +477,12 @@ fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field
     // `--set` and the named settings.
     let base = presets::preset("rooms").unwrap();
     assert!(!base.with_setting("learner.share_across_completion", "false").unwrap().learner.share_across_completion);
-    let on = LearnerConfig { share_across_completion: false, ..LearnerConfig::recommended() };
-    assert!(!Setting::Recommended.apply(&on).share_across_completion, "the named settings leave it alone");
+    let v2 = LearnerConfig::recommended_v2();
+    assert!(!Setting::Recommended.apply(&v2).share_across_completion, "version 3's defaults stop at a completion");
+    assert!(Setting::RecommendedV2.apply(&LearnerConfig::recommended()).share_across_completion);
+    // A version-3 document leaving both out gets them from version 3's defaults.
+    let c = Config::from_json(&format!(r#"{{"version": 3, {phases}}}"#)).unwrap();
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, false));
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! bit (tests/fixtures/v1/, written by the engine before version 2), and a
 //! version-2 document fills what it leaves out with the recommended learner.
 
-use nestedq::config::{CONFIG_VERSION, Config, InitialQ, LearnerConfig, Setting};
+use nestedq::config::{CONFIG_VERSION, Config, InitialQ, LearnerConfig, Setting, Share};
 use nestedq::snapshot::Snapshot;
 use nestedq::{Simulation, link, presets};
 
@@ -37,9 +37,10 @@ fn a_snapshot_saved_before_version_2_loads_and_continues_bit_for_bit() {
 }
 
 #[test]
-fn a_version_2_document_that_leaves_a_learner_field_out_gets_the_recommended_value() {
+fn a_version_2_document_that_leaves_a_learner_field_out_gets_version_2s_recommended_value() {
     let c = Config::from_json(&format!(r#"{{"version": 2, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner, LearnerConfig::recommended_v2());
+    assert_eq!(c.learner.share, Share::Off, "version 2's defaults never share");
     let c =
         Config::from_json(&format!(r#"{{"version": 2, "learner": {{"initial_q": "zero"}}, {}}}"#, phases())).unwrap();
     assert_eq!(c.learner.initial_q, InitialQ::Zero);
@@ -50,6 +51,21 @@ fn a_version_2_document_that_leaves_a_learner_field_out_gets_the_recommended_val
     // A version-1 document gets the paper's learner.
     let c = Config::from_json(&format!(r#"{{"version": 1, {}}}"#, phases())).unwrap();
     assert_eq!(c.learner, LearnerConfig::paper_literal());
+}
+
+#[test]
+fn a_version_3_document_that_leaves_a_learner_field_out_gets_version_3s_recommended_value() {
+    let c = Config::from_json(&format!(r#"{{"version": 3, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, false));
+    assert_eq!(c.learner.initial_q, InitialQ::Diameter);
+    assert_eq!(c.learner.crystallise, LearnerConfig::recommended_v2().crystallise);
+    // Only what is left out: a field given keeps its value.
+    let c = Config::from_json(&format!(r#"{{"version": 3, "learner": {{"share": "off"}}, {}}}"#, phases())).unwrap();
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Off, false));
+    let e = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap_err();
+    assert_eq!(e.field, "version");
+    assert!(e.message.contains("1 to 3") && e.message.contains("newer"), "{e:?}");
 }
 
 #[test]
@@ -68,14 +84,23 @@ fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
 }
 
 #[test]
-fn a_configuration_is_written_as_version_2_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_configuration_is_written_as_version_3_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
     assert_eq!(c.version, CONFIG_VERSION);
     let text = c.to_json();
-    assert!(text.contains(r#""version": 2"#), "{text}");
+    assert!(text.contains(r#""version": 3"#), "{text}");
     assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
+    // The paper's learner does not share: said, since left out it would.
+    assert!(text.contains(r#""share": "off""#) && text.contains(r#""share_across_completion": true"#), "{text}");
     assert_eq!(Config::from_json(&text).unwrap(), c);
     assert_eq!(link::decode(&link::encode(&c)).unwrap(), c);
+    // A version-2 configuration is written as version 2, its text unchanged
+    // by version 3 (no new field named), and reads back the same.
+    let v2 = Config { version: 2, learner: LearnerConfig::recommended_v2(), ..c.clone() };
+    let text = v2.to_json();
+    assert!(text.contains(r#""version": 2"#) && !text.contains("share"), "{text}");
+    assert_eq!(Config::from_json(&text).unwrap(), v2);
+    assert_eq!(link::decode(&link::encode(&v2)).unwrap(), v2);
 }
 
 #[test]

@@ -46,6 +46,13 @@ fn the_same_seed_gives_the_native_checksum() {
 
     let mut r = Playground::new(&preset("rooms", 7)).unwrap();
     r.run(20_000);
+    assert_eq!(r.checksum(), format!("{ROOMS_V3_SEED7_20K:016x}"));
+    // The same world as a version-2 document without a learner section.
+    let mut v2: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
+    v2["version"] = 2.into();
+    v2.as_object_mut().unwrap().remove("learner");
+    let mut r = Playground::new(&v2.to_string()).unwrap();
+    r.run(20_000);
     assert_eq!(r.checksum(), format!("{ROOMS_SEED7_20K:016x}"));
 
     let mut c: serde_json::Value = serde_json::from_str(&version_1("transfer", 3)).unwrap();

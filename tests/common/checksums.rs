@@ -7,5 +7,9 @@
 pub const EQ16_SEED7_20K: u64 = 0x0358_e668_5912_0c1d;
 /// transfer, seed 3, flat learner, after 20,000 steps.
 pub const FLAT_TRANSFER_SEED3_20K: u64 = 0xf471_3e40_de7e_8e1c;
-/// rooms (version 2: walls, recommended learner), seed 7, after 20,000 steps.
+/// rooms as a version-2 document (walls; version 2's recommended learner:
+/// diameter start values, crystallisation), seed 7, after 20,000 steps.
 pub const ROOMS_SEED7_20K: u64 = 0x7199_6a4e_a910_3647;
+/// rooms as version 3 writes it (version 3's recommended learner: shared
+/// experience that stops at a completion as well), seed 7, after 20,000 steps.
+pub const ROOMS_V3_SEED7_20K: u64 = 0x3d2d_b3cd_3121_06d1;

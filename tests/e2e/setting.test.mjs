@@ -1,6 +1,6 @@
 // The learner's setting (issue 9 item 1, issue 10): the panel says which
 // setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds) or custom — and switching it, initial_q or
+// larger worlds), recommended-v2 (version 2's defaults) or custom — and switching it, initial_q or
 // crystallisation edits the learner live, the share link following; a
 // version-1 link switched to recommended becomes version 2 without an
 // error; a grid larger than the paper's warns under paper-literal; and the
@@ -31,8 +31,11 @@ async function enter(page, sel, value) {
 
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
-  const [paper, recommended] = await settings(page);
-  assert.deepEqual([paper.name, recommended.name], ['paper-literal', 'recommended']);
+  const [paper, recommended, v2] = await settings(page);
+  assert.deepEqual([paper.name, recommended.name, v2.name], ['paper-literal', 'recommended', 'recommended-v2']);
+  assert.deepEqual([paper.share, recommended.share, v2.share], ['off', 'spatial', 'off']);
+  assert.deepEqual([paper.share_across_completion, recommended.share_across_completion, v2.share_across_completion], [true, false, true]);
+  assert.match(await page.locator('#learner-setting option[value="recommended-v2"]').textContent(), /recommended-v2 \(version 2's defaults\)/);
   assert.equal(await page.locator('#learner-setting').inputValue(), 'paper-literal');
   assert.match(await page.locator('#learner-setting option[value="paper-literal"]').textContent(), /paper-literal \(the paper's algorithm\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended"]').textContent(), /recommended \(for larger worlds\)/);
@@ -45,6 +48,9 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   let l = (await linked(page)).learner;
   assert.equal(l.initial_q, recommended.initial_q);
   assert.deepEqual(l.crystallise, recommended.crystallise);
+  assert.deepEqual([l.share, l.share_across_completion], ['spatial', false]);
+  assert.equal(await page.locator('#learner-share').inputValue(), 'spatial');
+  assert.equal(await page.locator('#learner-share-across-completion').isChecked(), false);
   assert.equal(await running(page), 'recommended');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\./);
   assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');

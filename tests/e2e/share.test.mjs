@@ -1,7 +1,8 @@
 // The learner panel's shared-experience select, its "across completions"
 // checkbox and the stratification checkbox (docs/DESIGN.md §8): each edits
 // the running learner live, the share link following; back at their
-// defaults, the link leaves them out (absent means the default).
+// paper values, a version-3 link names share and share_across_completion
+// (left out they would mean version 3's defaults) and leaves stratification out.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, linked } from './helpers.mjs';
@@ -25,13 +26,15 @@ test('shared experience and stratification are set live and travel in the link',
   // something while sharing is on; unchecked, it travels in the link.
   assert.equal(await page.locator('#learner-share-across-completion').isChecked(), true);
   assert.equal(await page.locator('#learner-share-across-completion').isEnabled(), true);
-  assert.equal('share_across_completion' in (await linked(page)).learner, false);
+  // A version-3 link names it (left out, it would mean version 3's default, false).
+  assert.equal((await linked(page)).version, 3);
+  assert.equal((await linked(page)).learner.share_across_completion, true);
   await page.uncheck('#learner-share-across-completion');
   await page.waitForFunction(() => window.playground.experiment.config.learner.share_across_completion === false);
   assert.equal((await linked(page)).learner.share_across_completion, false);
   await page.check('#learner-share-across-completion');
   await page.waitForFunction(() => (window.playground.experiment.config.learner.share_across_completion ?? true) === true);
-  assert.equal('share_across_completion' in (await linked(page)).learner, false, 'on again: left out of the link');
+  assert.equal((await linked(page)).learner.share_across_completion, true, 'on again');
   await page.check('#learner-stratify');
   await page.waitForFunction(() => window.playground.experiment.config.learner.stratify != null);
   // An empty rule takes the engine's defaults.
@@ -43,7 +46,9 @@ test('shared experience and stratification are set live and travel in the link',
   await page.selectOption('#learner-share', 'off');
   await page.waitForFunction(() => (window.playground.experiment.config.learner.share ?? 'off') === 'off');
   const l = (await linked(page)).learner;
-  assert.equal('share' in l || 'stratify' in l, false, `off: left out of the link, got ${JSON.stringify(l)}`);
+  // Off: named in a version-3 link (left out, sharing would be on), stratification left out.
+  assert.equal(l.share, 'off', JSON.stringify(l));
+  assert.equal('stratify' in l, false, `stratification off: left out of the link, got ${JSON.stringify(l)}`);
   assert.equal((await learner(page)).stratify ?? null, null);
   assert.equal(await page.locator('#learner-share-across-completion').isDisabled(), true, 'sharing off: nothing to cross');
   assert.deepEqual(errors, []);

@@ -569,7 +569,11 @@ pub fn beyond_steps(
             .label_style((FONT, 13))
             .draw()
             .map_err(err(file))?;
-        let colour = |s: Setting| if s == Setting::PaperLiteral { ORANGE } else { BLUE };
+        let colour = |s: Setting| match s {
+            Setting::PaperLiteral => ORANGE,
+            Setting::Recommended => BLUE,
+            Setting::RecommendedV2 => PURPLE,
+        };
         for (i, r) in rows.iter().enumerate() {
             let y = (n - 1 - i) as f64;
             let seeds: Vec<_> = outcomes.iter().filter(|o| o.world == r.world && o.setting == r.setting).collect();
@@ -599,6 +603,6 @@ pub fn beyond_steps(
     Ok(Figure {
         file: file.into(),
         title: "Steps to a near-optimal greedy policy".into(),
-        caption: "One dot per seed (orange paper-literal, blue recommended), the black tick the median; the grey line is the budget.".into(),
+        caption: "One dot per seed (orange paper-literal, blue recommended, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
     })
 }

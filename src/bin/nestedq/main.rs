@@ -49,9 +49,11 @@ struct Experiment {
     /// Which learner.
     #[arg(long, value_enum)]
     learner: Option<LearnerArg>,
-    /// The learner's version-2 fields: paper-literal (Q from 0, exploration
-    /// never fades; the presets' setting) or recommended (diameter start
-    /// values, crystallisation) [default: the configuration's].
+    /// The learner fields beyond the paper: paper-literal (Q from 0,
+    /// exploration never fades, no sharing; the presets' setting),
+    /// recommended (diameter start values, crystallisation, shared experience
+    /// that stops at a completion: version 3's defaults) or recommended-v2
+    /// (the same without sharing: version 2's) [default: the configuration's].
     #[arg(long, value_enum)]
     setting: Option<SettingArg>,
 }
@@ -60,6 +62,8 @@ struct Experiment {
 enum SettingArg {
     PaperLiteral,
     Recommended,
+    #[value(name = "recommended-v2")]
+    RecommendedV2,
 }
 
 impl SettingArg {
@@ -67,6 +71,7 @@ impl SettingArg {
         match self {
             SettingArg::PaperLiteral => Setting::PaperLiteral,
             SettingArg::Recommended => Setting::Recommended,
+            SettingArg::RecommendedV2 => Setting::RecommendedV2,
         }
     }
 }
@@ -143,9 +148,10 @@ enum Command {
         #[arg(long, value_enum, default_value = "paper-literal")]
         setting: SettingArg,
         /// Instead of the paper's report: steps and training time to a
-        /// near-optimal greedy policy under both settings in the paper's
-        /// world, 6×4, 8×5, 8×8 and rooms (30 M-step budget at scale 1),
-        /// and claim 7 under both; writes beyond.md and beyond.json.
+        /// near-optimal greedy policy under each setting (paper-literal,
+        /// recommended, recommended-v2) in the paper's world, 6×4, 8×5, 8×8
+        /// and rooms (30 M-step budget at scale 1), and claim 7 under each;
+        /// writes beyond.md and beyond.json.
         #[arg(long, conflicts_with = "setting")]
         beyond: bool,
     },

@@ -1,22 +1,24 @@
 // Learner panel: the parameters of Nested Q-learning and its variants (docs/DESIGN.md §5),
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
-// On top, the setting: paper-literal (the paper's algorithm) or recommended
-// (for larger worlds), the engine's two named sets of the version-2 fields
-// initial_q and crystallise, with the one running shown ("custom" when the
-// fields match neither); then those fields themselves, and the skills
-// crystallisation has frozen (./crystal.js). A version-2 field set on a
-// version-1 experiment makes it version 2 (the engine upgrades it).
+// On top, the setting: paper-literal (the paper's algorithm), recommended
+// (for larger worlds: version 3's defaults) or recommended-v2 (version 2's),
+// the engine's named sets of the fields beyond the paper (initial_q,
+// crystallise, share, share_across_completion), with the one running shown
+// ("custom" when the fields match none); then those fields themselves, and
+// the skills crystallisation has frozen (./crystal.js). A version-2 field set
+// on a version-1 experiment makes it version 2 (the engine upgrades it).
 import { el, select, fmt } from '../dom.js';
 import { editSection } from './editing.js';
 import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
 /** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds' };
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v2': "version 2's defaults" };
 const SETTING_TITLE = {
-  'paper-literal': 'Every Q starts at 0 and exploration never fades: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter") and a skill\'s exploration fades once its returns stop improving (crystallisation): the defaults for worlds larger than the paper\'s.',
+  'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving (crystallisation), and skills share experience (returns, and steps for the position skills) except across a completion: the defaults for worlds larger than the paper\'s (a version-3 experiment that leaves them out).',
+  'recommended-v2': 'Diameter start values and crystallisation without shared experience: the defaults of a version-2 experiment that leaves them out.',
 };
 const INITIAL = [['zero', 'zero (the paper\'s)'], ['diameter', 'diameter (−cost of crossing the world)'], ['number', 'a number']];
 const CRYSTAL = [
@@ -60,7 +62,7 @@ export class LearnerPanel {
     this.inputs = {};
     this.settings = experiment.learnerSettings();
     const options = this.settings.map((s) => [s.name, SETTING_LABEL[s.name] ? `${s.name} (${SETTING_LABEL[s.name]})` : s.name]);
-    this.setting = select([...options, ['custom', 'custom (matches neither)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds. Choosing one sets initial_q and crystallisation below (live; a new initial_q takes effect at the next reset).' });
+    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 3\'s, or version 2\'s). Choosing one sets initial_q, crystallisation and shared experience below (live; a new initial_q takes effect at the next reset).' });
     this.setting.querySelector('option[value="custom"]').disabled = true;
     this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
     this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
@@ -137,6 +139,8 @@ export class LearnerPanel {
       if (!s) throw new Error(`learner setting: unknown "${this.setting.value}" (one of ${this.settings.map((x) => x.name).join(', ')})`);
       l.initial_q = s.initial_q;
       l.crystallise = structuredClone(s.crystallise);
+      l.share = s.share;
+      l.share_across_completion = s.share_across_completion;
     }));
     this.initialKind.addEventListener('change', () => this.edit((l) => {
       const kind = this.initialKind.value;
@@ -184,7 +188,7 @@ export class LearnerPanel {
     const name = exp.setting() ?? 'custom';
     this.setting.value = name;
     this.setting.dataset.running = name;
-    const what = name === 'custom' ? 'initial Q and crystallisation match neither named setting' : SETTING_TITLE[name] ?? '';
+    const what = name === 'custom' ? 'initial Q, crystallisation and shared experience match no named setting' : SETTING_TITLE[name] ?? '';
     this.settingNow.value = `Running: ${name}. ${what} (configuration version ${config.version}).`;
     const q = l.initial_q ?? 'zero';
     const number = typeof q === 'number';
