@@ -190,7 +190,7 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(get(&skills.get(0), "choice").as_f64(), Some(5.0), "the first skill is choice 5");
     assert!(js_sys::Array::is_array(&get(&c, "log")));
 
-    // A version-1 experiment switched to the recommended fields becomes version 2.
+    // A version-1 experiment given version 2's recommended fields becomes version 2.
     let mut v1 = Playground::new(&version_1("eq16", 1)).unwrap();
     assert_eq!(v1.setting().as_deref(), Some("paper-literal"));
     assert_eq!(v1.initial_q(), 0.0);
@@ -198,7 +198,10 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(v1.free_cells().length(), 15);
     let settings = js_sys::Array::from(&learner_settings());
     let names: Vec<String> = settings.iter().map(|s| get(&s, "name").as_string().unwrap()).collect();
-    assert_eq!(names, ["paper-literal", "recommended"]);
+    assert_eq!(names, ["paper-literal", "recommended", "recommended-v2"]);
+    assert_eq!(get(&settings.get(1), "share").as_string().as_deref(), Some("spatial"));
+    assert_eq!(get(&settings.get(1), "share_across_completion").as_bool(), Some(false));
+    assert_eq!(get(&settings.get(2), "share").as_string().as_deref(), Some("off"));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(0), "crystallise").is_null());
     assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
@@ -210,7 +213,8 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     learner["crystallise"] =
         serde_json::from_str(&js_sys::JSON::stringify(&rule).unwrap().as_string().unwrap()).unwrap();
     v1.set_learner(&learner.to_string()).unwrap();
-    assert_eq!(v1.setting().as_deref(), Some("recommended"));
+    // Diameter and crystallisation without sharing: version 2's defaults.
+    assert_eq!(v1.setting().as_deref(), Some("recommended-v2"));
     let now: serde_json::Value = serde_json::from_str(&v1.config_json()).unwrap();
     assert_eq!(now["version"], 2);
     let back: serde_json::Value = serde_json::from_str(&decode_link(&v1.link()).unwrap()).unwrap();
