@@ -170,22 +170,42 @@ fn a_skill_on_the_stack_learns_a_primitive_step_with_the_choices_it_will_have() 
 /// 1×3, animat in 0. The top level calls A = "position 2", which calls
 /// B = "position 1"; B stays once, then steps Right into cell 1 and ends
 /// there after K = 2 steps, returning to A (tests/nested.rs `child_call`).
+/// Returns A, B, C = "blue floor" (whose largest entry in 1 is 0.75) and
+/// the tables before B's last step.
+fn child_call(t: &mut Tiny) -> (Choice, Choice, Choice, Vec<f64>) {
+    let (a, b, c) = (go(2), go(1), floor(Floor::Blue));
+    t.set_q(a, 0, b, 2.0);
+    t.set_q(b, 0, STAY, 1.0);
+    t.set_q(b, 0, RIGHT, 0.5);
+    t.set_q(a, 1, RIGHT, 0.75);
+    t.set_q(a, 1, b, 5.0);
+    t.set_q(c, 1, UP, 0.75);
+    t.n.runtime.forced_top = Some(a);
+    t.step(0, 0);
+    let before = t.n.tables.q.clone();
+    t.step(0, 1);
+    assert_eq!(t.stack(), [a], "B ended in its feature");
+    (a, b, c, before)
+}
+
+/// The top level calls B = "position 2", which goes Right twice, 0 → 1 → 2
+/// (passing cell 1, the feature of "position 1"), and ends there.
+fn right_twice(t: &mut Tiny) -> Choice {
+    let b = go(2);
+    t.set_q(b, 0, RIGHT, 1.0);
+    t.set_q(b, 1, RIGHT, 1.0);
+    t.n.runtime.forced_top = Some(b);
+    t.step(0, 1);
+    t.step(1, 2);
+    assert!(t.stack().is_empty());
+    b
+}
+
 #[test]
 fn a_returning_child_updates_the_skills_off_the_stack_and_not_its_chooser_twice() {
     for share in [Share::Returns, Share::All] {
         let mut t = tiny(params(share));
-        let (a, b, c) = (go(2), go(1), floor(Floor::Blue));
-        t.set_q(a, 0, b, 2.0);
-        t.set_q(b, 0, STAY, 1.0);
-        t.set_q(b, 0, RIGHT, 0.5);
-        t.set_q(a, 1, RIGHT, 0.75);
-        t.set_q(a, 1, b, 5.0);
-        t.set_q(c, 1, UP, 0.75); // C's largest available entry in 1
-        t.n.runtime.forced_top = Some(a);
-        t.step(0, 0);
-        let q1 = t.n.tables.q.clone();
-        t.step(0, 1);
-        assert_eq!(t.stack(), [a], "{share:?}: B ended in its feature");
+        let (a, b, c, q1) = child_call(&mut t);
         // B's run (tests/nested.rs): Σ r_TOTAL = −3.5, discounted −3 + 0.5·(−0.5) = −3.25.
         // A, B's chooser, learns it once, exactly as without sharing: −0.78125.
         assert_eq!(t.q(a, 0, b), -0.78125, "{share:?}");
@@ -211,16 +231,8 @@ fn a_returning_child_updates_the_skills_off_the_stack_and_not_its_chooser_twice(
 
 #[test]
 fn a_run_that_passed_another_skills_feature_is_not_experience_for_it() {
-    // The top level calls B = "position 2"; it goes Right twice, 0 → 1 → 2,
-    // passing cell 1, the feature of "position 1".
     let mut t = tiny(params(Share::Returns));
-    let b = go(2);
-    t.set_q(b, 0, RIGHT, 1.0);
-    t.set_q(b, 1, RIGHT, 1.0);
-    t.n.runtime.forced_top = Some(b);
-    t.step(0, 1);
-    t.step(1, 2);
-    assert!(t.stack().is_empty());
+    let b = right_twice(&mut t);
     // B's decisions: Right into 1: 0.5 − 1 − 1 = −1.5; Right into 2: −1 + 0 − 1 = −2
     //   (its feature): discounted −1.5 + 0.5·(−2) = −2.5, K = 2.
     // "blue floor" (and the other never-holding skills): R = −2.5 + 0.5·(−1) = −3,
@@ -301,17 +313,7 @@ fn a_run_that_ends_on_or_passes_a_completion_is_shared_only_when_sharing_crosses
         // "position 1"; B stays once, then steps Right into cell 1, its
         // feature, completing the task (the run of the returns test above).
         let mut t = completing(Share::Returns, across);
-        let (a, b, c) = (go(2), go(1), floor(Floor::Blue));
-        t.set_q(a, 0, b, 2.0);
-        t.set_q(b, 0, STAY, 1.0);
-        t.set_q(b, 0, RIGHT, 0.5);
-        t.set_q(a, 1, RIGHT, 0.75);
-        t.set_q(a, 1, b, 5.0);
-        t.set_q(c, 1, UP, 0.75);
-        t.n.runtime.forced_top = Some(a);
-        t.step(0, 0);
-        t.step(0, 1);
-        assert_eq!(t.stack(), [a]);
+        let (a, b, c, _) = child_call(&mut t);
         // A learns B's run as its own decision either way: −0.78125.
         assert_eq!(t.q(a, 0, b), -0.78125, "across {across}");
         // "blue floor" off the stack: −1.78125 when shared (the returns test), else untouched.
@@ -320,13 +322,7 @@ fn a_run_that_ends_on_or_passes_a_completion_is_shared_only_when_sharing_crosses
         // Passes it: the top level calls B = "position 2", which goes Right
         // twice, 0 → 1 (completing the task) → 2, its feature.
         let mut t = completing(Share::Returns, across);
-        let b = go(2);
-        t.set_q(b, 0, RIGHT, 1.0);
-        t.set_q(b, 1, RIGHT, 1.0);
-        t.n.runtime.forced_top = Some(b);
-        t.step(0, 1);
-        t.step(1, 2);
-        assert!(t.stack().is_empty());
+        let b = right_twice(&mut t);
         // Shared, the never-holding skills get −1.5 (the run-past-a-feature
         // test above); a run during which the task was completed, not at all.
         for f in never() {
