@@ -35,10 +35,12 @@ test('no view imports pkg/, touches the handle or dispatches the experiment\'s e
   ], []);
 });
 
-test('outside the views, only experiment.js uses the handle and the package (main.js its init)', () => {
+test('outside the views, only experiment.js uses the handle and the package (main.js its init, engineModule.js the compiled module)', () => {
   const initOnly = (name, line) => name === 'main.js' && /^import init from ['"]\.\.\/pkg\/nestedq\.js['"];$/.test(line.trim());
+  // engineModule.js compiles the engine's .wasm for the page and the Seeds workers: no handle, no glue.
+  const compileOnly = (name, line) => name === 'engineModule.js' && /new URL\('\.\.\/pkg\/nestedq_bg\.wasm', import\.meta\.url\)/.test(line);
   assert.deepEqual([
-    ...offending(JS, PKG, (name, line) => name === 'experiment.js' || initOnly(name, line)).map((f) => `imports pkg/: ${f}`),
+    ...offending(JS, PKG, (name, line) => name === 'experiment.js' || initOnly(name, line) || compileOnly(name, line)).map((f) => `imports pkg/: ${f}`),
     ...offending(JS, HANDLE, (name) => name === 'experiment.js').map((f) => `uses the handle: ${f}`),
     ...offending(JS, DISPATCH).map((f) => `dispatches on the experiment: ${f}`),
   ], []);
