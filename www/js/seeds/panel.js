@@ -34,7 +34,7 @@ export class SeedsPanel {
    * `report` runs a function showing its error; `engine`: the page's compiled
    * engine module, for the workers; `views` (set later) are re-rendered on every change.
    */
-  constructor(root, { experiment, report, engine = null }) {
+  constructor(root, { experiment, report, engine }) {
     this.exp = experiment;
     this.engine = engine;
     this.report = report;

@@ -14,11 +14,10 @@ export class SeedPool extends EventTarget {
   /**
    * `link`: the experiment (engine link, no page parameters); `seeds`: the
    * seeds s…s+N−1 (the index of each is its place in the list); `workers`:
-   * how many run at once; `module`: the compiled engine for the workers
-   * (null: the first worker compiles it and posts it back for the others);
+   * how many run at once; `module`: the compiled engine for the workers;
    * `failSeed`: a seed made to fail (test hook).
    */
-  constructor({ link, seeds, workers, module = null, failSeed = null }) {
+  constructor({ link, seeds, workers, module, failSeed = null }) {
     super();
     this.link = link;
     this.workers = Math.max(1, Math.min(workers, seeds.length));
@@ -41,9 +40,7 @@ export class SeedPool extends EventTarget {
     const worker = new Worker(WORKER_URL, { type: 'module' });
     worker.onmessage = ({ data }) => {
       const current = worker.seedState;
-      if (data.type === 'module') {
-        this.module ??= data.module;
-      } else if (data.type === 'progress') {
+      if (data.type === 'progress') {
         current.steps = data.steps;
         current.total = data.total;
         this.emit('progress', current);

@@ -5,16 +5,14 @@
 // run. The pool may send it the next seed of the same run (the same world,
 // so the instance's memory, which only grows, stays one seed's) and
 // terminates it when the run is over or its seed failed.
-// The compiled engine (a WebAssembly.Module) is shared: the page's own
-// (../engineModule.js) comes in the message; a worker given none compiles it
-// and posts it back ({ type: 'module' }) for the later ones.
+// The compiled engine (a WebAssembly.Module, the page's own:
+// ../engineModule.js) comes in the message, so no worker compiles it.
 // In: { link, index, of, module, slice, fail }. Out: { type: 'progress', steps,
 // total } …, then { type: 'row', row, memory } (memory: the instance's bytes,
 // which only grow, so its peak) or { type: 'error', message }.
 // `fail` is the test-only way to make a worker fail: honoured only when the
 // engine was built with its test hooks (SeedRun.forcePanic), never in site/.
 import init, { SeedRun, lastPanic } from '../../pkg/nestedq.js';
-import { compileEngine } from '../engineModule.js';
 
 /** Steps between two progress messages. */
 const SLICE = 50_000;
@@ -22,19 +20,12 @@ const SLICE = 50_000;
 /** This worker's engine instance, made by its first seed and kept for the next ones. */
 let instance = null;
 
-/** Instantiates the engine from the pool's compiled module, or compiles it and posts it to the pool. */
-async function start(module) {
-  const compiled = module ?? await compileEngine();
-  if (module === null) self.postMessage({ type: 'module', module: compiled });
-  return init({ module_or_path: compiled });
-}
-
 self.onmessage = async ({ data }) => {
-  const { link, index, of, module = null, slice = SLICE, fail = false } = data;
+  const { link, index, of, module, slice = SLICE, fail = false } = data;
   let run = null;
   let wasm = null;
   try {
-    wasm = instance ??= await start(module);
+    wasm = instance ??= await init({ module_or_path: module });
     run = new SeedRun(link, index, of);
     const total = run.total();
     self.postMessage({ type: 'progress', steps: 0, total });
