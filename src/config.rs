@@ -547,12 +547,12 @@ impl Config {
             }
             Some(v) => v.as_u64(),
         };
-        if version.is_some_and(|v| v >= 2)
+        if let Some(v) = version.filter(|&v| v >= 2)
             && let Some(doc) = tree.as_object_mut()
         {
             let learner = doc.entry("learner").or_insert_with(|| serde_json::json!({}));
-            let defaults =
-                LearnerConfig::defaults_for(version.map_or(CONFIG_VERSION, |v| u32::try_from(v).unwrap_or(u32::MAX)));
+            // A version past this build's is refused by `validate` below.
+            let defaults = LearnerConfig::defaults_for(u32::try_from(v).unwrap_or(u32::MAX));
             if let (Some(given), serde_json::Value::Object(defaults)) =
                 (learner.as_object_mut(), serde_json::to_value(defaults).expect("serialises"))
             {
@@ -578,17 +578,18 @@ impl Config {
         }
     }
 
-    /// Every field present, version-2 ones too (at their paper values when
-    /// unset), so [`Config::with_setting`] can address each of them.
+    /// The tree with every learner field left out at the paper's value
+    /// written out where its version's default ([`LearnerConfig::defaults_for`],
+    /// which serialises exactly the fields it sets off the paper's value) would
+    /// read otherwise, and with `world.walls`.
     fn full_tree(&self) -> serde_json::Value {
         let mut tree = serde_json::to_value(self).expect("a Config always serialises");
+        let defaults = serde_json::to_value(LearnerConfig::defaults_for(self.version)).expect("serialises");
         if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
-            learner.entry("initial_q").or_insert(serde_json::json!("zero"));
-            learner.entry("crystallise").or_insert(serde_json::Value::Null);
-            if self.version >= 3 {
-                // Left out, these would mean version 3's defaults (sharing on).
-                learner.entry("share").or_insert(serde_json::json!("off"));
-                learner.entry("share_across_completion").or_insert(serde_json::json!(true));
+            for (field, paper) in paper_values() {
+                if defaults.get(field).is_some() {
+                    learner.entry(field).or_insert(paper);
+                }
             }
         }
         if let Some(world) = tree.get_mut("world").and_then(|w| w.as_object_mut()) {
@@ -632,12 +633,11 @@ impl Config {
         let value: serde_json::Value =
             serde_json::from_str(value).map_err(|e| ConfigError::new(path, format!("not a JSON value: {e}")))?;
         let mut tree = self.full_tree();
-        // Options that a document leaves out when off (so documents written
-        // before them read the same) can be set too.
+        // Every field a document leaves out at the paper's value can be set too.
         if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
-            learner.entry("share").or_insert(serde_json::json!("off"));
-            learner.entry("stratify").or_insert(serde_json::Value::Null);
-            learner.entry("share_across_completion").or_insert(serde_json::json!(true));
+            for (field, paper) in paper_values() {
+                learner.entry(field).or_insert(paper);
+            }
         }
         let mut slot = &mut tree;
         for part in path.split('.') {
@@ -658,6 +658,18 @@ impl Config {
     pub fn to_json_compact(&self) -> String {
         self.to_document().to_string()
     }
+}
+
+/// The learner fields that serialise only off the paper's value
+/// (`skip_serializing_if`), each with the paper's value as a document writes it.
+fn paper_values() -> [(&'static str, serde_json::Value); 5] {
+    [
+        ("initial_q", serde_json::json!("zero")),
+        ("crystallise", serde_json::Value::Null),
+        ("share", serde_json::json!("off")),
+        ("stratify", serde_json::Value::Null),
+        ("share_across_completion", serde_json::json!(true)),
+    ]
 }
 
 /// A rule conditioned on a wall's position could never fire.
