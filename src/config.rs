@@ -660,6 +660,13 @@ impl Config {
     }
 }
 
+/// Whether `name` is a learner field (`eta_q`, `share`, …), those written
+/// only off the paper's value ([`paper_values`]) included.
+pub fn is_learner_field(name: &str) -> bool {
+    let written = serde_json::to_value(LearnerConfig::paper_literal()).expect("learner settings serialise");
+    written.get(name).is_some() || paper_values().iter().any(|(field, _)| *field == name)
+}
+
 /// The learner fields that serialise only off the paper's value
 /// (`skip_serializing_if`), each with the paper's value as a document writes it.
 fn paper_values() -> [(&'static str, serde_json::Value); 5] {

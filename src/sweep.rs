@@ -12,7 +12,7 @@ use serde::Serialize;
 use serde_json::Value;
 
 use crate::choices::Choice;
-use crate::config::{Config, LearnerConfig, MAX_SEED};
+use crate::config::{Config, MAX_SEED};
 use crate::error::ConfigError;
 use crate::experiments::aggregate::Spread;
 use crate::shapes::{self, TraceShape};
@@ -32,14 +32,11 @@ pub struct Axis {
 /// (`eta_q` → `learner.eta_q`, `initial_q`, `share` and `stratify` too);
 /// anything else must be a full path.
 pub fn expand_path(name: &str) -> String {
-    // Every learner field, the ones written only when on included.
-    let every = LearnerConfig {
-        share: crate::config::Share::All,
-        stratify: Some(crate::config::Stratify::default()),
-        ..LearnerConfig::recommended()
-    };
-    let learner = serde_json::to_value(every).expect("learner settings serialise");
-    if !name.contains('.') && learner.get(name).is_some() { format!("learner.{name}") } else { name.to_string() }
+    if !name.contains('.') && crate::config::is_learner_field(name) {
+        format!("learner.{name}")
+    } else {
+        name.to_string()
+    }
 }
 
 /// A value as given on the command line: JSON if it parses (`0.05`, `true`,
@@ -609,6 +606,16 @@ mod tests {
         let a = parse_axis(r#"stratify={"window":20,"reach":0.9,"keep":0.5},null"#, &base).unwrap();
         assert_eq!(a.values, [serde_json::json!({"window": 20, "reach": 0.9, "keep": 0.5}), Value::Null]);
         assert_eq!(split_values(r#""a,b",[1,2],{"k":"}"},3"#), [r#""a,b""#, "[1,2]", r#"{"k":"}"}"#, "3"]);
+    }
+
+    #[test]
+    fn every_learner_field_may_be_named_alone_and_nothing_else_is_expanded() {
+        for field in ["eta_q", "kappa", "initial_q", "crystallise", "share", "stratify", "share_across_completion"] {
+            assert_eq!(expand_path(field), format!("learner.{field}"));
+        }
+        assert_eq!(expand_path("seed"), "seed", "not a learner field");
+        assert_eq!(expand_path("walls"), "walls", "a world field needs its full path");
+        assert_eq!(expand_path("world.walls"), "world.walls");
     }
 
     fn line(index: u64, eta: f64, greedy: f64) -> Value {
