@@ -11,6 +11,11 @@ pub const PRIMITIVES: usize = Action::COUNT;
 /// A choice index u: `< PRIMITIVES` is a primitive, otherwise skill `u − PRIMITIVES`.
 pub type Choice = usize;
 
+/// The find-panel skills, blue floor and green floor: Q9 and Q10 in every
+/// world (the light and floor features come before the cells).
+pub const FIND_BLUE: Choice = PRIMITIVES + 4;
+pub const FIND_GREEN: Choice = PRIMITIVES + 5;
+
 pub fn choice_count(layout: Layout) -> usize {
     PRIMITIVES + layout.features()
 }

@@ -102,9 +102,9 @@ impl Observer for TraceRecorder {
 /// The light a trace of `top` runs under by default: for a floor-colour skill
 /// the light of that colour (the task it serves), else the first light.
 pub fn default_light_index(world: &World, top: Choice) -> usize {
-    let wanted = match top.checked_sub(PRIMITIVES) {
-        Some(4) => Some(Light::Blue),
-        Some(5) => Some(Light::Green),
+    let wanted = match top {
+        choices::FIND_BLUE => Some(Light::Blue),
+        choices::FIND_GREEN => Some(Light::Green),
         _ => None,
     };
     wanted.and_then(|w| world.config().light_index(w)).unwrap_or(0)

@@ -104,14 +104,20 @@ pub struct ShapeCount {
 }
 
 /// The shapes of each trace over seeds: one entry per trace ("Q9 World1",
-/// in order of name), its shapes most common first (ties: by sequence, then
+/// in the order the traces first occur: Q9 before Q10, World1 before
+/// World2), its shapes most common first (ties: by sequence, then
 /// reached before not). `runs` gives each seed's shapes ([`of_run`]).
 pub fn count<'a>(runs: impl IntoIterator<Item = &'a [TraceShape]>) -> Vec<(String, Vec<ShapeCount>)> {
     type Key = (String, bool, Option<PaperShape>);
-    let mut by: BTreeMap<String, BTreeMap<Key, usize>> = BTreeMap::new();
+    // Traces in the order they first occur (Q9 before Q10, World1 before World2).
+    let mut by: Vec<(String, BTreeMap<Key, usize>)> = Vec::new();
     for shapes in runs {
         for t in shapes {
-            *by.entry(t.trace.clone()).or_default().entry((t.sequence.clone(), t.reached, t.paper)).or_default() += 1;
+            let i = by.iter().position(|(name, _)| *name == t.trace).unwrap_or_else(|| {
+                by.push((t.trace.clone(), BTreeMap::new()));
+                by.len() - 1
+            });
+            *by[i].1.entry((t.sequence.clone(), t.reached, t.paper)).or_default() += 1;
         }
     }
     by.into_iter()
@@ -168,6 +174,13 @@ mod tests {
             t[0].1.iter().map(|c| (c.sequence.as_str(), c.reached, c.seeds)).collect::<Vec<_>>(),
             [("Q11 Q25", true, 2), ("Q11", false, 1)]
         );
+        // Traces keep the order they occur in: Q9 before Q10, not by name.
+        let run = [
+            of_trace(&trace(9, "World1", 8, true, &[11, 25]), false),
+            of_trace(&trace(10, "World1", 3, true, &[11]), false),
+        ];
+        let names: Vec<String> = count([&run[..]]).into_iter().map(|(name, _)| name).collect();
+        assert_eq!(names, ["Q9 World1", "Q10 World1"]);
         // A shape round-trips through JSON (the page sends its rows' shapes back).
         let json = serde_json::to_string(&a).unwrap();
         assert_eq!(serde_json::from_str::<Vec<TraceShape>>(&json).unwrap(), a);

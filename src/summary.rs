@@ -149,7 +149,7 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
                 BottomUp { values, argmax }
             };
             let mut traces = Vec::new();
-            for top in [9, 10].into_iter().filter(|&t| t < n.model.choices) {
+            for top in [choices::FIND_BLUE, choices::FIND_GREEN].into_iter().filter(|&t| t < n.model.choices) {
                 for c in 0..world.config().configurations.len() {
                     let light = default_light_index(world, top);
                     let t = inspect::trace(n, world, sim.rules(), top, c, world.config().start, light)

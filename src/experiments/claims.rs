@@ -21,8 +21,7 @@ use crate::world::Light;
 // The paper's choice numbers.
 
 pub const NO_LIGHT: Choice = 5;
-pub const FIND_BLUE: Choice = 9;
-pub const FIND_GREEN: Choice = 10;
+pub use crate::choices::{FIND_BLUE, FIND_GREEN};
 pub const POSITION_0: Choice = 11;
 pub const POSITION_4: Choice = 15;
 pub const POSITION_9: Choice = 20;
