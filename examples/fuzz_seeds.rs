@@ -7,7 +7,7 @@
 use std::fs;
 use std::path::Path;
 
-use nestedq::config::{Crystallise, InitialQ, LearnerConfig, Share, Stratify};
+use nestedq::config::{AcrossCompletion, Crystallise, InitialQ, LearnerConfig, Share, Stratify};
 use nestedq::snapshot::Snapshot;
 use nestedq::world::{Colour, Configuration, Panel, WorldConfig};
 use nestedq::{Simulation, link, presets};
@@ -61,23 +61,23 @@ fn main() -> std::io::Result<()> {
     };
     let mut sim = Simulation::new(&config).expect("a valid configuration");
     sim.run(150);
-    fs::write(out.join("snapshot").join("nested-v2"), Snapshot::new(sim, None).to_json())?;
-    fs::write(out.join("config").join("walls-v2"), config.to_json())?;
-    fs::write(out.join("link").join("walls-v2"), link::encode(&config))?;
+    fs::write(out.join("snapshot").join("nested-recommended"), Snapshot::new(sim, None).to_json())?;
+    fs::write(out.join("config").join("walls"), config.to_json())?;
+    fs::write(out.join("link").join("walls"), link::encode(&config))?;
     // The same with shared experience and stratification (a short window, so
     // some skill is judged), whose state the snapshot also carries.
     config.learner = LearnerConfig {
         share: Share::All,
         stratify: Some(Stratify { window: 2, ..Stratify::default() }),
-        share_across_completion: false,
+        share_across_completion: AcrossCompletion::Terminal,
         ..config.learner.clone()
     };
     let mut sim = Simulation::new(&config).expect("a valid configuration");
     sim.run(150);
     let text = Snapshot::new(sim, None).to_json();
     Snapshot::from_json(&text).expect("the seed snapshot loads: the fuzzer starts from a valid input");
-    fs::write(out.join("snapshot").join("share-stratify-v2"), text)?;
-    fs::write(out.join("link").join("share-stratify-v2"), link::encode(&config))?;
+    fs::write(out.join("snapshot").join("share-stratify"), text)?;
+    fs::write(out.join("link").join("share-stratify"), link::encode(&config))?;
     fs::write(out.join("link").join("v1"), include_str!("../tests/fixtures/v1/eq16-seed7.link"))?;
     println!("seeds written under {}", out.display());
     Ok(())

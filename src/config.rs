@@ -16,9 +16,13 @@ use crate::world::WorldConfig;
 /// document that leaves a learner field out gets
 /// [`LearnerConfig::recommended_v2`]'s value; version 3 has the same fields,
 /// and a version-3 document that leaves one out gets
-/// [`LearnerConfig::recommended`]'s (shared experience on). Each version's
-/// defaults stay what they were, so every document replays as it did.
-pub const CONFIG_VERSION: u32 = 3;
+/// [`LearnerConfig::recommended_v3`]'s (shared experience on); version 4
+/// adds the value `"terminal"` of `learner.share_across_completion`, and
+/// a version-4 document that leaves a learner field out gets
+/// [`LearnerConfig::recommended`]'s (completing experience shared with the
+/// skills it ends). Each version's defaults stay what they were, so every
+/// document replays as it did.
+pub const CONFIG_VERSION: u32 = 4;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -134,20 +138,80 @@ pub struct LearnerConfig {
     pub stratify: Option<Stratify>,
     /// Whether shared experience includes a step that completes the task and
     /// a run during which the task was completed (version 2, docs/DESIGN.md
-    /// §8). Such a step carries the task's reward and is followed by the
-    /// completion's jump (the animat put back, the next configuration and
-    /// light drawn); both depend on the configuration, which the state does
-    /// not show, so for the skills that did not take the step it tells of a
-    /// reward and a short cut that exist in one configuration only. `true` (absent):
-    /// shared like any other step, as the option was first built, so every
-    /// document written before it runs as it did; `false`: such experience is
-    /// only the skills' own that took it.
-    #[serde(skip_serializing_if = "is_true")]
-    pub share_across_completion: bool,
+    /// §8). Such a step is followed by the completion's jump (the animat put
+    /// back, the next configuration and light drawn), which depends on the
+    /// configuration the state does not show: a skill that looks past the
+    /// arrival learns of a short cut that exists in one configuration only.
+    /// `true` (absent): shared like any other step, as the option was first
+    /// built, so every document written before it runs as it did; `false`:
+    /// such experience is only the own of the skills that took it;
+    /// `"terminal"` (version 4): a completing step, or a run that ended on the
+    /// completion, is shared with the skills whose feature holds on that
+    /// arrival, which end there and never look past it.
+    #[serde(skip_serializing_if = "AcrossCompletion::is_always")]
+    pub share_across_completion: AcrossCompletion,
 }
 
-fn is_true(b: &bool) -> bool {
-    *b
+/// [`LearnerConfig::share_across_completion`]: `true`, `false` or
+/// `"terminal"` in a document.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AcrossCompletion {
+    /// `true`: completing experience is shared like any other.
+    #[default]
+    Always,
+    /// `"terminal"`: shared only with the skills it ends (their feature
+    /// holds on the completing arrival); a run that passed a completion
+    /// before its last arrival with none.
+    Terminal,
+    /// `false`: not shared at all.
+    Never,
+}
+
+impl AcrossCompletion {
+    fn is_always(&self) -> bool {
+        *self == AcrossCompletion::Always
+    }
+
+    /// The name used on the command line and in the page (the JSON value).
+    pub fn name(self) -> &'static str {
+        match self {
+            AcrossCompletion::Always => "true",
+            AcrossCompletion::Terminal => "terminal",
+            AcrossCompletion::Never => "false",
+        }
+    }
+}
+
+impl Serialize for AcrossCompletion {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            AcrossCompletion::Always => s.serialize_bool(true),
+            AcrossCompletion::Terminal => s.serialize_str("terminal"),
+            AcrossCompletion::Never => s.serialize_bool(false),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for AcrossCompletion {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = AcrossCompletion;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("true, false or \"terminal\"")
+            }
+            fn visit_bool<E: serde::de::Error>(self, v: bool) -> Result<AcrossCompletion, E> {
+                Ok(if v { AcrossCompletion::Always } else { AcrossCompletion::Never })
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<AcrossCompletion, E> {
+                match v {
+                    "terminal" => Ok(AcrossCompletion::Terminal),
+                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
+                }
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// The stratification rule (docs/DESIGN.md §8). After every `window` returns
@@ -204,7 +268,7 @@ impl Share {
 
 /// The named settings of the learner fields beyond the paper (initial_q,
 /// crystallise, share, share_across_completion): the paper's algorithm, the
-/// recommended defaults for larger worlds (version 3), and version 2's.
+/// recommended defaults for larger worlds (version 4), and versions 3's and 2's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Setting {
@@ -212,21 +276,27 @@ pub enum Setting {
     PaperLiteral,
     /// [`LearnerConfig::recommended`]: diameter start values, crystallisation,
     /// shared experience (returns, and steps for the position skills) that
-    /// stops at a completion. The defaults of a version-3 document.
+    /// reaches past a completion only the skills it ends. The defaults of a
+    /// version-4 document.
     Recommended,
+    /// [`LearnerConfig::recommended_v3`]: the same, with completing
+    /// experience not shared at all. The defaults of a version-3 document.
+    RecommendedV3,
     /// [`LearnerConfig::recommended_v2`]: diameter start values,
     /// crystallisation, no sharing. The defaults of a version-2 document.
     RecommendedV2,
 }
 
 impl Setting {
-    pub const ALL: [Setting; 3] = [Setting::PaperLiteral, Setting::Recommended, Setting::RecommendedV2];
+    pub const ALL: [Setting; 4] =
+        [Setting::PaperLiteral, Setting::Recommended, Setting::RecommendedV3, Setting::RecommendedV2];
 
     /// The whole learner of this setting (every other field at its default).
     pub fn learner(self) -> LearnerConfig {
         match self {
             Setting::PaperLiteral => LearnerConfig::paper_literal(),
             Setting::Recommended => LearnerConfig::recommended(),
+            Setting::RecommendedV3 => LearnerConfig::recommended_v3(),
             Setting::RecommendedV2 => LearnerConfig::recommended_v2(),
         }
     }
@@ -249,6 +319,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => "paper-literal",
             Setting::Recommended => "recommended",
+            Setting::RecommendedV3 => "recommended-v3",
             Setting::RecommendedV2 => "recommended-v2",
         }
     }
@@ -383,7 +454,7 @@ impl Default for LearnerConfig {
             crystallise: None,
             share: Share::Off,
             stratify: None,
-            share_across_completion: true,
+            share_across_completion: AcrossCompletion::Always,
         }
     }
 }
@@ -395,10 +466,20 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-3 defaults: version 2's plus shared experience (`spatial`)
-    /// that stops at a completion (measured in README "Learning that scales").
+    /// The version-4 defaults: version 3's, with a completing step or run
+    /// shared with the skills it ends (measured in README "Learning that scales").
     pub fn recommended() -> LearnerConfig {
-        LearnerConfig { share: Share::Spatial, share_across_completion: false, ..LearnerConfig::recommended_v2() }
+        LearnerConfig { share_across_completion: AcrossCompletion::Terminal, ..LearnerConfig::recommended_v3() }
+    }
+
+    /// The version-3 defaults: version 2's plus shared experience (`spatial`)
+    /// that stops at a completion.
+    pub fn recommended_v3() -> LearnerConfig {
+        LearnerConfig {
+            share: Share::Spatial,
+            share_across_completion: AcrossCompletion::Never,
+            ..LearnerConfig::recommended_v2()
+        }
     }
 
     /// The version-2 defaults: the paper's learner with Q starting at the
@@ -416,6 +497,7 @@ impl LearnerConfig {
         match version {
             0 | 1 => LearnerConfig::paper_literal(),
             2 => LearnerConfig::recommended_v2(),
+            3 => LearnerConfig::recommended_v3(),
             _ => LearnerConfig::recommended(),
         }
     }
@@ -505,6 +587,12 @@ impl Config {
             return Err(ConfigError::new(
                 field,
                 format!("needs configuration version 2 (this one is version {})", self.version),
+            ));
+        }
+        if self.version < 4 && self.learner.share_across_completion == AcrossCompletion::Terminal {
+            return Err(ConfigError::new(
+                "learner.share_across_completion",
+                format!("\"terminal\" needs configuration version 4 (this one is version {})", self.version),
             ));
         }
         if let Some(p) = &self.preset
@@ -613,17 +701,27 @@ impl Config {
             ("world.walls", !self.world.walls.is_empty()),
             ("learner.share", self.learner.share != Share::Off),
             ("learner.stratify", self.learner.stratify.is_some()),
-            ("learner.share_across_completion", !self.learner.share_across_completion),
+            ("learner.share_across_completion", self.learner.share_across_completion != AcrossCompletion::Always),
         ]
         .into_iter()
         .find_map(|(field, set)| set.then_some(field))
     }
 
-    /// This configuration, upgraded to version 2 if it sets a version-2
-    /// field (the page's live edits: a version-1 experiment that gains walls
-    /// or a version-2 learner field becomes version 2 instead of invalid).
+    /// This configuration, upgraded to the oldest version that can hold it
+    /// if its own cannot (the page's live edits and the CLI's `--setting`: a
+    /// version-1 experiment that gains walls or a version-2 learner field
+    /// becomes version 2, one that shares completions with the skills they
+    /// end version 4, instead of invalid). Lossless: a version means what
+    /// it did in every later one.
     pub fn upgraded_if_needed(self) -> Config {
-        if self.version_2_field().is_some() { self.upgraded() } else { self }
+        let needs = if self.learner.share_across_completion == AcrossCompletion::Terminal {
+            4
+        } else if self.version_2_field().is_some() {
+            2
+        } else {
+            1
+        };
+        Config { version: self.version.max(needs), ..self }
     }
 
     /// A copy with the value at dotted `path` (`learner.kappa`,

@@ -13,7 +13,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::choices::Choice;
-use crate::config::{Config, Crystallise, InitialQ, LearnerConfig, MAX_SEED, Setting, Share};
+use crate::config::{AcrossCompletion, Config, Crystallise, InitialQ, LearnerConfig, MAX_SEED, Setting, Share};
 use crate::error::{ConfigError, from_json_at};
 use crate::rules::RuleSet;
 use crate::session::Session;
@@ -397,7 +397,8 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
 /// The named learner settings, `[{ name, initial_q, crystallise, share,
 /// share_across_completion }]`: the fields beyond the paper of the paper's
 /// algorithm ("paper-literal"), of the defaults for larger worlds
-/// ("recommended", version 3's) and of version 2's ("recommended-v2").
+/// ("recommended", version 4's) and of versions 3's and 2's
+/// ("recommended-v3", "recommended-v2").
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]
@@ -406,7 +407,7 @@ pub fn learner_settings() -> JsValue {
         initial_q: InitialQ,
         crystallise: Option<Crystallise>,
         share: Share,
-        share_across_completion: bool,
+        share_across_completion: AcrossCompletion,
     }
     let all: Vec<Fields> = Setting::ALL
         .iter()

@@ -33,26 +33,34 @@ fn native_checksums_match_the_constants_the_browser_is_held_to() {
     assert_eq!(nested, EQ16_SEED7_20K, "got {nested:#018x}");
     let flat = checksum("transfer", 3, LearnerKind::Flat, 20_000);
     assert_eq!(flat, FLAT_TRANSFER_SEED3_20K, "got {flat:#018x}");
-    // Version 3 (the preset as this build writes it): walls, diameter start
-    // values, crystallisation, shared experience that stops at a completion.
+    // Version 4 (the preset as this build writes it): walls, diameter start
+    // values, crystallisation, shared experience that reaches past a
+    // completion only the skills it ends.
     let mut c = presets::preset("rooms").unwrap();
     c.seed = 7;
-    assert_eq!(c.version, 3);
-    let mut sim = Simulation::new(&Config::from_json(&c.to_json()).unwrap()).unwrap();
+    assert_eq!(c.version, 4);
+    let rooms = run_20k(&Config::from_json(&c.to_json()).unwrap());
+    assert_eq!(rooms, ROOMS_V4_SEED7_20K, "got {rooms:#018x}");
+    // Versions 3 and 2, as documents leaving their learner out: each
+    // version's recommended learner, exactly as before the next version.
+    for (version, learner, want) in [
+        (3, LearnerConfig::recommended_v3(), ROOMS_V3_SEED7_20K),
+        (2, LearnerConfig::recommended_v2(), ROOMS_SEED7_20K),
+    ] {
+        let mut doc: serde_json::Value = serde_json::from_str(&c.to_json()).unwrap();
+        doc["version"] = version.into();
+        doc.as_object_mut().unwrap().remove("learner");
+        let old = Config::from_json(&doc.to_string()).unwrap();
+        assert_eq!(old.learner, learner, "version {version}");
+        let rooms = run_20k(&old);
+        assert_eq!(rooms, want, "version {version}: got {rooms:#018x}");
+    }
+}
+
+fn run_20k(c: &Config) -> u64 {
+    let mut sim = Simulation::new(c).unwrap();
     sim.run(20_000);
-    let rooms = sim.checksum();
-    assert_eq!(rooms, ROOMS_V3_SEED7_20K, "got {rooms:#018x}");
-    // Version 2, as a version-2 document leaving its learner out: version 2's
-    // recommended learner, exactly as before version 3.
-    let mut doc: serde_json::Value = serde_json::from_str(&c.to_json()).unwrap();
-    doc["version"] = 2.into();
-    doc.as_object_mut().unwrap().remove("learner");
-    let v2 = Config::from_json(&doc.to_string()).unwrap();
-    assert_eq!(v2.learner, nestedq::config::LearnerConfig::recommended_v2());
-    let mut sim = Simulation::new(&v2).unwrap();
-    sim.run(20_000);
-    let rooms = sim.checksum();
-    assert_eq!(rooms, ROOMS_SEED7_20K, "got {rooms:#018x}");
+    sim.checksum()
 }
 
 #[test]

@@ -107,7 +107,7 @@ fn a_config_with_every_option_changed_round_trips_through_json() {
         crystallise: Some(Crystallise { window: 50, improve: 0.5, reopen: 3.0, fade: 0.25 }),
         share: nestedq::config::Share::Returns,
         stratify: Some(nestedq::config::Stratify { window: 7, reach: 0.75, keep: 0.25 }),
-        share_across_completion: false,
+        share_across_completion: nestedq::config::AcrossCompletion::Terminal,
     };
     config.world.walls = vec![2, 19];
     config.phases[0].rules.rules.push(Rule {

@@ -6,8 +6,8 @@
 //! share link decodes to the configuration it encodes.
 
 use nestedq::config::{
-    BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, InitialQ, LearnerConfig, LearnerKind,
-    MAX_INITIAL_Q, Phase, Share, Stratify,
+    AcrossCompletion, BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, InitialQ, LearnerConfig,
+    LearnerKind, MAX_INITIAL_Q, Phase, Share, Stratify,
 };
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
@@ -131,7 +131,11 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 reach,
                 keep: reach * k,
             })),
-            proptest::bool::ANY,
+            prop_oneof![
+                Just(AcrossCompletion::Always),
+                Just(AcrossCompletion::Never),
+                Just(AcrossCompletion::Terminal)
+            ],
         ),
     )
         .prop_map(
@@ -269,7 +273,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         crystallise: Some(Crystallise { window: 2, improve: 100.0, reopen: 0.0, fade: 0.0 }),
         share: Share::All,
         stratify: Some(Stratify { window: 1, reach: 1.0, keep: 0.0 }),
-        share_across_completion: false,
+        share_across_completion: AcrossCompletion::Terminal,
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

@@ -316,18 +316,24 @@ fn version_2_learner_fields_make_a_version_1_experiment_version_2() {
     s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
     assert_eq!(s.config().version, 1);
     assert_eq!(*s.config(), v1);
-    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    s.set_learner(Setting::RecommendedV2.apply(&s.config().learner)).unwrap();
     assert_eq!(s.config().version, 2);
     assert_eq!(twin(&s).config().version, 2, "the twin too");
-    assert_eq!(s.setting(), Some(Setting::Recommended));
+    assert_eq!(s.setting(), Some(Setting::RecommendedV2));
     assert_eq!(s.steps(), 1_000, "live");
     s.config().validate().unwrap();
     let back = Session::from_link(&s.link()).unwrap();
     assert_eq!(back.config().learner, s.config().learner, "the link carries the new learner");
     assert_eq!(back.config().version, 2);
-    // Back to the paper's fields: still version 2, and still a valid link.
+    // Version 4's defaults share completions with the skills they end, a
+    // value version 4 introduced: the experiment becomes version 4.
+    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    assert_eq!((s.config().version, twin(&s).config().version), (4, 4));
+    assert_eq!(s.setting(), Some(Setting::Recommended));
+    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+    // Back to the paper's fields: still version 4, and still a valid link.
     s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
-    assert_eq!(s.config().version, 2);
+    assert_eq!(s.config().version, 4);
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
 }
 

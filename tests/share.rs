@@ -15,7 +15,7 @@ mod row_world;
 use row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
-use nestedq::config::{Config, LearnerConfig, Setting, Share, Stratify};
+use nestedq::config::{AcrossCompletion, Config, LearnerConfig, Setting, Share, Stratify};
 use nestedq::nested::{Nested, RowBest};
 use nestedq::rules::RuleSet;
 use nestedq::select;
@@ -273,18 +273,25 @@ fn a_run_cut_off_because_an_outer_skill_ended_updates_no_other_skill() {
 }
 
 /// The tiny world with arriving in cell 1 completing the task (the animat
-/// stays there: `after_completion` is `stay`), and sharing that stops at a
-/// completion or not.
-fn completing(share: Share, across: bool) -> Tiny {
-    let mut t = tiny(LearnerConfig { share_across_completion: across, ..params(share) });
+/// stays there: `after_completion` is `stay`), and sharing across a
+/// completion as `across` says.
+fn completing(share: Share, across: AcrossCompletion) -> Tiny {
+    completing_with(LearnerConfig { share_across_completion: across, ..params(share) })
+}
+
+fn completing_with(params: LearnerConfig) -> Tiny {
+    let mut t = tiny(params);
     t.rules.rules[0].completes = true;
     t.rules.validate("rules", 3).expect("valid rules");
     t
 }
 
+const ACROSS: [AcrossCompletion; 3] = [AcrossCompletion::Always, AcrossCompletion::Never, AcrossCompletion::Terminal];
+
 #[test]
-fn a_step_that_completes_the_task_is_shared_only_when_sharing_crosses_completions() {
-    for across in [true, false] {
+fn a_step_that_completes_the_task_is_shared_when_sharing_crosses_completions_and_when_terminal_with_the_skills_it_ends()
+{
+    for across in ACROSS {
         let mut t = completing(Share::Primitives, across);
         let a = go(2);
         t.set_q(a, 0, RIGHT, 2.0);
@@ -295,39 +302,83 @@ fn a_step_that_completes_the_task_is_shared_only_when_sharing_crosses_completion
         assert_eq!(t.stack(), [a], "A's feature does not hold in 1: it goes on");
         // A's own decision as in the first test: Q^A(0, Right) = 0.4375.
         let mut want = vec![(t.qi(a, 0, RIGHT), 0.4375)];
-        if across {
-            // Shared as any other step: "position 1" −0.25, the never-holding skills −0.75.
+        if across != AcrossCompletion::Never {
+            // "position 1", whose feature holds on the completing arrival
+            // (terminal for it: the max is 0): −0.25, as any other step.
             want.push((t.qi(go(1), 0, RIGHT), -0.25));
+        }
+        if across == AcrossCompletion::Always {
+            // The never-holding skills, which would look past the completion: −0.75.
             for f in never() {
                 want.push((t.qi(f, 0, RIGHT), -0.75));
             }
         }
-        assert_changes(&format!("across {across}"), &q0, &t.n.tables.q, &want);
+        assert_changes(&format!("across {across:?}"), &q0, &t.n.tables.q, &want);
     }
 }
 
 #[test]
 fn a_run_that_ends_on_or_passes_a_completion_is_shared_only_when_sharing_crosses_completions() {
-    for across in [true, false] {
+    for across in ACROSS {
+        let shared = across == AcrossCompletion::Always;
         // Ends on it: the top level calls A = "position 2", A calls B =
         // "position 1"; B stays once, then steps Right into cell 1, its
         // feature, completing the task (the run of the returns test above).
         let mut t = completing(Share::Returns, across);
         let (a, b, c, _) = child_call(&mut t);
         // A learns B's run as its own decision either way: −0.78125.
-        assert_eq!(t.q(a, 0, b), -0.78125, "across {across}");
-        // "blue floor" off the stack: −1.78125 when shared (the returns test), else untouched.
-        assert_eq!(t.q(c, 0, b), if across { -1.78125 } else { 0.0 }, "across {across}");
+        assert_eq!(t.q(a, 0, b), -0.78125, "across {across:?}");
+        // "blue floor" off the stack: −1.78125 when shared (the returns test),
+        // else untouched — also when terminal: its feature does not hold in 1.
+        assert_eq!(t.q(c, 0, b), if shared { -1.78125 } else { 0.0 }, "across {across:?}");
 
         // Passes it: the top level calls B = "position 2", which goes Right
         // twice, 0 → 1 (completing the task) → 2, its feature.
         let mut t = completing(Share::Returns, across);
         let b = right_twice(&mut t);
         // Shared, the never-holding skills get −1.5 (the run-past-a-feature
-        // test above); a run during which the task was completed, not at all.
+        // test above); a run during which the task was completed, not at all
+        // (when terminal neither: the completion was not its last arrival).
         for f in never() {
-            assert_eq!(t.q(f, 0, b), if across { -1.5 } else { 0.0 }, "across {across}: {f}");
+            assert_eq!(t.q(f, 0, b), if shared { -1.5 } else { 0.0 }, "across {across:?}: {f}");
         }
+    }
+}
+
+#[test]
+fn a_run_that_ends_on_a_completion_is_shared_when_terminal_with_the_skills_whose_feature_holds_there() {
+    for across in ACROSS {
+        // The top level calls C = "blue floor", which may take one step
+        // (max_skill_steps 1): Right, 0 → 1, completing the task; C ends by its
+        // cap, its own rule, so its run is shared.
+        let mut t = completing_with(LearnerConfig {
+            max_skill_steps: 1,
+            share_across_completion: across,
+            ..params(Share::Returns)
+        });
+        let c = floor(Floor::Blue);
+        t.set_q(c, 0, RIGHT, 1.0);
+        t.n.runtime.forced_top = Some(c);
+        let q0 = t.n.tables.q.clone();
+        t.step(0, 1);
+        assert!(t.stack().is_empty());
+        // C's own decision: r_TOTAL = 0.5 − 1 − 1 = −1.5, max_u Q^C(1, u) = 0:
+        //   e_Q = −1.5 − 1, Q^C(0, Right) = 1 − 1.25 = −0.25.
+        let mut want = vec![(t.qi(c, 0, RIGHT), -0.25)];
+        if across != AcrossCompletion::Never {
+            // "position 1" holds on the completing arrival: R = r_LOW −1.5 and
+            //   r_FEAT 0, terminal: Q^{pos 1}(0, C) = 0.5·(−1.5) = −0.75.
+            want.push((t.qi(go(1), 0, c), -0.75));
+        }
+        if across == AcrossCompletion::Always {
+            // "position 2" and the other never-holding skills look past it:
+            //   R = −1.5 − 1 = −2.5, max 0: Q = −1.25.
+            want.push((t.qi(go(2), 0, c), -1.25));
+            for f in never().into_iter().filter(|&f| f != c) {
+                want.push((t.qi(f, 0, c), -1.25));
+            }
+        }
+        assert_changes(&format!("across {across:?}"), &q0, &t.n.tables.q, &want);
     }
 }
 
@@ -457,12 +508,12 @@ fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field
     let phases = r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#;
     // Absent: true, as sharing was first built, and a document at true does not name it.
     let c = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "spatial"}}, {phases}}}"#)).unwrap();
-    assert!(c.learner.share_across_completion);
+    assert_eq!(c.learner.share_across_completion, AcrossCompletion::Always);
     assert!(!c.to_json().contains("share_across_completion"));
     let off =
         format!(r#"{{"version": 2, "learner": {{"share": "spatial", "share_across_completion": false}}, {phases}}}"#);
     let c = Config::from_json(&off).unwrap();
-    assert!(!c.learner.share_across_completion);
+    assert_eq!(c.learner.share_across_completion, AcrossCompletion::Never);
     assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "round trip");
     let e =
         Config::from_json(&off.replace(r#""version": 2"#, r#""version": 1"#).replace(r#""share": "spatial", "#, ""))
@@ -472,13 +523,21 @@ fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field
     assert!(e.to_string().contains("learner.share_across_completion"), "{e}");
     // `--set` and the named settings.
     let base = presets::preset("rooms").unwrap();
-    assert!(!base.with_setting("learner.share_across_completion", "false").unwrap().learner.share_across_completion);
+    let set =
+        |v: &str| base.with_setting("learner.share_across_completion", v).unwrap().learner.share_across_completion;
+    assert_eq!(set("false"), AcrossCompletion::Never);
+    assert_eq!(set(r#""terminal""#), AcrossCompletion::Terminal);
     let v2 = LearnerConfig::recommended_v2();
-    assert!(!Setting::Recommended.apply(&v2).share_across_completion, "version 3's defaults stop at a completion");
-    assert!(Setting::RecommendedV2.apply(&LearnerConfig::recommended()).share_across_completion);
+    let across = |s: Setting| s.apply(&v2).share_across_completion;
+    assert_eq!(across(Setting::Recommended), AcrossCompletion::Terminal, "version 4's share with the skills it ends");
+    assert_eq!(across(Setting::RecommendedV3), AcrossCompletion::Never, "version 3's stop at a completion");
+    assert_eq!(
+        Setting::RecommendedV2.apply(&LearnerConfig::recommended()).share_across_completion,
+        AcrossCompletion::Always
+    );
     // A version-3 document leaving both out gets them from version 3's defaults.
     let c = Config::from_json(&format!(r#"{{"version": 3, {phases}}}"#)).unwrap();
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, false));
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Never));
 }
 
 #[test]

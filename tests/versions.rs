@@ -2,7 +2,7 @@
 //! bit (tests/fixtures/v1/, written by the engine before version 2), and a
 //! version-2 document fills what it leaves out with the recommended learner.
 
-use nestedq::config::{CONFIG_VERSION, Config, InitialQ, LearnerConfig, Setting, Share};
+use nestedq::config::{AcrossCompletion, CONFIG_VERSION, Config, InitialQ, LearnerConfig, Setting, Share};
 use nestedq::snapshot::Snapshot;
 use nestedq::{Simulation, link, presets};
 
@@ -56,16 +56,61 @@ fn a_version_2_document_that_leaves_a_learner_field_out_gets_version_2s_recommen
 #[test]
 fn a_version_3_document_that_leaves_a_learner_field_out_gets_version_3s_recommended_value() {
     let c = Config::from_json(&format!(r#"{{"version": 3, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, false));
+    assert_eq!(c.learner, LearnerConfig::recommended_v3());
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Never));
     assert_eq!(c.learner.initial_q, InitialQ::Diameter);
     assert_eq!(c.learner.crystallise, LearnerConfig::recommended_v2().crystallise);
     // Only what is left out: a field given keeps its value.
     let c = Config::from_json(&format!(r#"{{"version": 3, "learner": {{"share": "off"}}, {}}}"#, phases())).unwrap();
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Off, false));
-    let e = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap_err();
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Off, AcrossCompletion::Never));
+}
+
+#[test]
+fn a_version_4_document_that_leaves_a_learner_field_out_gets_version_4s_recommended_value() {
+    let c = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Terminal));
+    assert_eq!(
+        LearnerConfig { share_across_completion: AcrossCompletion::Never, ..c.learner },
+        LearnerConfig::recommended_v3()
+    );
+    for (json, value) in [
+        ("true", AcrossCompletion::Always),
+        ("false", AcrossCompletion::Never),
+        (r#""terminal""#, AcrossCompletion::Terminal),
+    ] {
+        let text = format!(r#"{{"version": 4, "learner": {{"share_across_completion": {json}}}, {}}}"#, phases());
+        let c = Config::from_json(&text).unwrap();
+        assert_eq!(c.learner.share_across_completion, value, "{json}");
+        assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "{json} reads back the same");
+    }
+    // "terminal" is version 4's: an older document naming it is refused, by name.
+    for version in [2, 3] {
+        let text =
+            format!(r#"{{"version": {version}, "learner": {{"share_across_completion": "terminal"}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.share_across_completion", "{e:?}");
+        assert!(e.message.contains("version 4"), "{e:?}");
+    }
+    let text = format!(r#"{{"version": 4, "learner": {{"share_across_completion": "sometimes"}}, {}}}"#, phases());
+    let e = Config::from_json(&text).unwrap_err();
+    assert_eq!(e.field, "learner.share_across_completion", "{e:?}");
+    assert!(e.message.contains(r#"true, false or "terminal""#), "{e:?}");
+    let e = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap_err();
     assert_eq!(e.field, "version");
-    assert!(e.message.contains("1 to 3") && e.message.contains("newer"), "{e:?}");
+    assert!(e.message.contains("1 to 4") && e.message.contains("newer"), "{e:?}");
+}
+
+#[test]
+fn a_live_edit_to_terminal_sharing_upgrades_an_older_experiment_to_version_4() {
+    let c = Config::from_json(&format!(r#"{{"version": 3, {}}}"#, phases())).unwrap();
+    let terminal = LearnerConfig { share_across_completion: AcrossCompletion::Terminal, ..c.learner.clone() };
+    let up = Config { learner: terminal, ..c.clone() }.upgraded_if_needed();
+    assert_eq!(up.version, 4);
+    assert!(up.validate().is_ok());
+    // Nothing else about it changes, and an edit that needs no new version keeps the old one.
+    assert_eq!(Config { version: 3, ..up.clone() }.learner, up.learner);
+    assert_eq!(c.clone().upgraded_if_needed().version, 3);
 }
 
 #[test]
@@ -84,11 +129,11 @@ fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
 }
 
 #[test]
-fn a_configuration_is_written_as_version_3_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_configuration_is_written_as_version_4_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
     assert_eq!(c.version, CONFIG_VERSION);
     let text = c.to_json();
-    assert!(text.contains(r#""version": 3"#), "{text}");
+    assert!(text.contains(r#""version": 4"#), "{text}");
     assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
     // The paper's learner does not share: said, since left out it would.
     assert!(text.contains(r#""share": "off""#) && text.contains(r#""share_across_completion": true"#), "{text}");
@@ -101,6 +146,11 @@ fn a_configuration_is_written_as_version_3_with_every_learner_field_so_it_reads_
     assert!(text.contains(r#""version": 2"#) && !text.contains("share"), "{text}");
     assert_eq!(Config::from_json(&text).unwrap(), v2);
     assert_eq!(link::decode(&link::encode(&v2)).unwrap(), v2);
+    // A version-3 configuration names its sharing as version 3 wrote it.
+    let v3 = Config { version: 3, learner: LearnerConfig::recommended_v3(), ..c.clone() };
+    let text = v3.to_json();
+    assert!(text.contains(r#""version": 3"#) && text.contains(r#""share_across_completion": false"#), "{text}");
+    assert_eq!(Config::from_json(&text).unwrap(), v3);
 }
 
 #[test]

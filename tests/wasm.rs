@@ -46,14 +46,16 @@ fn the_same_seed_gives_the_native_checksum() {
 
     let mut r = Playground::new(&preset("rooms", 7)).unwrap();
     r.run(20_000);
-    assert_eq!(r.checksum(), format!("{ROOMS_V3_SEED7_20K:016x}"));
-    // The same world as a version-2 document without a learner section.
-    let mut v2: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
-    v2["version"] = 2.into();
-    v2.as_object_mut().unwrap().remove("learner");
-    let mut r = Playground::new(&v2.to_string()).unwrap();
-    r.run(20_000);
-    assert_eq!(r.checksum(), format!("{ROOMS_SEED7_20K:016x}"));
+    assert_eq!(r.checksum(), format!("{ROOMS_V4_SEED7_20K:016x}"));
+    // The same world as version-3 and version-2 documents without a learner section.
+    for (version, want) in [(3, ROOMS_V3_SEED7_20K), (2, ROOMS_SEED7_20K)] {
+        let mut old: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
+        old["version"] = version.into();
+        old.as_object_mut().unwrap().remove("learner");
+        let mut r = Playground::new(&old.to_string()).unwrap();
+        r.run(20_000);
+        assert_eq!(r.checksum(), format!("{want:016x}"), "version {version}");
+    }
 
     let mut c: serde_json::Value = serde_json::from_str(&version_1("transfer", 3)).unwrap();
     c["learner"]["kind"] = "flat".into();
@@ -198,10 +200,13 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(v1.free_cells().length(), 15);
     let settings = js_sys::Array::from(&learner_settings());
     let names: Vec<String> = settings.iter().map(|s| get(&s, "name").as_string().unwrap()).collect();
-    assert_eq!(names, ["paper-literal", "recommended", "recommended-v2"]);
+    assert_eq!(names, ["paper-literal", "recommended", "recommended-v3", "recommended-v2"]);
     assert_eq!(get(&settings.get(1), "share").as_string().as_deref(), Some("spatial"));
-    assert_eq!(get(&settings.get(1), "share_across_completion").as_bool(), Some(false));
-    assert_eq!(get(&settings.get(2), "share").as_string().as_deref(), Some("off"));
+    assert_eq!(get(&settings.get(1), "share_across_completion").as_string().as_deref(), Some("terminal"));
+    assert_eq!(get(&settings.get(2), "share").as_string().as_deref(), Some("spatial"));
+    assert_eq!(get(&settings.get(2), "share_across_completion").as_bool(), Some(false));
+    assert_eq!(get(&settings.get(3), "share").as_string().as_deref(), Some("off"));
+    assert_eq!(get(&settings.get(0), "share_across_completion").as_bool(), Some(true));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(0), "crystallise").is_null());
     assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));

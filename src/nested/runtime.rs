@@ -36,8 +36,9 @@ pub struct Frame {
     #[serde(default, skip_serializing_if = "is_zero")]
     pub(super) above: u128,
     /// Shared experience that stops at a completion only
-    /// (`share_across_completion: false`; false, and left out of snapshots,
-    /// otherwise): the task was completed at an arrival of this run.
+    /// (`share_across_completion` `false` or `"terminal"`; false, and left
+    /// out of snapshots, otherwise): the task was completed at an arrival of
+    /// this run.
     #[serde(default, skip_serializing_if = "is_false")]
     pub(super) crossed: bool,
 }

@@ -6,7 +6,7 @@
 
 use super::{Access, Frame, Model, Observer, RowBest, Runtime, Tables};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
-use crate::config::{Discount, ExternalReward, Share};
+use crate::config::{AcrossCompletion, Discount, ExternalReward, Share};
 use crate::rules::RuleSet;
 use crate::select;
 use crate::world::{Action, StateId, Transition, World};
@@ -36,12 +36,20 @@ struct Returned {
 }
 
 impl Returned {
-    /// Whether this choice's experience may be shared: always, unless
-    /// `share_across_completion` is off and the task was completed during the
-    /// run or on its last arrival (docs/DESIGN.md §8).
+    /// The skills this choice's experience may be shared with
+    /// (`share_across_completion`, docs/DESIGN.md §8): every skill unless the
+    /// task was completed during the run or on its last arrival; then every
+    /// skill when `true`, none when `false`, and for `"terminal"`, when the
+    /// completion was the last arrival, the skills whose feature holds there
+    /// (Eq. 11's max is 0 for them: none looks past the completion's jump).
     #[inline]
-    fn shareable(&self, m: &Model, tr: &Transition) -> bool {
-        m.params.share_across_completion || !(self.crossed || tr.completed)
+    fn shareable_with(&self, m: &Model, tr: &Transition) -> u128 {
+        match m.params.share_across_completion {
+            AcrossCompletion::Always => u128::MAX,
+            _ if !(self.crossed || tr.completed) => u128::MAX,
+            AcrossCompletion::Terminal if !self.crossed => m.holding[tr.arrival as usize],
+            _ => 0,
+        }
     }
 }
 
@@ -101,7 +109,7 @@ pub(super) fn advance<A: Access, O: Observer>(
     if A::LEARN && m.params.share != Share::Off {
         // The runs still going have passed this arrival (shared experience).
         let h = m.holding[tr.arrival as usize];
-        let crossed = tr.completed && !m.params.share_across_completion;
+        let crossed = tr.completed && m.params.share_across_completion != AcrossCompletion::Always;
         for f in &mut rt.stack {
             f.held |= h;
             f.crossed |= crossed;
@@ -224,14 +232,17 @@ fn credit<A: Access, O: Observer>(
             // Shared experience (docs/DESIGN.md §8): the returned choice as
             // experience for the skills other than its chooser.
             let primitive = is_primitive(ret.choice);
+            let with = if p.share == Share::Off { 0 } else { ret.shareable_with(m, tr) };
             match p.share {
-                _ if !ret.shareable(m, tr) => {}
+                _ if with == 0 => {}
                 Share::Primitives | Share::All if primitive => {
-                    share_primitive(m, t, &rt.stack, &ret, tr, m.skills_mask, scores)
+                    share_primitive(m, t, &rt.stack, &ret, tr, m.skills_mask & with, scores)
                 }
-                Share::Spatial if primitive => share_primitive(m, t, &rt.stack, &ret, tr, m.spatial_mask(), scores),
+                Share::Spatial if primitive => {
+                    share_primitive(m, t, &rt.stack, &ret, tr, m.spatial_mask() & with, scores)
+                }
                 Share::Returns | Share::Spatial | Share::All if !primitive && ret.updates_b => {
-                    share_return(m, t, rt.stack_mask, &ret, tr)
+                    share_return(m, t, rt.stack_mask, with, &ret, tr)
                 }
                 _ => {}
             }
@@ -401,15 +412,15 @@ fn share_primitive(
 /// pushed above it), f's feature held neither in x₀ nor at any arrival of the
 /// run but the last, and c was available to f alone in x₀. Eq. 11's max is
 /// over f's available set alone on the stack at x_w, 0 when f's feature
-/// holds on arrival.
-fn share_return(m: &Model, t: &mut Tables, below: u128, ret: &Returned, tr: &Transition) {
+/// holds on arrival. Only skills in `with` learn.
+fn share_return(m: &Model, t: &mut Tables, below: u128, with: u128, ret: &Returned, tr: &Transition) {
     let c = ret.choice;
     let x0 = ret.invoked;
     // c available to a skill alone in x₀ (c ≠ f is excluded below).
     if m.available_locked(x0, 1, 0, t.locked()) >> c & 1 == 0 {
         return;
     }
-    let skip = below | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;
+    let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;
     let r_ext = if m.params.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
     let k = ret.steps as usize;
     for f in PRIMITIVES..m.choices {

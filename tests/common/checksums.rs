@@ -13,3 +13,7 @@ pub const ROOMS_SEED7_20K: u64 = 0x7199_6a4e_a910_3647;
 /// rooms as version 3 writes it (version 3's recommended learner: shared
 /// experience that stops at a completion as well), seed 7, after 20,000 steps.
 pub const ROOMS_V3_SEED7_20K: u64 = 0x3d2d_b3cd_3121_06d1;
+/// rooms as version 4 writes it (version 4's recommended learner: a
+/// completing step or run shared with the skills it ends), seed 7, after
+/// 20,000 steps.
+pub const ROOMS_V4_SEED7_20K: u64 = 0x518d_c278_2d95_9209;

@@ -1,9 +1,9 @@
 // The learner's setting (issue 9 item 1, issue 10): the panel says which
 // setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds), recommended-v2 (version 2's defaults) or custom — and switching it, initial_q or
-// crystallisation edits the learner live, the share link following; a
-// version-1 link switched to recommended becomes version 2 without an
-// error; a grid larger than the paper's warns under paper-literal; and the
+// larger worlds), recommended-v3 and recommended-v2 (versions 3's and 2's defaults) or custom —
+// and switching it, initial_q or crystallisation edits the learner live, the share link
+// following; a version-1 link switched to recommended-v2 becomes version 2, and to
+// recommended version 4, without an error; a grid larger than the paper's warns under paper-literal; and the
 // crystallised skills the engine reports after training rooms are the ones
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
@@ -31,10 +31,11 @@ async function enter(page, sel, value) {
 
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
-  const [paper, recommended, v2] = await settings(page);
-  assert.deepEqual([paper.name, recommended.name, v2.name], ['paper-literal', 'recommended', 'recommended-v2']);
-  assert.deepEqual([paper.share, recommended.share, v2.share], ['off', 'spatial', 'off']);
-  assert.deepEqual([paper.share_across_completion, recommended.share_across_completion, v2.share_across_completion], [true, false, true]);
+  const [paper, recommended, v3, v2] = await settings(page);
+  assert.deepEqual([paper.name, recommended.name, v3.name, v2.name], ['paper-literal', 'recommended', 'recommended-v3', 'recommended-v2']);
+  assert.deepEqual([paper.share, recommended.share, v3.share, v2.share], ['off', 'spatial', 'spatial', 'off']);
+  assert.deepEqual([paper, recommended, v3, v2].map((s) => s.share_across_completion), [true, 'terminal', false, true]);
+  assert.match(await page.locator('#learner-setting option[value="recommended-v3"]').textContent(), /recommended-v3 \(version 3's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v2"]').textContent(), /recommended-v2 \(version 2's defaults\)/);
   assert.equal(await page.locator('#learner-setting').inputValue(), 'paper-literal');
   assert.match(await page.locator('#learner-setting option[value="paper-literal"]').textContent(), /paper-literal \(the paper's algorithm\)/);
@@ -48,9 +49,9 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   let l = (await linked(page)).learner;
   assert.equal(l.initial_q, recommended.initial_q);
   assert.deepEqual(l.crystallise, recommended.crystallise);
-  assert.deepEqual([l.share, l.share_across_completion], ['spatial', false]);
+  assert.deepEqual([l.share, l.share_across_completion], ['spatial', 'terminal']);
   assert.equal(await page.locator('#learner-share').inputValue(), 'spatial');
-  assert.equal(await page.locator('#learner-share-across-completion').isChecked(), false);
+  assert.equal(await page.locator('#learner-share-across-completion').inputValue(), 'terminal');
   assert.equal(await running(page), 'recommended');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\./);
   assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');
@@ -95,7 +96,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.context().close();
 });
 
-test('a version-1 link switched to recommended becomes version 2, without an error', async () => {
+test('a version-1 link switched to recommended-v2 becomes version 2, to recommended version 4, without an error', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
@@ -105,14 +106,20 @@ test('a version-1 link switched to recommended becomes version 2, without an err
   assert.equal(await running(page), 'paper-literal', 'a version-1 experiment runs the paper\'s algorithm');
   assert.match(await text(page, '#learner-setting-now'), /configuration version 1\)/);
   await runSteps(page, 1000);
-  await page.selectOption('#learner-setting', 'recommended');
+  await page.selectOption('#learner-setting', 'recommended-v2');
   await page.waitForFunction(() => window.playground.experiment.config.version === 2);
   const c = await linked(page);
   assert.equal(c.version, 2);
   assert.equal(c.learner.initial_q, 'diameter');
   assert.deepEqual(c.learner.crystallise, (await settings(page))[1].crystallise);
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 2\)/);
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v2\..*configuration version 2\)/);
+  // Version 4's defaults share a completion with the skills it ends: a value version 4 introduced.
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.config.version === 4);
+  assert.equal((await linked(page)).learner.share_across_completion, 'terminal');
+  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 4\)/);
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();

@@ -1,8 +1,8 @@
-// The learner panel's shared-experience select, its "across completions"
-// checkbox and the stratification checkbox (docs/DESIGN.md §8): each edits
+// The learner panel's shared-experience select, its "a completion is shared"
+// select and the stratification checkbox (docs/DESIGN.md §8): each edits
 // the running learner live, the share link following; back at their
-// paper values, a version-3 link names share and share_across_completion
-// (left out they would mean version 3's defaults) and leaves stratification out.
+// paper values, a version-4 link names share and share_across_completion
+// (left out they would mean version 4's defaults) and leaves stratification out.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, linked } from './helpers.mjs';
@@ -22,19 +22,21 @@ test('shared experience and stratification are set live and travel in the link',
   await page.selectOption('#learner-share', 'spatial');
   await page.waitForFunction(() => window.playground.experiment.config.learner.share === 'spatial');
   assert.equal((await linked(page)).learner.share, 'spatial');
-  // Sharing across completions: on when absent, a checkbox that only means
-  // something while sharing is on; unchecked, it travels in the link.
-  assert.equal(await page.locator('#learner-share-across-completion').isChecked(), true);
+  // Sharing across completions: with every skill when absent, a select that
+  // only means something while sharing is on; each value travels in the link.
+  assert.equal(await page.locator('#learner-share-across-completion').inputValue(), 'true');
   assert.equal(await page.locator('#learner-share-across-completion').isEnabled(), true);
-  // A version-3 link names it (left out, it would mean version 3's default, false).
-  assert.equal((await linked(page)).version, 3);
+  // A version-4 link names it (left out, it would mean version 4's default, "terminal").
+  assert.equal((await linked(page)).version, 4);
   assert.equal((await linked(page)).learner.share_across_completion, true);
-  await page.uncheck('#learner-share-across-completion');
-  await page.waitForFunction(() => window.playground.experiment.config.learner.share_across_completion === false);
-  assert.equal((await linked(page)).learner.share_across_completion, false);
-  await page.check('#learner-share-across-completion');
+  for (const [option, value] of [['false', false], ['terminal', 'terminal']]) {
+    await page.selectOption('#learner-share-across-completion', option);
+    await page.waitForFunction((v) => window.playground.experiment.config.learner.share_across_completion === v, value);
+    assert.equal((await linked(page)).learner.share_across_completion, value, option);
+  }
+  await page.selectOption('#learner-share-across-completion', 'true');
   await page.waitForFunction(() => (window.playground.experiment.config.learner.share_across_completion ?? true) === true);
-  assert.equal((await linked(page)).learner.share_across_completion, true, 'on again');
+  assert.equal((await linked(page)).learner.share_across_completion, true, 'with every skill again');
   await page.check('#learner-stratify');
   await page.waitForFunction(() => window.playground.experiment.config.learner.stratify != null);
   // An empty rule takes the engine's defaults.
@@ -46,7 +48,7 @@ test('shared experience and stratification are set live and travel in the link',
   await page.selectOption('#learner-share', 'off');
   await page.waitForFunction(() => (window.playground.experiment.config.learner.share ?? 'off') === 'off');
   const l = (await linked(page)).learner;
-  // Off: named in a version-3 link (left out, sharing would be on), stratification left out.
+  // Off: named in a version-4 link (left out, sharing would be on), stratification left out.
   assert.equal(l.share, 'off', JSON.stringify(l));
   assert.equal('stratify' in l, false, `stratification off: left out of the link, got ${JSON.stringify(l)}`);
   assert.equal((await learner(page)).stratify ?? null, null);

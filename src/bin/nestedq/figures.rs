@@ -572,6 +572,7 @@ pub fn beyond_steps(
         let colour = |s: Setting| match s {
             Setting::PaperLiteral => ORANGE,
             Setting::Recommended => BLUE,
+            Setting::RecommendedV3 => GREEN,
             Setting::RecommendedV2 => PURPLE,
         };
         for (i, r) in rows.iter().enumerate() {

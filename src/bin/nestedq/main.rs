@@ -52,8 +52,9 @@ struct Experiment {
     /// The learner fields beyond the paper: paper-literal (Q from 0,
     /// exploration never fades, no sharing; the presets' setting),
     /// recommended (diameter start values, crystallisation, shared experience
-    /// that stops at a completion: version 3's defaults) or recommended-v2
-    /// (the same without sharing: version 2's) [default: the configuration's].
+    /// that reaches past a completion only the skills it ends: version 4's
+    /// defaults), recommended-v3 (completions not shared: version 3's) or
+    /// recommended-v2 (no sharing: version 2's) [default: the configuration's].
     #[arg(long, value_enum)]
     setting: Option<SettingArg>,
 }
@@ -62,6 +63,8 @@ struct Experiment {
 enum SettingArg {
     PaperLiteral,
     Recommended,
+    #[value(name = "recommended-v3")]
+    RecommendedV3,
     #[value(name = "recommended-v2")]
     RecommendedV2,
 }
@@ -71,6 +74,7 @@ impl SettingArg {
         match self {
             SettingArg::PaperLiteral => Setting::PaperLiteral,
             SettingArg::Recommended => Setting::Recommended,
+            SettingArg::RecommendedV3 => Setting::RecommendedV3,
             SettingArg::RecommendedV2 => Setting::RecommendedV2,
         }
     }
@@ -240,9 +244,8 @@ impl Experiment {
             share_steps(&mut config, steps);
         }
         if let Some(s) = self.setting {
-            // The setting's fields need version 2; upgrading is lossless.
-            config = config.upgraded();
-            config.learner = s.setting().apply(&config.learner);
+            // The setting's fields may need a later version; upgrading is lossless.
+            config = Config { learner: s.setting().apply(&config.learner), ..config }.upgraded_if_needed();
         }
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)

@@ -2,24 +2,29 @@
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 // On top, the setting: paper-literal (the paper's algorithm), recommended
-// (for larger worlds: version 3's defaults) or recommended-v2 (version 2's),
+// (for larger worlds: version 4's defaults), recommended-v3 or recommended-v2
+// (versions 3's and 2's),
 // the engine's named sets of the fields beyond the paper (initial_q,
 // crystallise, share, share_across_completion), with the one running shown
 // ("custom" when the fields match none); then those fields themselves, and
-// the skills crystallisation has frozen (./crystal.js). A version-2 field set
-// on a version-1 experiment makes it version 2 (the engine upgrades it).
+// the skills crystallisation has frozen (./crystal.js). A field an older
+// experiment's version cannot hold upgrades it (the engine does).
 import { el, select, fmt } from '../dom.js';
 import { editSection } from './editing.js';
 import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
 /** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v2': "version 2's defaults" };
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
 const SETTING_TITLE = {
   'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving (crystallisation), and skills share experience (returns, and steps for the position skills) except across a completion: the defaults for worlds larger than the paper\'s (a version-3 experiment that leaves them out).',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-4 experiment that leaves them out).',
+  'recommended-v3': 'The same, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
   'recommended-v2': 'Diameter start values and crystallisation without shared experience: the defaults of a version-2 experiment that leaves them out.',
 };
+/** share_across_completion's values as the select holds them, and back. */
+const ACROSS = [['true', 'with every skill'], ['terminal', 'with the skills it ends'], ['false', 'with none']];
+const acrossValue = (v) => (v === 'true' ? true : v === 'false' ? false : v);
 const INITIAL = [['zero', 'zero (the paper\'s)'], ['diameter', 'diameter (−cost of crossing the world)'], ['number', 'a number']];
 const CRYSTAL = [
   ['window', 'window', 'Returns of a skill per judgement: its mean return over the window is compared with the previous window\'s. Integer, at least 2.', 1],
@@ -62,7 +67,7 @@ export class LearnerPanel {
     this.inputs = {};
     this.settings = experiment.learnerSettings();
     const options = this.settings.map((s) => [s.name, SETTING_LABEL[s.name] ? `${s.name} (${SETTING_LABEL[s.name]})` : s.name]);
-    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 3\'s, or version 2\'s). Choosing one sets initial_q, crystallisation and shared experience below (live; a new initial_q takes effect at the next reset).' });
+    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 4\'s, or versions 3\'s and 2\'s). Choosing one sets initial_q, crystallisation and shared experience below (live; a new initial_q takes effect at the next reset).' });
     this.setting.querySelector('option[value="custom"]').disabled = true;
     this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
     this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
@@ -84,8 +89,8 @@ export class LearnerPanel {
     }
     this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
-    this.acrossCompletion = el('input', { id: 'learner-share-across-completion', type: 'checkbox', title: 'Whether shared experience includes the step that completes the task, and a run during which it was completed (docs/DESIGN.md §8). Such a step carries the task\'s reward and is followed by the jump back to the start; both depend on the configuration, which the state does not show, so other skills learn from it a reward and a short cut that exist in one configuration only (measured: position skills that loop between two cells). Unchecked: such experience is only the own of the skills that took it.' });
-    this.acrossCompletion.addEventListener('change', () => this.edit((l) => { l.share_across_completion = this.acrossCompletion.checked; }));
+    this.acrossCompletion = select(ACROSS, 'true', { id: 'learner-share-across-completion', title: 'Who shared experience tells of the step that completes the task, and of a run during which it was completed (docs/DESIGN.md §8). Such a step is followed by the jump back to the start, which depends on the configuration the state does not show: a skill that looks past it learns of a short cut that exists in one configuration only (measured: position skills that loop between two cells). "with the skills it ends": only the skills whose feature holds on that arrival, which end there and never look past it (a run that completed the task before its end: none). "with none": such experience is only the own of the skills that took it.' });
+    this.acrossCompletion.addEventListener('change', () => this.edit((l) => { l.share_across_completion = acrossValue(this.acrossCompletion.value); }));
     this.stratify = el('input', { id: 'learner-stratify', type: 'checkbox', title: 'Stratification (paper §4): a skill is a choice for other skills only once it is mastered (of its last 50 returns, 90 % reached its feature; locked again below 50 %); the top level may always choose it, so it keeps learning. Off: every skill is open to every skill.' });
     this.stratify.addEventListener('change', () => this.edit((l) => {
       // On: the engine's default rule (an empty object takes every default).
@@ -124,7 +129,7 @@ export class LearnerPanel {
       el('div', { class: 'row' }, this.crystallise, el('label', { for: 'learner-crystallise', text: 'crystallisation (exploration fades, paper §4)' })),
       crystalGrid,
       el('div', { class: 'row' }, el('label', { for: 'learner-share', text: 'shared experience' }), this.share),
-      el('div', { class: 'row' }, this.acrossCompletion, el('label', { for: 'learner-share-across-completion', text: 'sharing includes the steps that complete the task' })),
+      el('div', { class: 'row' }, el('label', { for: 'learner-share-across-completion', text: 'a completion is shared' }), this.acrossCompletion),
       el('div', { class: 'row' }, this.stratify, el('label', { for: 'learner-stratify', text: 'stratification (mastered skills only, below the top)' })));
     root.append(
       settingBox,
@@ -206,7 +211,7 @@ export class LearnerPanel {
       input.value = rule === null ? '' : rule[key];
     }
     this.share.value = l.share ?? 'off';
-    this.acrossCompletion.checked = l.share_across_completion ?? true;
+    this.acrossCompletion.value = String(l.share_across_completion ?? true);
     this.acrossCompletion.disabled = this.share.value === 'off';
     this.stratify.checked = (l.stratify ?? null) !== null;
     const p = this.paperWorld;
