@@ -124,7 +124,7 @@ async function framesAndMemory(page, errors, { t1, t2, times }) {
   const heap0 = await fresh.page.evaluate(() => (performance.memory ? performance.memory.usedJSHeapSize : null));
   const mem = await runPanel(fresh.page, 8, workers);
   if (mem.failed.length) throw new Error(`rooms seeds failed: ${mem.failed.join('; ')}`);
-  console.log(`8 seeds of rooms (8 × 8, 1 M steps each) on ${workers} worker${workers > 1 ? 's' : ''} in ${mem.seconds.toFixed(1)} s: wasm memory per worker at its end ${MiB(Math.min(...mem.memory))}–${MiB(Math.max(...mem.memory))} (at most ${workers} alive at once), rows held by the page ${(mem.rowBytes / 1024).toFixed(0)} KiB as JSON, page JS heap ${heap0 === null ? '–' : MiB(heap0)} → ${mem.heap === null ? '–' : MiB(mem.heap)}`);
+  console.log(`8 seeds of rooms (8 × 8, its default length each) on ${workers} worker${workers > 1 ? 's' : ''} in ${mem.seconds.toFixed(1)} s: wasm memory per worker at its end ${MiB(Math.min(...mem.memory))}–${MiB(Math.max(...mem.memory))} (at most ${workers} alive at once), rows held by the page ${(mem.rowBytes / 1024).toFixed(0)} KiB as JSON, page JS heap ${heap0 === null ? '–' : MiB(heap0)} → ${mem.heap === null ? '–' : MiB(mem.heap)}`);
   console.log(`load average after ${load()}`);
   console.log(JSON.stringify({ ratio: t1 / t2, one_worker_s: times[1], two_workers_s: times[2], fps: fpsRuns, memory: mem.memory, row_bytes: mem.rowBytes, heap_before: heap0, heap_after: mem.heap }));
   if (errors.length || fresh.errors.length) console.log('page errors:', errors, fresh.errors);

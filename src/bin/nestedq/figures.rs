@@ -604,6 +604,6 @@ pub fn beyond_steps(
     Ok(Figure {
         file: file.into(),
         title: "Steps to a near-optimal greedy policy".into(),
-        caption: "One dot per seed (orange paper-literal, blue recommended, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
+        caption: "One dot per seed (orange paper-literal, blue recommended, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
     })
 }
