@@ -36,8 +36,11 @@ fn native_checksums_match_the_constants_the_browser_is_held_to() {
     // Version 4 (the preset as this build writes it): walls, diameter start
     // values, crystallisation, shared experience that reaches past a
     // completion only the skills it ends.
+    // The checksum covers the configuration, so the phase keeps the length
+    // `rooms` had when these constants were taken (1 M; 200 k since version 4).
     let mut c = presets::preset("rooms").unwrap();
     c.seed = 7;
+    c.phases[0].steps = 1_000_000;
     assert_eq!(c.version, 4);
     let rooms = run_20k(&Config::from_json(&c.to_json()).unwrap());
     assert_eq!(rooms, ROOMS_V4_SEED7_20K, "got {rooms:#018x}");

@@ -44,12 +44,16 @@ fn the_same_seed_gives_the_native_checksum() {
     assert_eq!(p.steps(), 20_000.0);
     assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
 
-    let mut r = Playground::new(&preset("rooms", 7)).unwrap();
+    // rooms with the phase length the constants were taken at (1 M; 200 k
+    // since version 4): the checksum covers the configuration.
+    let mut rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
+    rooms["phases"][0]["steps"] = 1_000_000.into();
+    let mut r = Playground::new(&rooms.to_string()).unwrap();
     r.run(20_000);
     assert_eq!(r.checksum(), format!("{ROOMS_V4_SEED7_20K:016x}"));
     // The same world as version-3 and version-2 documents without a learner section.
     for (version, want) in [(3, ROOMS_V3_SEED7_20K), (2, ROOMS_SEED7_20K)] {
-        let mut old: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
+        let mut old = rooms.clone();
         old["version"] = version.into();
         old.as_object_mut().unwrap().remove("learner");
         let mut r = Playground::new(&old.to_string()).unwrap();
