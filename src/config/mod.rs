@@ -1,0 +1,295 @@
+//! The whole experiment as one serde type tree (JSON, versioned): world,
+//! phases, learner (its fields in `learner.rs`, re-exported here), seed, and
+//! the document format — which version reads a left-out field how. Defaults
+//! reproduce the paper; `validate` names the field and the allowed range of
+//! anything out of bounds.
+
+use serde::{Deserialize, Serialize};
+
+mod learner;
+pub use learner::*;
+
+use crate::error::{ConfigError, check_count, check_int, deserialize_at, from_json_at};
+use crate::rules::RuleSet;
+use crate::world::WorldConfig;
+
+/// The configuration format this build writes. It reads every version from
+/// 1: version 1 is the paper-literal learner without walls, exactly as it
+/// ran before version 2; version 2 adds `learner.initial_q`,
+/// `learner.crystallise`, `learner.share`, `learner.stratify`,
+/// `learner.share_across_completion` and `world.walls`, and a version-2
+/// document that leaves a learner field out gets
+/// [`LearnerConfig::recommended_v2`]'s value; version 3 has the same fields,
+/// and a version-3 document that leaves one out gets
+/// [`LearnerConfig::recommended_v3`]'s (shared experience on); version 4
+/// adds the value `"terminal"` of `learner.share_across_completion`, and
+/// a version-4 document that leaves a learner field out gets
+/// [`LearnerConfig::recommended`]'s (completing experience shared with the
+/// skills it ends). Each version's defaults stay what they were, so every
+/// document replays as it did.
+pub const CONFIG_VERSION: u32 = 4;
+/// The oldest configuration version this build reads.
+pub const OLDEST_CONFIG_VERSION: u32 = 1;
+/// Longest phase accepted (steps).
+pub const MAX_PHASE_STEPS: u64 = 1_000_000_000_000;
+/// Most phases accepted.
+pub const MAX_PHASES: usize = 16;
+/// Longest configuration text accepted (a preset is about 2 KB).
+pub const MAX_CONFIG_BYTES: usize = 512 * 1024;
+/// Largest seed: 2^53 − 1, so a seed survives a trip through JavaScript's
+/// numbers (the page, its links) exactly.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
+/// A stretch of the run under one rule set. Phases run in order on the same
+/// learner (nothing is reset between them: the §3.3 transfer experiment).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Phase {
+    pub name: String,
+    pub steps: u64,
+    pub rules: RuleSet,
+}
+
+/// One experiment: world, rules over time, learner and seed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    pub version: u32,
+    /// The preset this configuration started from, for labelling only.
+    #[serde(default)]
+    pub preset: Option<String>,
+    #[serde(default)]
+    pub seed: u64,
+    #[serde(default)]
+    pub world: WorldConfig,
+    #[serde(default)]
+    pub learner: LearnerConfig,
+    pub phases: Vec<Phase>,
+}
+
+impl Config {
+    /// Total steps over all phases.
+    pub fn total_steps(&self) -> u64 {
+        self.phases.iter().map(|p| p.steps).sum()
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if !(OLDEST_CONFIG_VERSION..=CONFIG_VERSION).contains(&self.version) {
+            let newer = if self.version > CONFIG_VERSION { " (made by a newer playground)" } else { "" };
+            return Err(ConfigError::new(
+                "version",
+                format!(
+                    "this build reads versions {OLDEST_CONFIG_VERSION} to {CONFIG_VERSION}, got {}{newer}",
+                    self.version
+                ),
+            ));
+        }
+        if self.version < 2
+            && let Some(field) = self.version_2_field()
+        {
+            return Err(ConfigError::new(
+                field,
+                format!("needs configuration version 2 (this one is version {})", self.version),
+            ));
+        }
+        if self.version < 4 && self.learner.share_across_completion == AcrossCompletion::Terminal {
+            return Err(ConfigError::new(
+                "learner.share_across_completion",
+                format!("\"terminal\" needs configuration version 4 (this one is version {})", self.version),
+            ));
+        }
+        if let Some(p) = &self.preset
+            && p.chars().count() > 32
+        {
+            return Err(ConfigError::new("preset", "must be at most 32 characters"));
+        }
+        check_int("seed", self.seed, 0, MAX_SEED)?;
+        self.world.validate()?;
+        self.learner.validate()?;
+        check_count("phases", self.phases.len(), 1, MAX_PHASES, "phases")?;
+        for (i, p) in self.phases.iter().enumerate() {
+            let field = format!("phases[{i}]");
+            if p.name.chars().count() > 32 {
+                return Err(ConfigError::new(format!("{field}.name"), "must be at most 32 characters"));
+            }
+            check_int(&format!("{field}.steps"), p.steps, 0, MAX_PHASE_STEPS)?;
+            p.rules.validate(&format!("{field}.rules"), self.world.cells())?;
+            check_rules_off_walls(&format!("{field}.rules"), &p.rules, &self.world)?;
+        }
+        Ok(())
+    }
+
+    /// Parses and validates a configuration document (a file, a link, the
+    /// page's import) of any version this build reads. A document that
+    /// leaves a learner field out gets its version's default
+    /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
+    /// [`LearnerConfig::recommended_v2`]'s for 2, [`LearnerConfig::recommended`]'s
+    /// for 3). Errors name the offending field.
+    pub fn from_json(text: &str) -> Result<Config, ConfigError> {
+        let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
+        let version = match tree.get("version") {
+            None => {
+                return Err(ConfigError::new(
+                    "version",
+                    format!(
+                        "missing: the configuration format's version ({OLDEST_CONFIG_VERSION} to {CONFIG_VERSION})"
+                    ),
+                ));
+            }
+            Some(v) => v.as_u64(),
+        };
+        if let Some(v) = version.filter(|&v| v >= 2)
+            && let Some(doc) = tree.as_object_mut()
+        {
+            let learner = doc.entry("learner").or_insert_with(|| serde_json::json!({}));
+            // A version past this build's is refused by `validate` below.
+            let defaults = LearnerConfig::defaults_for(u32::try_from(v).unwrap_or(u32::MAX));
+            if let (Some(given), serde_json::Value::Object(defaults)) =
+                (learner.as_object_mut(), serde_json::to_value(defaults).expect("serialises"))
+            {
+                for (k, v) in defaults {
+                    given.entry(k).or_insert(v);
+                }
+            }
+        }
+        let config: Config = deserialize_at("", tree)?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The configuration as a document [`Config::from_json`] reads back to
+    /// the same value: a version-2 or 3 document lists every learner field
+    /// whose absence would mean its version's default instead, even at the
+    /// paper's value.
+    pub fn to_document(&self) -> serde_json::Value {
+        if self.version >= 2 {
+            self.full_tree()
+        } else {
+            serde_json::to_value(self).expect("a Config always serialises")
+        }
+    }
+
+    /// The tree with every learner field left out at the paper's value
+    /// written out where its version's default ([`LearnerConfig::defaults_for`],
+    /// which serialises exactly the fields it sets off the paper's value) would
+    /// read otherwise, and with `world.walls`.
+    fn full_tree(&self) -> serde_json::Value {
+        let mut tree = serde_json::to_value(self).expect("a Config always serialises");
+        let defaults = serde_json::to_value(LearnerConfig::defaults_for(self.version)).expect("serialises");
+        if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
+            for (field, paper) in paper_values() {
+                if defaults.get(field).is_some() {
+                    learner.entry(field).or_insert(paper);
+                }
+            }
+        }
+        if let Some(world) = tree.get_mut("world").and_then(|w| w.as_object_mut()) {
+            world.entry("walls").or_insert(serde_json::json!([]));
+        }
+        tree
+    }
+
+    /// The same experiment as a version-2 configuration (lossless: every
+    /// version-1 field means the same in version 2).
+    pub fn upgraded(&self) -> Config {
+        Config { version: self.version.max(2), ..self.clone() }
+    }
+
+    /// The first field set to something version 1 cannot hold (a start
+    /// value other than zero, crystallisation, walls), if any.
+    pub fn version_2_field(&self) -> Option<&'static str> {
+        [
+            ("learner.initial_q", self.learner.initial_q != InitialQ::Zero),
+            ("learner.crystallise", self.learner.crystallise.is_some()),
+            ("world.walls", !self.world.walls.is_empty()),
+            ("learner.share", self.learner.share != Share::Off),
+            ("learner.stratify", self.learner.stratify.is_some()),
+            ("learner.share_across_completion", self.learner.share_across_completion != AcrossCompletion::Always),
+        ]
+        .into_iter()
+        .find_map(|(field, set)| set.then_some(field))
+    }
+
+    /// This configuration, upgraded to the oldest version that can hold it
+    /// if its own cannot (the page's live edits and the CLI's `--setting`: a
+    /// version-1 experiment that gains walls or a version-2 learner field
+    /// becomes version 2, one that shares completions with the skills they
+    /// end version 4, instead of invalid). Lossless: a version means what
+    /// it did in every later one.
+    pub fn upgraded_if_needed(self) -> Config {
+        let needs = if self.learner.share_across_completion == AcrossCompletion::Terminal {
+            4
+        } else if self.version_2_field().is_some() {
+            2
+        } else {
+            1
+        };
+        Config { version: self.version.max(needs), ..self }
+    }
+
+    /// A copy with the value at dotted `path` (`learner.kappa`,
+    /// `world.after_completion`) replaced by `value`, given as JSON (`0.05`,
+    /// `"stay"`), and validated again.
+    pub fn with_setting(&self, path: &str, value: &str) -> Result<Config, ConfigError> {
+        let value: serde_json::Value =
+            serde_json::from_str(value).map_err(|e| ConfigError::new(path, format!("not a JSON value: {e}")))?;
+        let mut tree = self.full_tree();
+        // Every field a document leaves out at the paper's value can be set too.
+        if let Some(learner) = tree.get_mut("learner").and_then(|l| l.as_object_mut()) {
+            for (field, paper) in paper_values() {
+                learner.entry(field).or_insert(paper);
+            }
+        }
+        let mut slot = &mut tree;
+        for part in path.split('.') {
+            slot = slot.get_mut(part).ok_or_else(|| ConfigError::new(path, "no such setting"))?;
+        }
+        *slot = value;
+        let config: Config = deserialize_at("", tree)?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The document, pretty-printed.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.to_document()).expect("a Config always serialises")
+    }
+
+    /// The document, compact (links).
+    pub fn to_json_compact(&self) -> String {
+        self.to_document().to_string()
+    }
+}
+
+/// Whether `name` is a learner field (`eta_q`, `share`, …), those written
+/// only off the paper's value (`paper_values`) included.
+pub fn is_learner_field(name: &str) -> bool {
+    let written = serde_json::to_value(LearnerConfig::paper_literal()).expect("learner settings serialise");
+    written.get(name).is_some() || paper_values().iter().any(|(field, _)| *field == name)
+}
+
+/// The learner fields that serialise only off the paper's value
+/// (`skip_serializing_if`), each with the paper's value as a document writes it.
+fn paper_values() -> [(&'static str, serde_json::Value); 5] {
+    [
+        ("initial_q", serde_json::json!("zero")),
+        ("crystallise", serde_json::Value::Null),
+        ("share", serde_json::json!("off")),
+        ("stratify", serde_json::Value::Null),
+        ("share_across_completion", serde_json::json!(true)),
+    ]
+}
+
+/// A rule conditioned on a wall's position could never fire.
+fn check_rules_off_walls(field: &str, rules: &RuleSet, world: &WorldConfig) -> Result<(), ConfigError> {
+    for (i, r) in rules.rules.iter().enumerate() {
+        if let Some(p) = r.position
+            && world.is_wall(p)
+        {
+            return Err(ConfigError::new(
+                format!("{field}.rules[{i}].position"),
+                format!("cell {p} is a wall; the animat can never be there"),
+            ));
+        }
+    }
+    Ok(())
+}
