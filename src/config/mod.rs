@@ -83,18 +83,10 @@ impl Config {
                 ),
             ));
         }
-        if self.version < 2
-            && let Some(field) = self.version_2_field()
-        {
+        if let Some((needs, field, what)) = self.version_needs().find(|&(needs, ..)| self.version < needs) {
             return Err(ConfigError::new(
                 field,
-                format!("needs configuration version 2 (this one is version {})", self.version),
-            ));
-        }
-        if self.version < 4 && self.learner.share_across_completion == AcrossCompletion::Terminal {
-            return Err(ConfigError::new(
-                "learner.share_across_completion",
-                format!("\"terminal\" needs configuration version 4 (this one is version {})", self.version),
+                format!("{what} configuration version {needs} (this one is version {})", self.version),
             ));
         }
         if let Some(p) = &self.preset
@@ -216,14 +208,28 @@ impl Config {
     /// end version 4, instead of invalid). Lossless: a version means what
     /// it did in every later one.
     pub fn upgraded_if_needed(self) -> Config {
-        let needs = if self.learner.share_across_completion == AcrossCompletion::Terminal {
-            4
-        } else if self.version_2_field().is_some() {
-            2
-        } else {
-            1
-        };
+        let needs = self.version_needs().map(|(needs, ..)| needs).max().unwrap_or(1);
         Config { version: self.version.max(needs), ..self }
+    }
+
+    /// What this configuration asks of its version, oldest first: `(version,
+    /// field, what needs it)` for each set field an older version cannot hold
+    /// — the one source for [`Config::validate`]'s refusal and
+    /// [`Config::upgraded_if_needed`].
+    fn version_needs(&self) -> impl Iterator<Item = (u32, &'static str, &'static str)> {
+        let v2 = self.version_2_field().map(|field| (2, field, "needs"));
+        let v4 = (self.learner.share_across_completion == AcrossCompletion::Terminal).then_some((
+            4,
+            "learner.share_across_completion",
+            "\"terminal\" needs",
+        ));
+        v2.into_iter().chain(v4)
+    }
+
+    /// The same experiment with `setting`'s learner fields
+    /// ([`Setting::apply`]), upgraded if they need a later version.
+    pub fn under(self, setting: Setting) -> Config {
+        Config { learner: setting.apply(&self.learner), ..self }.upgraded_if_needed()
     }
 
     /// A copy with the value at dotted `path` (`learner.kappa`,

@@ -93,7 +93,7 @@ impl World {
             None => presets::preset(if self == World::Paper { "eq16" } else { "rooms" }).expect("the presets exist"),
         };
         c.seed = seed;
-        Config { learner: setting.apply(&c.learner), ..c }.upgraded_if_needed()
+        c.under(setting)
     }
 }
 

@@ -56,9 +56,8 @@ impl Experiment {
             Experiment::Transfer => "transfer",
             Experiment::Scratch => "eq18",
         };
-        let mut c = presets::preset(preset).expect("the presets exist");
+        let mut c = presets::preset(preset).expect("the presets exist").under(setting);
         c.seed = seed;
-        c.learner = setting.apply(&c.learner);
         if self == Experiment::Flat {
             c.learner.kind = LearnerKind::Flat;
         }

@@ -244,8 +244,7 @@ impl Experiment {
             share_steps(&mut config, steps);
         }
         if let Some(s) = self.setting {
-            // The setting's fields may need a later version; upgrading is lossless.
-            config = Config { learner: s.setting().apply(&config.learner), ..config }.upgraded_if_needed();
+            config = config.under(s.setting());
         }
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)
