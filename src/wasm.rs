@@ -395,10 +395,10 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
 }
 
 /// The named learner settings, `[{ name, initial_q, crystallise, share,
-/// share_across_completion }]`: the fields beyond the paper of the paper's
-/// algorithm ("paper-literal"), of the defaults for larger worlds
-/// ("recommended", version 4's) and of versions 3's and 2's
-/// ("recommended-v3", "recommended-v2").
+/// share_across_completion, eta_q_crystallised }]`: the fields beyond the
+/// paper of the paper's algorithm ("paper-literal"), of the defaults for
+/// larger worlds ("recommended", version 5's) and of versions 4's, 3's and
+/// 2's ("recommended-v4", "recommended-v3", "recommended-v2").
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]
@@ -408,6 +408,7 @@ pub fn learner_settings() -> JsValue {
         crystallise: Option<Crystallise>,
         share: Share,
         share_across_completion: AcrossCompletion,
+        eta_q_crystallised: f64,
     }
     let all: Vec<Fields> = Setting::ALL
         .iter()
@@ -419,6 +420,7 @@ pub fn learner_settings() -> JsValue {
                 crystallise: l.crystallise,
                 share: l.share,
                 share_across_completion: l.share_across_completion,
+                eta_q_crystallised: l.eta_q_crystallised,
             }
         })
         .collect();

@@ -108,6 +108,7 @@ fn a_config_with_every_option_changed_round_trips_through_json() {
         share: nestedq::config::Share::Returns,
         stratify: Some(nestedq::config::Stratify { window: 7, reach: 0.75, keep: 0.25 }),
         share_across_completion: nestedq::config::AcrossCompletion::Terminal,
+        eta_q_crystallised: 0.35,
     };
     config.world.walls = vec![2, 19];
     config.phases[0].rules.rules.push(Rule {

@@ -54,3 +54,55 @@ fn the_paper_literal_setting_has_no_crystallisation_state() {
     sim.run(10_000);
     assert!(sim.nested().unwrap().tables.crystal.is_none());
 }
+
+#[path = "common/row_world.rs"]
+mod row_world;
+
+/// Q^"position 2"(0, Right) after one step 0 → 1 on the row of three cells
+/// (r_EXT +0.5 in cell 1; η_Q = γ = 0.5, C = R_FEAT = 1, κ = 0, w_B = 0, the
+/// top-level choice forced), with crystallisation on, the skill's
+/// exploration scale `scale` and `eta_q_crystallised` = `c`.
+fn settled_q(c: f64, scale: f64) -> f64 {
+    use nestedq::config::{Crystallise, LearnerConfig};
+    use nestedq::nested::Nested;
+    use row_world::{RIGHT, UP, go};
+    let params = LearnerConfig {
+        eta_q: 0.5,
+        eta_b: 0.5,
+        gamma: 0.5,
+        kappa: 0.0,
+        bottom_up_weight: 0.0,
+        crystallise: Some(Crystallise::default()),
+        eta_q_crystallised: c,
+        ..LearnerConfig::default()
+    };
+    params.validate().unwrap();
+    let (mut world, rules) = row_world::row_world(3);
+    let mut n = Nested::new(world.layout(), &params, 0.0, 7);
+    let a = go(2);
+    let states = world.layout().states();
+    let qi = |x: usize, u: usize| ((a - nestedq::choices::PRIMITIVES) * states + x) * n.model.choices + u;
+    let (i, j) = (qi(0, RIGHT), qi(1, UP));
+    n.tables.q[i] = 2.0;
+    n.tables.q[j] = 0.75;
+    n.q_changed();
+    n.tables.crystal.as_mut().unwrap().scale[a - nestedq::choices::PRIMITIVES] = scale;
+    n.runtime.forced_top = Some(a);
+    n.step(&mut world, &rules);
+    assert_eq!(world.position(), 1);
+    n.tables.q[i]
+}
+
+#[test]
+fn a_crystallised_skill_learns_at_its_share_of_eta_q_and_a_re_opened_one_at_eta_q() {
+    // r_TOTAL = 0.5 − 1 − 1 = −1.5 (r_EXT, C, r_FEAT: not yet in cell 2),
+    // e_Q = 0.5·0.75 − 2 − 1.5 = −3.125 (Eq. 11), Q = 2 + η·e_Q (Eq. 12).
+    // Exploring in full (scale 1): η = η_Q = 0.5, whatever c.
+    assert_eq!(settled_q(0.1, 1.0), 2.0 - 0.5 * 3.125); // 0.4375
+    // Crystallised (scale 0): η = 0.5·0.1 = 0.05.
+    assert_eq!(settled_q(0.1, 0.0), 2.0 - 0.05 * 3.125); // 1.84375
+    // Half-way: η = 0.5·(0.1 + 0.9·0.5) = 0.275.
+    assert!((settled_q(0.1, 0.5) - (2.0 - 0.275 * 3.125)).abs() < 1e-12);
+    // c = 1 (versions 1–4): η_Q whatever the scale.
+    assert_eq!(settled_q(1.0, 0.0), 0.4375);
+}

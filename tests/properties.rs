@@ -136,6 +136,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 Just(AcrossCompletion::Never),
                 Just(AcrossCompletion::Terminal)
             ],
+            prop_oneof![Just(1.0), 0.0..=1.0],
         ),
     )
         .prop_map(
@@ -144,7 +145,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
-                (initial_q, crystallise, share, stratify, share_across_completion),
+                (initial_q, crystallise, share, stratify, share_across_completion, eta_q_crystallised),
             )| {
                 LearnerConfig {
                     kind,
@@ -166,6 +167,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     share,
                     stratify,
                     share_across_completion,
+                    eta_q_crystallised,
                 }
             },
         )
@@ -274,6 +276,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         share: Share::All,
         stratify: Some(Stratify { window: 1, reach: 1.0, keep: 0.0 }),
         share_across_completion: AcrossCompletion::Terminal,
+        eta_q_crystallised: 0.0,
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

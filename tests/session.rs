@@ -327,13 +327,19 @@ fn version_2_learner_fields_make_a_version_1_experiment_version_2() {
     assert_eq!(back.config().version, 2);
     // Version 4's defaults share completions with the skills they end, a
     // value version 4 introduced: the experiment becomes version 4.
-    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    s.set_learner(Setting::RecommendedV4.apply(&s.config().learner)).unwrap();
     assert_eq!((s.config().version, twin(&s).config().version), (4, 4));
+    assert_eq!(s.setting(), Some(Setting::RecommendedV4));
+    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+    // Version 5's settle a crystallised skill's η_Q, a field version 5
+    // introduced: the experiment becomes version 5.
+    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    assert_eq!((s.config().version, twin(&s).config().version), (5, 5));
     assert_eq!(s.setting(), Some(Setting::Recommended));
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Back to the paper's fields: still version 4, and still a valid link.
+    // Back to the paper's fields: still version 5, and still a valid link.
     s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
-    assert_eq!(s.config().version, 4);
+    assert_eq!(s.config().version, 5);
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
 }
 

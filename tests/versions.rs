@@ -68,7 +68,7 @@ fn a_version_3_document_that_leaves_a_learner_field_out_gets_version_3s_recommen
 #[test]
 fn a_version_4_document_that_leaves_a_learner_field_out_gets_version_4s_recommended_value() {
     let c = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner, LearnerConfig::recommended_v4());
     assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Terminal));
     assert_eq!(
         LearnerConfig { share_across_completion: AcrossCompletion::Never, ..c.learner },
@@ -96,9 +96,59 @@ fn a_version_4_document_that_leaves_a_learner_field_out_gets_version_4s_recommen
     let e = Config::from_json(&text).unwrap_err();
     assert_eq!(e.field, "learner.share_across_completion", "{e:?}");
     assert!(e.message.contains(r#"true, false or "terminal""#), "{e:?}");
-    let e = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap_err();
+}
+
+#[test]
+fn a_version_5_document_that_leaves_a_learner_field_out_gets_version_5s_recommended_value() {
+    let c = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner.eta_q_crystallised, 0.1);
+    assert_eq!(LearnerConfig { eta_q_crystallised: 1.0, ..c.learner }, LearnerConfig::recommended_v4());
+    // A value given keeps it, and reads back the same; 1 is written out,
+    // since left out it would mean version 5's 0.1.
+    for value in [0.0, 0.25, 1.0] {
+        let text = format!(r#"{{"version": 5, "learner": {{"eta_q_crystallised": {value}}}, {}}}"#, phases());
+        let c = Config::from_json(&text).unwrap();
+        assert_eq!(c.learner.eta_q_crystallised, value);
+        assert!(c.to_json().contains("eta_q_crystallised"), "{value}");
+        assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "{value} reads back the same");
+    }
+    // Outside [0, 1], or not a number: refused, naming the field and the range.
+    for bad in ["1.5", "-0.1", r#""tenth""#] {
+        let text = format!(r#"{{"version": 5, "learner": {{"eta_q_crystallised": {bad}}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.eta_q_crystallised", "{bad}: {e:?}");
+    }
+    let e = Config::from_json(&format!(r#"{{"version": 5, "learner": {{"eta_q_crystallised": 2}}, {}}}"#, phases()))
+        .unwrap_err();
+    assert!(e.message.contains("[0, 1]"), "{e:?}");
+    // A value other than 1 is version 5's: an older document naming it is
+    // refused, by name; 1 (η_Q unchanged) is what every older version runs.
+    for version in [1, 2, 3, 4] {
+        let text = format!(r#"{{"version": {version}, "learner": {{"eta_q_crystallised": 0.1}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.eta_q_crystallised", "version {version}: {e:?}");
+        assert!(e.message.contains("version 5"), "{e:?}");
+        let text = format!(r#"{{"version": {version}, "learner": {{"eta_q_crystallised": 1}}, {}}}"#, phases());
+        assert!(Config::from_json(&text).is_ok(), "version {version} with 1");
+    }
+    // A version-4 document is written without the field, as version 4 wrote it.
+    let v4 = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
+    assert!(!v4.to_json().contains("eta_q_crystallised"), "{}", v4.to_json());
+    let e = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap_err();
     assert_eq!(e.field, "version");
-    assert!(e.message.contains("1 to 4") && e.message.contains("newer"), "{e:?}");
+    assert!(e.message.contains("1 to 5") && e.message.contains("newer"), "{e:?}");
+}
+
+#[test]
+fn a_live_edit_to_the_settling_factor_upgrades_a_version_4_experiment_to_version_5() {
+    let c = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
+    let settled = LearnerConfig { eta_q_crystallised: 0.1, ..c.learner.clone() };
+    let up = Config { learner: settled, ..c.clone() }.upgraded_if_needed();
+    assert_eq!(up.version, 5);
+    assert!(up.validate().is_ok());
+    assert_eq!(up.learner, LearnerConfig::recommended());
+    assert_eq!(c.upgraded_if_needed().version, 4);
 }
 
 #[test]
@@ -129,11 +179,12 @@ fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
 }
 
 #[test]
-fn a_configuration_is_written_as_version_4_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_configuration_is_written_as_version_5_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
     assert_eq!(c.version, CONFIG_VERSION);
     let text = c.to_json();
-    assert!(text.contains(r#""version": 4"#), "{text}");
+    assert!(text.contains(r#""version": 5"#), "{text}");
+    assert!(text.contains(r#""eta_q_crystallised": 1.0"#), "{text}");
     assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
     // The paper's learner does not share: said, since left out it would.
     assert!(text.contains(r#""share": "off""#) && text.contains(r#""share_across_completion": true"#), "{text}");

@@ -126,6 +126,19 @@ pub struct LearnerConfig {
     /// arrival, which end there and never look past it.
     #[serde(skip_serializing_if = "AcrossCompletion::is_always")]
     pub share_across_completion: AcrossCompletion,
+    /// The factor on η_Q of a crystallised skill (version 5, docs/DESIGN.md
+    /// §8): skill f's Q updates (Eq. 12) use η_Q·(c + (1 − c)·s_f), s_f its
+    /// exploration scale, so a skill that stops exploring also settles its
+    /// values (a constant η_Q keeps them chasing the last few returns, which
+    /// vary with the configuration the state does not show), and one whose
+    /// exploration re-opens learns at η_Q again. 1 (absent): η_Q unchanged,
+    /// as before version 5. No effect without crystallisation.
+    #[serde(skip_serializing_if = "is_one")]
+    pub eta_q_crystallised: f64,
+}
+
+fn is_one(x: &f64) -> bool {
+    *x == 1.0
 }
 
 /// [`LearnerConfig::share_across_completion`]: `true`, `false` or
@@ -243,8 +256,9 @@ impl Share {
 }
 
 /// The named settings of the learner fields beyond the paper (initial_q,
-/// crystallise, share, share_across_completion): the paper's algorithm, the
-/// recommended defaults for larger worlds (version 4), and versions 3's and 2's.
+/// crystallise, share, share_across_completion, eta_q_crystallised): the
+/// paper's algorithm, the recommended defaults for larger worlds (version 5),
+/// and versions 4's, 3's and 2's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Setting {
@@ -252,9 +266,12 @@ pub enum Setting {
     PaperLiteral,
     /// [`LearnerConfig::recommended`]: diameter start values, crystallisation,
     /// shared experience (returns, and steps for the position skills) that
-    /// reaches past a completion only the skills it ends. The defaults of a
-    /// version-4 document.
+    /// reaches past a completion only the skills it ends, and crystallised
+    /// skills' η_Q at a tenth. The defaults of a version-5 document.
     Recommended,
+    /// [`LearnerConfig::recommended_v4`]: the same with η_Q unchanged by
+    /// crystallisation. The defaults of a version-4 document.
+    RecommendedV4,
     /// [`LearnerConfig::recommended_v3`]: the same, with completing
     /// experience not shared at all. The defaults of a version-3 document.
     RecommendedV3,
@@ -264,21 +281,28 @@ pub enum Setting {
 }
 
 impl Setting {
-    pub const ALL: [Setting; 4] =
-        [Setting::PaperLiteral, Setting::Recommended, Setting::RecommendedV3, Setting::RecommendedV2];
+    pub const ALL: [Setting; 5] = [
+        Setting::PaperLiteral,
+        Setting::Recommended,
+        Setting::RecommendedV4,
+        Setting::RecommendedV3,
+        Setting::RecommendedV2,
+    ];
 
     /// The whole learner of this setting (every other field at its default).
     pub fn learner(self) -> LearnerConfig {
         match self {
             Setting::PaperLiteral => LearnerConfig::paper_literal(),
             Setting::Recommended => LearnerConfig::recommended(),
+            Setting::RecommendedV4 => LearnerConfig::recommended_v4(),
             Setting::RecommendedV3 => LearnerConfig::recommended_v3(),
             Setting::RecommendedV2 => LearnerConfig::recommended_v2(),
         }
     }
 
     /// `learner` with this setting's fields (initial_q, crystallise, share,
-    /// share_across_completion); every other field, stratify included, kept.
+    /// share_across_completion, eta_q_crystallised); every other field,
+    /// stratify included, kept.
     pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
         let from = self.learner();
         LearnerConfig {
@@ -286,6 +310,7 @@ impl Setting {
             crystallise: from.crystallise,
             share: from.share,
             share_across_completion: from.share_across_completion,
+            eta_q_crystallised: from.eta_q_crystallised,
             ..learner.clone()
         }
     }
@@ -295,6 +320,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => "paper-literal",
             Setting::Recommended => "recommended",
+            Setting::RecommendedV4 => "recommended-v4",
             Setting::RecommendedV3 => "recommended-v3",
             Setting::RecommendedV2 => "recommended-v2",
         }
@@ -431,6 +457,7 @@ impl Default for LearnerConfig {
             share: Share::Off,
             stratify: None,
             share_across_completion: AcrossCompletion::Always,
+            eta_q_crystallised: 1.0,
         }
     }
 }
@@ -442,9 +469,15 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-4 defaults: version 3's, with a completing step or run
-    /// shared with the skills it ends (measured in README "Learning that scales").
+    /// The version-5 defaults: version 4's, with a crystallised skill's η_Q
+    /// at a tenth (measured in README "Learning that scales").
     pub fn recommended() -> LearnerConfig {
+        LearnerConfig { eta_q_crystallised: 0.1, ..LearnerConfig::recommended_v4() }
+    }
+
+    /// The version-4 defaults: version 3's, with a completing step or run
+    /// shared with the skills it ends.
+    pub fn recommended_v4() -> LearnerConfig {
         LearnerConfig { share_across_completion: AcrossCompletion::Terminal, ..LearnerConfig::recommended_v3() }
     }
 
@@ -474,6 +507,7 @@ impl LearnerConfig {
             0 | 1 => LearnerConfig::paper_literal(),
             2 => LearnerConfig::recommended_v2(),
             3 => LearnerConfig::recommended_v3(),
+            4 => LearnerConfig::recommended_v4(),
             _ => LearnerConfig::recommended(),
         }
     }
@@ -504,6 +538,7 @@ impl LearnerConfig {
             check_range("learner.crystallise.reopen", c.reopen, 0.0, 100.0)?;
             check_range("learner.crystallise.fade", c.fade, 0.0, 1.0)?;
         }
+        check_range("learner.eta_q_crystallised", self.eta_q_crystallised, 0.0, 1.0)?;
         if let Some(st) = &self.stratify {
             check_int("learner.stratify.window", st.window, 1, 1_000_000)?;
             check_range("learner.stratify.reach", st.reach, 0.0, 1.0)?;

@@ -24,10 +24,13 @@ use crate::world::WorldConfig;
 /// [`LearnerConfig::recommended_v3`]'s (shared experience on); version 4
 /// adds the value `"terminal"` of `learner.share_across_completion`, and
 /// a version-4 document that leaves a learner field out gets
-/// [`LearnerConfig::recommended`]'s (completing experience shared with the
-/// skills it ends). Each version's defaults stay what they were, so every
-/// document replays as it did.
-pub const CONFIG_VERSION: u32 = 4;
+/// [`LearnerConfig::recommended_v4`]'s (completing experience shared with the
+/// skills it ends); version 5 adds `learner.eta_q_crystallised`, and a
+/// version-5 document that leaves a learner field out gets
+/// [`LearnerConfig::recommended`]'s (crystallised skills settle their values).
+/// Each version's defaults stay what they were, so every document replays
+/// as it did.
+pub const CONFIG_VERSION: u32 = 5;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -114,8 +117,8 @@ impl Config {
     /// page's import) of any version this build reads. A document that
     /// leaves a learner field out gets its version's default
     /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
-    /// [`LearnerConfig::recommended_v2`]'s for 2, [`LearnerConfig::recommended`]'s
-    /// for 3). Errors name the offending field.
+    /// [`LearnerConfig::recommended_v2`]'s for 2, and so on to
+    /// [`LearnerConfig::recommended`]'s for 5). Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
         let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
         let version = match tree.get("version") {
@@ -223,7 +226,12 @@ impl Config {
             "learner.share_across_completion",
             "\"terminal\" needs",
         ));
-        v2.into_iter().chain(v4)
+        let v5 = (self.learner.eta_q_crystallised != 1.0).then_some((
+            5,
+            "learner.eta_q_crystallised",
+            "a value other than 1 needs",
+        ));
+        v2.into_iter().chain(v4).chain(v5)
     }
 
     /// The same experiment with `setting`'s learner fields
@@ -275,13 +283,14 @@ pub fn is_learner_field(name: &str) -> bool {
 
 /// The learner fields that serialise only off the paper's value
 /// (`skip_serializing_if`), each with the paper's value as a document writes it.
-fn paper_values() -> [(&'static str, serde_json::Value); 5] {
+fn paper_values() -> [(&'static str, serde_json::Value); 6] {
     [
         ("initial_q", serde_json::json!("zero")),
         ("crystallise", serde_json::Value::Null),
         ("share", serde_json::json!("off")),
         ("stratify", serde_json::Value::Null),
         ("share_across_completion", serde_json::json!(true)),
+        ("eta_q_crystallised", serde_json::json!(1.0)),
     ]
 }
 

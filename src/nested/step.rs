@@ -347,10 +347,19 @@ fn learn_q(
         Discount::Smdp => (disc, m.gamma_pow[k]),
         Discount::PerDecision => (total, p.gamma),
     };
+    // A crystallising skill settles its values (docs/DESIGN.md §8):
+    // η_Q·(c + (1 − c)·scale), c = eta_q_crystallised.
+    let eta = match &t.crystal {
+        Some(cr) => {
+            let c = p.eta_q_crystallised;
+            p.eta_q * (c + (1.0 - c) * cr.scale[skill - PRIMITIVES])
+        }
+        None => p.eta_q,
+    };
     let i = m.q_index(skill, x_v) + u;
     let old = t.q[i];
     let e_q = g * next - old + r; // Eq. 11
-    t.q[i] = old + p.eta_q * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
+    t.q[i] = old + eta * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
     if let Some(c) = &mut t.row_best {
         c.wrote(m, &t.q, skill, x_v, u, old);
     }

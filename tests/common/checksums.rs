@@ -17,3 +17,6 @@ pub const ROOMS_V3_SEED7_20K: u64 = 0x3d2d_b3cd_3121_06d1;
 /// completing step or run shared with the skills it ends), seed 7, after
 /// 20,000 steps.
 pub const ROOMS_V4_SEED7_20K: u64 = 0x518d_c278_2d95_9209;
+/// rooms as version 5 writes it (version 5's recommended learner: a
+/// crystallised skill's η_Q at a tenth), seed 7, after 20,000 steps.
+pub const ROOMS_V5_SEED7_20K: u64 = 0x874e_b828_8942_31a6;

@@ -23,6 +23,7 @@ const GREEN: RGBColor = RGBColor(44, 160, 44);
 const ORANGE: RGBColor = RGBColor(255, 127, 14);
 const PURPLE: RGBColor = RGBColor(148, 103, 189);
 const GREY: RGBColor = RGBColor(150, 150, 150);
+const TEAL: RGBColor = RGBColor(23, 190, 207);
 const FONT: &str = "sans-serif";
 
 type Res<T> = Result<T, String>;
@@ -572,6 +573,7 @@ pub fn beyond_steps(
         let colour = |s: Setting| match s {
             Setting::PaperLiteral => ORANGE,
             Setting::Recommended => BLUE,
+            Setting::RecommendedV4 => TEAL,
             Setting::RecommendedV3 => GREEN,
             Setting::RecommendedV2 => PURPLE,
         };
@@ -604,6 +606,6 @@ pub fn beyond_steps(
     Ok(Figure {
         file: file.into(),
         title: "Steps to a near-optimal greedy policy".into(),
-        caption: "One dot per seed (orange paper-literal, blue recommended, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
+        caption: "One dot per seed (orange paper-literal, blue recommended, teal recommended-v4, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
     })
 }

@@ -51,10 +51,12 @@ struct Experiment {
     learner: Option<LearnerArg>,
     /// The learner fields beyond the paper: paper-literal (Q from 0,
     /// exploration never fades, no sharing; the presets' setting),
-    /// recommended (diameter start values, crystallisation, shared experience
-    /// that reaches past a completion only the skills it ends: version 4's
-    /// defaults), recommended-v3 (completions not shared: version 3's) or
-    /// recommended-v2 (no sharing: version 2's) [default: the configuration's].
+    /// recommended (diameter start values, crystallisation that also settles
+    /// η_Q, shared experience that reaches past a completion only the skills
+    /// it ends: version 5's defaults), recommended-v4 (η_Q unchanged by
+    /// crystallisation: version 4's), recommended-v3 (completions not shared:
+    /// version 3's) or recommended-v2 (no sharing: version 2's) [default: the
+    /// configuration's].
     #[arg(long, value_enum)]
     setting: Option<SettingArg>,
 }
@@ -63,6 +65,8 @@ struct Experiment {
 enum SettingArg {
     PaperLiteral,
     Recommended,
+    #[value(name = "recommended-v4")]
+    RecommendedV4,
     #[value(name = "recommended-v3")]
     RecommendedV3,
     #[value(name = "recommended-v2")]
@@ -74,6 +78,7 @@ impl SettingArg {
         match self {
             SettingArg::PaperLiteral => Setting::PaperLiteral,
             SettingArg::Recommended => Setting::Recommended,
+            SettingArg::RecommendedV4 => Setting::RecommendedV4,
             SettingArg::RecommendedV3 => Setting::RecommendedV3,
             SettingArg::RecommendedV2 => Setting::RecommendedV2,
         }
