@@ -1,9 +1,9 @@
 // The learner's setting (issue 9 item 1, issue 10): the panel says which
 // setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds), recommended-v3 and recommended-v2 (versions 3's and 2's defaults) or custom —
-// and switching it, initial_q or crystallisation edits the learner live, the share link
-// following; a version-1 link switched to recommended-v2 becomes version 2, and to
-// recommended version 4, without an error; a grid larger than the paper's warns under paper-literal; and the
+// larger worlds), recommended-v4, recommended-v3 and recommended-v2 (versions 4's, 3's and 2's defaults) or custom —
+// and switching it, initial_q or crystallisation (its settling of η_Q included) edits the learner live, the share link
+// following; a version-1 link switched to recommended-v2 becomes version 2, to
+// recommended-v4 version 4 and to recommended version 5, without an error; a grid larger than the paper's warns under paper-literal; and the
 // crystallised skills the engine reports after training rooms are the ones
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
@@ -31,10 +31,12 @@ async function enter(page, sel, value) {
 
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
-  const [paper, recommended, v3, v2] = await settings(page);
-  assert.deepEqual([paper.name, recommended.name, v3.name, v2.name], ['paper-literal', 'recommended', 'recommended-v3', 'recommended-v2']);
-  assert.deepEqual([paper.share, recommended.share, v3.share, v2.share], ['off', 'spatial', 'spatial', 'off']);
-  assert.deepEqual([paper, recommended, v3, v2].map((s) => s.share_across_completion), [true, 'terminal', false, true]);
+  const [paper, recommended, v4, v3, v2] = await settings(page);
+  assert.deepEqual([paper.name, recommended.name, v4.name, v3.name, v2.name], ['paper-literal', 'recommended', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
+  assert.deepEqual([paper.share, recommended.share, v4.share, v3.share, v2.share], ['off', 'spatial', 'spatial', 'spatial', 'off']);
+  assert.deepEqual([paper, recommended, v4, v3, v2].map((s) => s.share_across_completion), [true, 'terminal', 'terminal', false, true]);
+  assert.deepEqual([paper, recommended, v4, v3, v2].map((s) => s.eta_q_crystallised), [1, 0.1, 1, 1, 1]);
+  assert.match(await page.locator('#learner-setting option[value="recommended-v4"]').textContent(), /recommended-v4 \(version 4's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v3"]').textContent(), /recommended-v3 \(version 3's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v2"]').textContent(), /recommended-v2 \(version 2's defaults\)/);
   assert.equal(await page.locator('#learner-setting').inputValue(), 'paper-literal');
@@ -56,11 +58,25 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\./);
   assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');
   assert.equal(await page.locator('#learner-crystallise').isChecked(), true);
+  assert.equal(await page.locator('#learner-eta_q_crystallised').inputValue(), '0.1');
+  assert.equal(l.eta_q_crystallised, 0.1);
   const q = await page.evaluate(() => window.playground.experiment.initialQ());
   assert.ok(q < 0, `diameter starts below 0, got ${q}`);
   assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}\\.`));
   assert.equal(await steps(page), 2000, 'live: the learner is kept');
 
+  // The settling factor: a value out of [0, 1] is refused naming the field,
+  // one inside is live and off every named setting.
+  await enter(page, '#learner-eta_q_crystallised', 1.5);
+  await page.waitForSelector('#message.error');
+  assert.match(await text(page, '#message-text'), /^learner\.eta_q_crystallised: .*\[0, 1\]/);
+  assert.equal(await page.locator('#learner-eta_q_crystallised').inputValue(), '0.1', 'the value in force is shown again');
+  await enter(page, '#learner-eta_q_crystallised', 0.5);
+  await page.waitForFunction(() => window.playground.experiment.config.learner.eta_q_crystallised === 0.5);
+  assert.equal((await linked(page)).learner.eta_q_crystallised, 0.5);
+  assert.equal(await running(page), 'custom');
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
   // One crystallisation field off the rule: custom.
   await enter(page, '#learner-crystallise-window', 50);
   await page.waitForFunction(() => window.playground.experiment.setting() === undefined);
@@ -72,8 +88,9 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.selectOption('#learner-setting', 'paper-literal');
   await page.waitForFunction(() => window.playground.experiment.setting() === 'paper-literal');
   l = (await linked(page)).learner;
-  assert.deepEqual([l.initial_q, l.crystallise], ['zero', null]);
+  assert.deepEqual([l.initial_q, l.crystallise, l.eta_q_crystallised], ['zero', null, 1]);
   assert.equal(await page.locator('#learner-crystallise-window').isDisabled(), true);
+  assert.equal(await page.locator('#learner-eta_q_crystallised').isDisabled(), true);
 
   // initial_q as a number; a bad one is refused naming the field.
   await page.selectOption('#learner-initial_q', 'number');
@@ -96,7 +113,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.context().close();
 });
 
-test('a version-1 link switched to recommended-v2 becomes version 2, to recommended version 4, without an error', async () => {
+test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended version 5, without an error', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
@@ -115,11 +132,17 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v2\..*configuration version 2\)/);
   // Version 4's defaults share a completion with the skills it ends: a value version 4 introduced.
-  await page.selectOption('#learner-setting', 'recommended');
+  await page.selectOption('#learner-setting', 'recommended-v4');
   await page.waitForFunction(() => window.playground.experiment.config.version === 4);
   assert.equal((await linked(page)).learner.share_across_completion, 'terminal');
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 4\)/);
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v4\..*configuration version 4\)/);
+  // Version 5's settle a crystallised skill's η_Q: a field version 5 introduced.
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.config.version === 5);
+  assert.equal((await linked(page)).learner.eta_q_crystallised, 0.1);
+  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 5\)/);
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();

@@ -2,10 +2,10 @@
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 // On top, the setting: paper-literal (the paper's algorithm), recommended
-// (for larger worlds: version 4's defaults), recommended-v3 or recommended-v2
-// (versions 3's and 2's),
+// (for larger worlds: version 5's defaults), recommended-v4, recommended-v3
+// or recommended-v2 (versions 4's, 3's and 2's),
 // the engine's named sets of the fields beyond the paper (initial_q,
-// crystallise, share, share_across_completion), with the one running shown
+// crystallise, share, share_across_completion, eta_q_crystallised), with the one running shown
 // ("custom" when the fields match none); then those fields themselves, and
 // the skills crystallisation has frozen (./crystal.js). A field an older
 // experiment's version cannot hold upgrades it (the engine does).
@@ -15,11 +15,12 @@ import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
 /** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
 const SETTING_TITLE = {
   'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-4 experiment that leaves them out).',
-  'recommended-v3': 'The same, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving and its learning rate with it, down to a tenth of η_Q (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-5 experiment that leaves them out).',
+  'recommended-v4': 'The same, with η_Q unchanged by crystallisation: the defaults of a version-4 experiment that leaves them out.',
+  'recommended-v3': 'The same as version 4\'s, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
   'recommended-v2': 'Diameter start values and crystallisation without shared experience: the defaults of a version-2 experiment that leaves them out.',
 };
 /** share_across_completion's values as the select holds them, and back. */
@@ -87,6 +88,14 @@ export class LearnerPanel {
       this.crystalInputs[key] = input;
       crystalGrid.append(el('label', { for: input.id, title, text }), input);
     }
+    const settleTitle = 'The share of η_Q a crystallised skill learns at (eta_q_crystallised, version 5): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (versions 1–4). Range [0, 1].';
+    this.settle = el('input', { id: 'learner-eta_q_crystallised', type: 'number', step: 'any', class: 'short', title: settleTitle });
+    this.settle.addEventListener('change', () => this.edit((l) => {
+      const x = Number(this.settle.value);
+      if (this.settle.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.eta_q_crystallised: must be a number in [0, 1], got "${this.settle.value}"`);
+      l.eta_q_crystallised = x;
+    }));
+    crystalGrid.append(el('label', { for: this.settle.id, title: settleTitle, text: 'η_Q when crystallised ×' }), this.settle);
     this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
     this.acrossCompletion = select(ACROSS, 'true', { id: 'learner-share-across-completion', title: 'Who shared experience tells of the step that completes the task, and of a run during which it was completed (docs/DESIGN.md §8). Such a step is followed by the jump back to the start, which depends on the configuration the state does not show: a skill that looks past it learns of a short cut that exists in one configuration only (measured: position skills that loop between two cells). "with the skills it ends": only the skills whose feature holds on that arrival, which end there and never look past it (a run that completed the task before its end: none). "with none": such experience is only the own of the skills that took it.' });
@@ -146,6 +155,7 @@ export class LearnerPanel {
       l.crystallise = structuredClone(s.crystallise);
       l.share = s.share;
       l.share_across_completion = s.share_across_completion;
+      l.eta_q_crystallised = s.eta_q_crystallised;
     }));
     this.initialKind.addEventListener('change', () => this.edit((l) => {
       const kind = this.initialKind.value;
@@ -210,6 +220,8 @@ export class LearnerPanel {
       input.disabled = rule === null;
       input.value = rule === null ? '' : rule[key];
     }
+    this.settle.disabled = rule === null;
+    this.settle.value = l.eta_q_crystallised ?? 1;
     this.share.value = l.share ?? 'off';
     this.acrossCompletion.value = String(l.share_across_completion ?? true);
     this.acrossCompletion.disabled = this.share.value === 'off';
