@@ -3,7 +3,9 @@
 //! fruitless … Should changes or malfunctions occur, the exploration
 //! component would be reactivated"): each skill's κ is scaled by a factor
 //! that fades while its returns stop improving and goes back to one when they
-//! drop. The rule is [`crate::config::Crystallise`]'s.
+//! drop. The rule is [`crate::config::Crystallise`]'s. The same scale
+//! settles the skill's learning rate when `learner.eta_q_crystallised` is
+//! below 1 (`learn_q` in step.rs, Eq. 12).
 
 use std::collections::VecDeque;
 
