@@ -13,7 +13,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::choices::Choice;
-use crate::config::{AcrossCompletion, Config, Crystallise, InitialQ, LearnerConfig, MAX_SEED, Setting, Share};
+use crate::config::{Config, LearnerConfig, MAX_SEED, Setting, SettingFields};
 use crate::error::{ConfigError, from_json_at};
 use crate::rules::RuleSet;
 use crate::session::Session;
@@ -402,28 +402,12 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]
-    struct Fields {
+    struct Named {
         name: &'static str,
-        initial_q: InitialQ,
-        crystallise: Option<Crystallise>,
-        share: Share,
-        share_across_completion: AcrossCompletion,
-        eta_q_crystallised: f64,
+        #[serde(flatten)]
+        fields: SettingFields,
     }
-    let all: Vec<Fields> = Setting::ALL
-        .iter()
-        .map(|&s| {
-            let l = s.learner();
-            Fields {
-                name: s.name(),
-                initial_q: l.initial_q,
-                crystallise: l.crystallise,
-                share: l.share,
-                share_across_completion: l.share_across_completion,
-                eta_q_crystallised: l.eta_q_crystallised,
-            }
-        })
-        .collect();
+    let all: Vec<Named> = Setting::ALL.iter().map(|&s| Named { name: s.name(), fields: s.fields() }).collect();
     to_js(&all)
 }
 

@@ -300,19 +300,24 @@ impl Setting {
         }
     }
 
-    /// `learner` with this setting's fields (initial_q, crystallise, share,
-    /// share_across_completion, eta_q_crystallised); every other field,
+    /// The fields this setting sets (what the page lists for it).
+    pub fn fields(self) -> SettingFields {
+        let l = self.learner();
+        SettingFields {
+            initial_q: l.initial_q,
+            crystallise: l.crystallise,
+            share: l.share,
+            share_across_completion: l.share_across_completion,
+            eta_q_crystallised: l.eta_q_crystallised,
+        }
+    }
+
+    /// `learner` with this setting's [`SettingFields`]; every other field,
     /// stratify included, kept.
     pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
-        let from = self.learner();
-        LearnerConfig {
-            initial_q: from.initial_q,
-            crystallise: from.crystallise,
-            share: from.share,
-            share_across_completion: from.share_across_completion,
-            eta_q_crystallised: from.eta_q_crystallised,
-            ..learner.clone()
-        }
+        let SettingFields { initial_q, crystallise, share, share_across_completion, eta_q_crystallised } =
+            self.fields();
+        LearnerConfig { initial_q, crystallise, share, share_across_completion, eta_q_crystallised, ..learner.clone() }
     }
 
     /// The name used on the command line and in the page.
@@ -325,6 +330,17 @@ impl Setting {
             Setting::RecommendedV2 => "recommended-v2",
         }
     }
+}
+
+/// The learner fields a named [`Setting`] sets: the options beyond the paper
+/// but stratification.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SettingFields {
+    pub initial_q: InitialQ,
+    pub crystallise: Option<Crystallise>,
+    pub share: Share,
+    pub share_across_completion: AcrossCompletion,
+    pub eta_q_crystallised: f64,
 }
 
 /// Where the Q values start (docs/DESIGN.md §8). Written in JSON as

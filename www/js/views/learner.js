@@ -89,12 +89,7 @@ export class LearnerPanel {
       crystalGrid.append(el('label', { for: input.id, title, text }), input);
     }
     const settleTitle = 'The share of η_Q a crystallised skill learns at (eta_q_crystallised, version 5): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (versions 1–4). Range [0, 1].';
-    this.settle = el('input', { id: 'learner-eta_q_crystallised', type: 'number', step: 'any', class: 'short', title: settleTitle });
-    this.settle.addEventListener('change', () => this.edit((l) => {
-      const x = Number(this.settle.value);
-      if (this.settle.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.eta_q_crystallised: must be a number in [0, 1], got "${this.settle.value}"`);
-      l.eta_q_crystallised = x;
-    }));
+    this.settle = this.numberInput('eta_q_crystallised', settleTitle, 'any', 'a number in [0, 1]');
     crystalGrid.append(el('label', { for: this.settle.id, title: settleTitle, text: 'η_Q when crystallised ×' }), this.settle);
     this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
@@ -113,12 +108,7 @@ export class LearnerPanel {
     this.mask = el('input', { id: 'mask-stack', type: 'checkbox', title: 'Skills already on the call stack cannot be chosen (default, measured). Off: self-invocation allowed, as the paper permits.' });
     const grid = el('div', { class: 'learner-grid' });
     for (const [key, label, title, step] of NUMBERS) {
-      const input = el('input', { id: `learner-${key}`, type: 'number', step, class: 'short', title });
-      input.addEventListener('change', () => this.edit((l) => {
-        const x = Number(input.value);
-        if (input.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.${key}: must be a number, got "${input.value}"`);
-        l[key] = x;
-      }));
+      const input = this.numberInput(key, title, step);
       this.inputs[key] = input;
       grid.append(el('label', { for: input.id, title, text: label }), input);
     }
@@ -151,11 +141,9 @@ export class LearnerPanel {
     this.setting.addEventListener('change', () => this.edit((l) => {
       const s = this.settings.find((x) => x.name === this.setting.value);
       if (!s) throw new Error(`learner setting: unknown "${this.setting.value}" (one of ${this.settings.map((x) => x.name).join(', ')})`);
-      l.initial_q = s.initial_q;
-      l.crystallise = structuredClone(s.crystallise);
-      l.share = s.share;
-      l.share_across_completion = s.share_across_completion;
-      l.eta_q_crystallised = s.eta_q_crystallised;
+      // Every field the engine lists for the setting (learnerSettings), its name aside.
+      const { name: _, ...fields } = structuredClone(s);
+      Object.assign(l, fields);
     }));
     this.initialKind.addEventListener('change', () => this.edit((l) => {
       const kind = this.initialKind.value;
@@ -176,6 +164,17 @@ export class LearnerPanel {
     this.flat.addEventListener('change', () => report(() => this.exp.setCompareFlat(this.flat.checked)));
     this.mask.addEventListener('change', () => this.edit((l) => { l.mask_stack = this.mask.checked; }));
     for (const ev of ['rebuild', 'config', 'flat']) experiment.addEventListener(ev, () => this.render());
+  }
+
+  /** An input for the number `learner[key]`, edited live; anything but `what` is refused naming the field. */
+  numberInput(key, title, step, what = 'a number') {
+    const input = el('input', { id: `learner-${key}`, type: 'number', step, class: 'short', title });
+    input.addEventListener('change', () => this.edit((l) => {
+      const x = Number(input.value);
+      if (input.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.${key}: must be ${what}, got "${input.value}"`);
+      l[key] = x;
+    }));
+    return input;
   }
 
   /** Applies `change` to a copy of the learner's parameters; a refused edit shows those in force again. */
