@@ -397,8 +397,8 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
 /// The named learner settings, `[{ name, initial_q, crystallise, share,
 /// share_across_completion, eta_q_crystallised }]`: the fields beyond the
 /// paper of the paper's algorithm ("paper-literal"), of the defaults for
-/// larger worlds ("recommended", version 5's) and of versions 4's, 3's and
-/// 2's ("recommended-v4", "recommended-v3", "recommended-v2").
+/// larger worlds ("recommended", version 6's) and of versions 5's to 2's
+/// ("recommended-v5", "recommended-v4", "recommended-v3", "recommended-v2").
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]

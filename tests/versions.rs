@@ -2,7 +2,7 @@
 //! bit (tests/fixtures/v1/, written by the engine before version 2), and a
 //! version-2 document fills what it leaves out with the recommended learner.
 
-use nestedq::config::{AcrossCompletion, CONFIG_VERSION, Config, InitialQ, LearnerConfig, Setting, Share};
+use nestedq::config::{AcrossCompletion, CONFIG_VERSION, Config, Crystallise, InitialQ, LearnerConfig, Setting, Share};
 use nestedq::snapshot::Snapshot;
 use nestedq::{Simulation, link, presets};
 
@@ -44,7 +44,7 @@ fn a_version_2_document_that_leaves_a_learner_field_out_gets_version_2s_recommen
     let c =
         Config::from_json(&format!(r#"{{"version": 2, "learner": {{"initial_q": "zero"}}, {}}}"#, phases())).unwrap();
     assert_eq!(c.learner.initial_q, InitialQ::Zero);
-    assert_eq!(c.learner.crystallise, LearnerConfig::recommended().crystallise);
+    assert_eq!(c.learner.crystallise, LearnerConfig::recommended_v2().crystallise);
     let c =
         Config::from_json(&format!(r#"{{"version": 2, "learner": {{"crystallise": null}}, {}}}"#, phases())).unwrap();
     assert_eq!((c.learner.initial_q, c.learner.crystallise), (InitialQ::Diameter, None));
@@ -101,7 +101,7 @@ fn a_version_4_document_that_leaves_a_learner_field_out_gets_version_4s_recommen
 #[test]
 fn a_version_5_document_that_leaves_a_learner_field_out_gets_version_5s_recommended_value() {
     let c = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner, LearnerConfig::recommended_v5());
     assert_eq!(c.learner.eta_q_crystallised, 0.1);
     assert_eq!(LearnerConfig { eta_q_crystallised: 1.0, ..c.learner }, LearnerConfig::recommended_v4());
     // A value given keeps it, and reads back the same; 1 is written out,
@@ -135,9 +135,41 @@ fn a_version_5_document_that_leaves_a_learner_field_out_gets_version_5s_recommen
     // A version-4 document is written without the field, as version 4 wrote it.
     let v4 = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
     assert!(!v4.to_json().contains("eta_q_crystallised"), "{}", v4.to_json());
-    let e = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap_err();
+}
+
+#[test]
+fn a_version_6_document_that_leaves_a_learner_field_out_gets_version_6s_later_crystallisation() {
+    let c = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    let rule = c.learner.crystallise.clone().unwrap();
+    assert_eq!((rule.window, rule.fade, rule.improve, rule.reopen), (800, 0.85, 1.0, 4.0));
+    assert_eq!(
+        LearnerConfig { crystallise: Some(Crystallise::default()), ..c.learner.clone() },
+        LearnerConfig::recommended_v5()
+    );
+    // A partial rule gets the rest from its version's rule: version 6's for
+    // a version-6 document, version 2's (as before) for versions 2 to 5.
+    let partial = |version: u32| {
+        let text = format!(r#"{{"version": {version}, "learner": {{"crystallise": {{"improve": 2}}}}, {}}}"#, phases());
+        Config::from_json(&text).unwrap().learner.crystallise.unwrap()
+    };
+    assert_eq!(partial(6), Crystallise { improve: 2.0, ..Crystallise::v6() });
+    for version in 2..=5 {
+        assert_eq!(partial(version), Crystallise { improve: 2.0, ..Crystallise::default() }, "version {version}");
+    }
+    // Version 6 needs no new field: its rule in a version-5 document runs
+    // the same and stays version 5 (a setting chosen there keeps the version).
+    let v5 = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap();
+    let moved = v5.clone().under(Setting::Recommended);
+    assert_eq!((moved.version, moved.learner.clone()), (5, LearnerConfig::recommended()));
+    assert_eq!(Config::from_json(&moved.to_json()).unwrap(), moved, "written out and read back");
+    // Every version's rule is written out whole, so it reads back the same
+    // under any version's defaults.
+    assert!(c.to_json().contains(r#""window": 800"#), "{}", c.to_json());
+    assert_eq!(Config::from_json(&c.to_json()).unwrap(), c);
+    let e = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap_err();
     assert_eq!(e.field, "version");
-    assert!(e.message.contains("1 to 5") && e.message.contains("newer"), "{e:?}");
+    assert!(e.message.contains("1 to 6") && e.message.contains("newer"), "{e:?}");
 }
 
 #[test]
@@ -147,7 +179,7 @@ fn a_live_edit_to_the_settling_factor_upgrades_a_version_4_experiment_to_version
     let up = Config { learner: settled, ..c.clone() }.upgraded_if_needed();
     assert_eq!(up.version, 5);
     assert!(up.validate().is_ok());
-    assert_eq!(up.learner, LearnerConfig::recommended());
+    assert_eq!(up.learner, LearnerConfig::recommended_v5());
     assert_eq!(c.upgraded_if_needed().version, 4);
 }
 
@@ -179,11 +211,11 @@ fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
 }
 
 #[test]
-fn a_configuration_is_written_as_version_5_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_configuration_is_written_as_version_6_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
     assert_eq!(c.version, CONFIG_VERSION);
     let text = c.to_json();
-    assert!(text.contains(r#""version": 5"#), "{text}");
+    assert!(text.contains(r#""version": 6"#), "{text}");
     assert!(text.contains(r#""eta_q_crystallised": 1.0"#), "{text}");
     assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
     // The paper's learner does not share: said, since left out it would.

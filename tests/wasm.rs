@@ -45,14 +45,16 @@ fn the_same_seed_gives_the_native_checksum() {
     assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
 
     // rooms with the phase length the constants were taken at (1 M; 200 k
-    // since version 4): the checksum covers the configuration (version 5).
+    // since version 4): the checksum covers the configuration (version 6).
     let mut rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
     rooms["phases"][0]["steps"] = 1_000_000.into();
     let mut r = Playground::new(&rooms.to_string()).unwrap();
     r.run(20_000);
-    assert_eq!(r.checksum(), format!("{ROOMS_V5_SEED7_20K:016x}"));
-    // The same world as version-4, 3 and 2 documents without a learner section.
-    for (version, want) in [(4, ROOMS_V4_SEED7_20K), (3, ROOMS_V3_SEED7_20K), (2, ROOMS_SEED7_20K)] {
+    assert_eq!(r.checksum(), format!("{ROOMS_V6_SEED7_20K:016x}"));
+    // The same world as version-5 to 2 documents without a learner section.
+    for (version, want) in
+        [(5, ROOMS_V5_SEED7_20K), (4, ROOMS_V4_SEED7_20K), (3, ROOMS_V3_SEED7_20K), (2, ROOMS_SEED7_20K)]
+    {
         let mut old = rooms.clone();
         old["version"] = version.into();
         old.as_object_mut().unwrap().remove("learner");
@@ -204,20 +206,28 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(v1.free_cells().length(), 15);
     let settings = js_sys::Array::from(&learner_settings());
     let names: Vec<String> = settings.iter().map(|s| get(&s, "name").as_string().unwrap()).collect();
-    assert_eq!(names, ["paper-literal", "recommended", "recommended-v4", "recommended-v3", "recommended-v2"]);
+    assert_eq!(
+        names,
+        ["paper-literal", "recommended", "recommended-v5", "recommended-v4", "recommended-v3", "recommended-v2"]
+    );
     assert_eq!(get(&settings.get(1), "share").as_string().as_deref(), Some("spatial"));
     assert_eq!(get(&settings.get(1), "share_across_completion").as_string().as_deref(), Some("terminal"));
     assert_eq!(get(&settings.get(1), "eta_q_crystallised").as_f64(), Some(0.1));
-    assert_eq!(get(&settings.get(2), "share_across_completion").as_string().as_deref(), Some("terminal"));
-    assert_eq!(get(&settings.get(2), "eta_q_crystallised").as_f64(), Some(1.0));
-    assert_eq!(get(&settings.get(3), "share").as_string().as_deref(), Some("spatial"));
-    assert_eq!(get(&settings.get(3), "share_across_completion").as_bool(), Some(false));
-    assert_eq!(get(&settings.get(4), "share").as_string().as_deref(), Some("off"));
+    assert_eq!(get(&get(&settings.get(1), "crystallise"), "window").as_f64(), Some(800.0));
+    assert_eq!(get(&get(&settings.get(1), "crystallise"), "fade").as_f64(), Some(0.85));
+    assert_eq!(get(&settings.get(2), "eta_q_crystallised").as_f64(), Some(0.1));
+    assert_eq!(get(&get(&settings.get(2), "crystallise"), "window").as_f64(), Some(200.0));
+    assert_eq!(get(&settings.get(3), "share_across_completion").as_string().as_deref(), Some("terminal"));
+    assert_eq!(get(&settings.get(3), "eta_q_crystallised").as_f64(), Some(1.0));
+    assert_eq!(get(&settings.get(4), "share").as_string().as_deref(), Some("spatial"));
+    assert_eq!(get(&settings.get(4), "share_across_completion").as_bool(), Some(false));
+    assert_eq!(get(&settings.get(5), "share").as_string().as_deref(), Some("off"));
     assert_eq!(get(&settings.get(0), "share_across_completion").as_bool(), Some(true));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(0), "crystallise").is_null());
     assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
-    let rule = get(&settings.get(1), "crystallise");
+    // Version 2's rule (recommended-v2's).
+    let rule = get(&settings.get(5), "crystallise");
     assert!(get(&rule, "window").as_f64().unwrap() >= 2.0);
     let mut learner: serde_json::Value =
         serde_json::from_str::<serde_json::Value>(&v1.config_json()).unwrap()["learner"].clone();

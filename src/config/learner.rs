@@ -257,8 +257,8 @@ impl Share {
 
 /// The named settings of the learner fields beyond the paper (initial_q,
 /// crystallise, share, share_across_completion, eta_q_crystallised): the
-/// paper's algorithm, the recommended defaults for larger worlds (version 5),
-/// and versions 4's, 3's and 2's.
+/// paper's algorithm, the recommended defaults for larger worlds (version 6),
+/// and versions 5's, 4's, 3's and 2's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Setting {
@@ -266,9 +266,15 @@ pub enum Setting {
     PaperLiteral,
     /// [`LearnerConfig::recommended`]: diameter start values, crystallisation,
     /// shared experience (returns, and steps for the position skills) that
-    /// reaches past a completion only the skills it ends, and crystallised
-    /// skills' η_Q at a tenth. The defaults of a version-5 document.
+    /// reaches past a completion only the skills it ends, crystallised
+    /// skills' η_Q at a tenth, and crystallisation judged over 800 returns
+    /// fading by 0.85 ([`Crystallise::v6`]). The defaults of a version-6
+    /// document.
     Recommended,
+    /// [`LearnerConfig::recommended_v5`]: the same with version 2's
+    /// crystallisation rule (200 returns, fading by 0.7). The defaults of a
+    /// version-5 document.
+    RecommendedV5,
     /// [`LearnerConfig::recommended_v4`]: the same with η_Q unchanged by
     /// crystallisation. The defaults of a version-4 document.
     RecommendedV4,
@@ -281,9 +287,10 @@ pub enum Setting {
 }
 
 impl Setting {
-    pub const ALL: [Setting; 5] = [
+    pub const ALL: [Setting; 6] = [
         Setting::PaperLiteral,
         Setting::Recommended,
+        Setting::RecommendedV5,
         Setting::RecommendedV4,
         Setting::RecommendedV3,
         Setting::RecommendedV2,
@@ -294,6 +301,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => LearnerConfig::paper_literal(),
             Setting::Recommended => LearnerConfig::recommended(),
+            Setting::RecommendedV5 => LearnerConfig::recommended_v5(),
             Setting::RecommendedV4 => LearnerConfig::recommended_v4(),
             Setting::RecommendedV3 => LearnerConfig::recommended_v3(),
             Setting::RecommendedV2 => LearnerConfig::recommended_v2(),
@@ -325,6 +333,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => "paper-literal",
             Setting::Recommended => "recommended",
+            Setting::RecommendedV5 => "recommended-v5",
             Setting::RecommendedV4 => "recommended-v4",
             Setting::RecommendedV3 => "recommended-v3",
             Setting::RecommendedV2 => "recommended-v2",
@@ -445,9 +454,22 @@ pub struct Crystallise {
     pub fade: f64,
 }
 
+/// Version 2's rule, the default of versions 2 to 5 (and of a field a
+/// version 2–5 document's `crystallise` object leaves out).
 impl Default for Crystallise {
     fn default() -> Self {
         Crystallise { window: 200, improve: 1.0, reopen: 4.0, fade: 0.7 }
+    }
+}
+
+impl Crystallise {
+    /// Version 6's rule: judged over 800 returns and fading by 0.85, so a
+    /// skill crystallises after about 15,000 returns without improvement
+    /// rather than 1,700 (version 2's), by when its choices off the routes it
+    /// found first have been tried (measured in README "Learning that
+    /// scales").
+    pub fn v6() -> Crystallise {
+        Crystallise { window: 800, fade: 0.85, ..Crystallise::default() }
     }
 }
 
@@ -485,9 +507,15 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-5 defaults: version 4's, with a crystallised skill's η_Q
-    /// at a tenth (measured in README "Learning that scales").
+    /// The version-6 defaults: version 5's, with crystallisation judged
+    /// later ([`Crystallise::v6`]; measured in README "Learning that scales").
     pub fn recommended() -> LearnerConfig {
+        LearnerConfig { crystallise: Some(Crystallise::v6()), ..LearnerConfig::recommended_v5() }
+    }
+
+    /// The version-5 defaults: version 4's, with a crystallised skill's η_Q
+    /// at a tenth.
+    pub fn recommended_v5() -> LearnerConfig {
         LearnerConfig { eta_q_crystallised: 0.1, ..LearnerConfig::recommended_v4() }
     }
 
@@ -524,6 +552,7 @@ impl LearnerConfig {
             2 => LearnerConfig::recommended_v2(),
             3 => LearnerConfig::recommended_v3(),
             4 => LearnerConfig::recommended_v4(),
+            5 => LearnerConfig::recommended_v5(),
             _ => LearnerConfig::recommended(),
         }
     }

@@ -27,10 +27,13 @@ use crate::world::WorldConfig;
 /// [`LearnerConfig::recommended_v4`]'s (completing experience shared with the
 /// skills it ends); version 5 adds `learner.eta_q_crystallised`, and a
 /// version-5 document that leaves a learner field out gets
-/// [`LearnerConfig::recommended`]'s (crystallised skills settle their values).
-/// Each version's defaults stay what they were, so every document replays
-/// as it did.
-pub const CONFIG_VERSION: u32 = 5;
+/// [`LearnerConfig::recommended_v5`]'s (crystallised skills settle their
+/// values); version 6 has the same fields, and a version-6 document that
+/// leaves one out gets [`LearnerConfig::recommended`]'s (crystallisation
+/// judged later, [`Crystallise::v6`]), a field its `crystallise` object leaves
+/// out included. Each version's defaults stay what they were, so every
+/// document replays as it did.
+pub const CONFIG_VERSION: u32 = 6;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -118,7 +121,9 @@ impl Config {
     /// leaves a learner field out gets its version's default
     /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
     /// [`LearnerConfig::recommended_v2`]'s for 2, and so on to
-    /// [`LearnerConfig::recommended`]'s for 5). Errors name the offending field.
+    /// [`LearnerConfig::recommended`]'s for 6), and one that gives a
+    /// `crystallise` object without every field gets the rest from its
+    /// version's rule. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
         let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
         let version = match tree.get("version") {
@@ -142,7 +147,21 @@ impl Config {
                 (learner.as_object_mut(), serde_json::to_value(defaults).expect("serialises"))
             {
                 for (k, v) in defaults {
-                    given.entry(k).or_insert(v);
+                    match (given.get_mut(&k), v) {
+                        // A partial rule: the rest from this version's rule
+                        // (for versions 2–5 the same as serde's default).
+                        (Some(serde_json::Value::Object(rule)), serde_json::Value::Object(default))
+                            if k == "crystallise" =>
+                        {
+                            for (f, d) in default {
+                                rule.entry(f).or_insert(d);
+                            }
+                        }
+                        (Some(_), _) => {}
+                        (None, v) => {
+                            given.insert(k, v);
+                        }
+                    }
                 }
             }
         }

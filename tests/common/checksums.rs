@@ -20,3 +20,7 @@ pub const ROOMS_V4_SEED7_20K: u64 = 0x518d_c278_2d95_9209;
 /// rooms as version 5 writes it (version 5's recommended learner: a
 /// crystallised skill's η_Q at a tenth), seed 7, after 20,000 steps.
 pub const ROOMS_V5_SEED7_20K: u64 = 0x874e_b828_8942_31a6;
+/// rooms as version 6 writes it (version 6's recommended learner:
+/// crystallisation judged over 800 returns, fading by 0.85), seed 7, after
+/// 20,000 steps.
+pub const ROOMS_V6_SEED7_20K: u64 = 0xa1d6_c0cc_9c70_2361;

@@ -1,9 +1,10 @@
 // The learner's setting (issue 9 item 1, issue 10): the panel says which
 // setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds), recommended-v4, recommended-v3 and recommended-v2 (versions 4's, 3's and 2's defaults) or custom —
+// larger worlds), recommended-v5, recommended-v4, recommended-v3 and recommended-v2 (versions 5's to 2's defaults) or custom —
 // and switching it, initial_q or crystallisation (its settling of η_Q included) edits the learner live, the share link
 // following; a version-1 link switched to recommended-v2 becomes version 2, to
-// recommended-v4 version 4 and to recommended version 5, without an error; a grid larger than the paper's warns under paper-literal; and the
+// recommended-v4 version 4 and to recommended-v5 or recommended version 5 (version 6's later crystallisation needs
+// no new field), without an error; a grid larger than the paper's warns under paper-literal; and the
 // crystallised skills the engine reports after training rooms are the ones
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
@@ -31,11 +32,13 @@ async function enter(page, sel, value) {
 
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
-  const [paper, recommended, v4, v3, v2] = await settings(page);
-  assert.deepEqual([paper.name, recommended.name, v4.name, v3.name, v2.name], ['paper-literal', 'recommended', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
-  assert.deepEqual([paper.share, recommended.share, v4.share, v3.share, v2.share], ['off', 'spatial', 'spatial', 'spatial', 'off']);
-  assert.deepEqual([paper, recommended, v4, v3, v2].map((s) => s.share_across_completion), [true, 'terminal', 'terminal', false, true]);
-  assert.deepEqual([paper, recommended, v4, v3, v2].map((s) => s.eta_q_crystallised), [1, 0.1, 1, 1, 1]);
+  const [paper, recommended, v5, v4, v3, v2] = await settings(page);
+  assert.deepEqual([paper.name, recommended.name, v5.name, v4.name, v3.name, v2.name], ['paper-literal', 'recommended', 'recommended-v5', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
+  assert.deepEqual([paper.share, recommended.share, v5.share, v4.share, v3.share, v2.share], ['off', 'spatial', 'spatial', 'spatial', 'spatial', 'off']);
+  assert.deepEqual([paper, recommended, v5, v4, v3, v2].map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', false, true]);
+  assert.deepEqual([paper, recommended, v5, v4, v3, v2].map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 1, 1, 1]);
+  assert.deepEqual([recommended, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [200, 0.7], [200, 0.7]]);
+  assert.match(await page.locator('#learner-setting option[value="recommended-v5"]').textContent(), /recommended-v5 \(version 5's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v4"]').textContent(), /recommended-v4 \(version 4's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v3"]').textContent(), /recommended-v3 \(version 3's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v2"]').textContent(), /recommended-v2 \(version 2's defaults\)/);
@@ -113,7 +116,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.context().close();
 });
 
-test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended version 5, without an error', async () => {
+test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 and recommended version 5, without an error', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
@@ -128,7 +131,7 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   const c = await linked(page);
   assert.equal(c.version, 2);
   assert.equal(c.learner.initial_q, 'diameter');
-  assert.deepEqual(c.learner.crystallise, (await settings(page))[1].crystallise);
+  assert.deepEqual(c.learner.crystallise, (await settings(page))[5].crystallise, "version 2's rule");
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v2\..*configuration version 2\)/);
   // Version 4's defaults share a completion with the skills it ends: a value version 4 introduced.
@@ -138,9 +141,16 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v4\..*configuration version 4\)/);
   // Version 5's settle a crystallised skill's η_Q: a field version 5 introduced.
-  await page.selectOption('#learner-setting', 'recommended');
+  await page.selectOption('#learner-setting', 'recommended-v5');
   await page.waitForFunction(() => window.playground.experiment.config.version === 5);
   assert.equal((await linked(page)).learner.eta_q_crystallised, 0.1);
+  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v5\..*configuration version 5\)/);
+  // Version 6's judge crystallisation later: a rule version 5 can hold, so it stays version 5.
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
+  assert.equal((await linked(page)).learner.crystallise.window, 800);
+  assert.equal((await linked(page)).version, 5);
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 5\)/);
   assert.equal(await steps(page), 1000);
@@ -181,9 +191,9 @@ const crystalState = (page) => page.evaluate(() => {
 test('the crystallised skills and the log after training rooms are the engine\'s', async () => {
   const { page, errors } = await open(env.browser, env.base);
   await loadPreset(page, 'rooms');
-  // The preset's rule (a window of 200 returns, fade 0.7 a window) needs
-  // some 500 k steps before a skill crystallises (measured natively, seeds
-  // 1–3): 100 k steps show the engine's state, whatever it is.
+  // The preset's rule (version 6's: windows of 800 returns, fading by 0.85)
+  // crystallises few skills, if any, in 100 k steps: they show the engine's
+  // state, whatever it is.
   await runSteps(page, 100_000);
   await page.waitForFunction(() => document.querySelector('#crystal-summary').textContent.startsWith(`${window.playground.experiment.crystal().skills.filter((s) => s.crystallised).length} of 70 skills crystallised`));
   let s = await crystalState(page);

@@ -24,6 +24,7 @@ const ORANGE: RGBColor = RGBColor(255, 127, 14);
 const PURPLE: RGBColor = RGBColor(148, 103, 189);
 const GREY: RGBColor = RGBColor(150, 150, 150);
 const TEAL: RGBColor = RGBColor(23, 190, 207);
+const PINK: RGBColor = RGBColor(227, 119, 194);
 const FONT: &str = "sans-serif";
 
 type Res<T> = Result<T, String>;
@@ -573,6 +574,7 @@ pub fn beyond_steps(
         let colour = |s: Setting| match s {
             Setting::PaperLiteral => ORANGE,
             Setting::Recommended => BLUE,
+            Setting::RecommendedV5 => PINK,
             Setting::RecommendedV4 => TEAL,
             Setting::RecommendedV3 => GREEN,
             Setting::RecommendedV2 => PURPLE,
@@ -606,6 +608,6 @@ pub fn beyond_steps(
     Ok(Figure {
         file: file.into(),
         title: "Steps to a near-optimal greedy policy".into(),
-        caption: "One dot per seed (orange paper-literal, blue recommended, teal recommended-v4, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
+        caption: "One dot per seed (orange paper-literal, blue recommended, pink recommended-v5, teal recommended-v4, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
     })
 }

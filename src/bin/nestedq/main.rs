@@ -53,8 +53,9 @@ struct Experiment {
     /// exploration never fades, no sharing; the presets' setting),
     /// recommended (diameter start values, crystallisation that also settles
     /// η_Q, shared experience that reaches past a completion only the skills
-    /// it ends: version 5's defaults), recommended-v4 (η_Q unchanged by
-    /// crystallisation: version 4's), recommended-v3 (completions not shared:
+    /// it ends, crystallisation judged over 800 returns: version 6's
+    /// defaults), recommended-v5 (judged over 200 returns: version 5's),
+    /// recommended-v4 (η_Q unchanged by crystallisation: version 4's), recommended-v3 (completions not shared:
     /// version 3's) or recommended-v2 (no sharing: version 2's) [default: the
     /// configuration's].
     #[arg(long, value_enum)]
@@ -65,6 +66,8 @@ struct Experiment {
 enum SettingArg {
     PaperLiteral,
     Recommended,
+    #[value(name = "recommended-v5")]
+    RecommendedV5,
     #[value(name = "recommended-v4")]
     RecommendedV4,
     #[value(name = "recommended-v3")]
@@ -78,6 +81,7 @@ impl SettingArg {
         match self {
             SettingArg::PaperLiteral => Setting::PaperLiteral,
             SettingArg::Recommended => Setting::Recommended,
+            SettingArg::RecommendedV5 => Setting::RecommendedV5,
             SettingArg::RecommendedV4 => Setting::RecommendedV4,
             SettingArg::RecommendedV3 => Setting::RecommendedV3,
             SettingArg::RecommendedV2 => Setting::RecommendedV2,

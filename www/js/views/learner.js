@@ -2,8 +2,8 @@
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 // On top, the setting: paper-literal (the paper's algorithm), recommended
-// (for larger worlds: version 5's defaults), recommended-v4, recommended-v3
-// or recommended-v2 (versions 4's, 3's and 2's),
+// (for larger worlds: version 6's defaults), recommended-v5, recommended-v4,
+// recommended-v3 or recommended-v2 (versions 5's, 4's, 3's and 2's),
 // the engine's named sets of the fields beyond the paper (initial_q,
 // crystallise, share, share_across_completion, eta_q_crystallised), with the one running shown
 // ("custom" when the fields match none); then those fields themselves, and
@@ -15,11 +15,12 @@ import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
 /** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v5': "version 5's defaults", 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
 const SETTING_TITLE = {
   'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving and its learning rate with it, down to a tenth of η_Q (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-5 experiment that leaves them out).',
-  'recommended-v4': 'The same, with η_Q unchanged by crystallisation: the defaults of a version-4 experiment that leaves them out.',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving (judged over windows of 800 returns, by 0.85 a window) and its learning rate with it, down to a tenth of η_Q (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-6 experiment that leaves them out).',
+  'recommended-v5': 'The same, with crystallisation judged sooner (windows of 200 returns, fading by 0.7 a window): the defaults of a version-5 experiment that leaves them out.',
+  'recommended-v4': 'Version 5\'s, with η_Q unchanged by crystallisation: the defaults of a version-4 experiment that leaves them out.',
   'recommended-v3': 'The same as version 4\'s, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
   'recommended-v2': 'Diameter start values and crystallisation without shared experience: the defaults of a version-2 experiment that leaves them out.',
 };
