@@ -11,6 +11,7 @@ mod sweep;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Parser, Subcommand, ValueEnum};
 use nestedq::config::{Config, LearnerKind, Setting};
 use nestedq::inspect;
@@ -55,38 +56,19 @@ struct Experiment {
     /// η_Q, shared experience that reaches past a completion only the skills
     /// it ends, crystallisation judged over 800 returns: version 6's
     /// defaults), recommended-v5 (judged over 200 returns: version 5's),
-    /// recommended-v4 (η_Q unchanged by crystallisation: version 4's), recommended-v3 (completions not shared:
-    /// version 3's) or recommended-v2 (no sharing: version 2's) [default: the
+    /// recommended-v4 (η_Q unchanged by crystallisation: version 4's),
+    /// recommended-v3 (completions not shared: version 3's) or
+    /// recommended-v2 (no sharing: version 2's) [default: the
     /// configuration's].
-    #[arg(long, value_enum)]
-    setting: Option<SettingArg>,
+    #[arg(long, value_parser = setting_parser())]
+    setting: Option<Setting>,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum SettingArg {
-    PaperLiteral,
-    Recommended,
-    #[value(name = "recommended-v5")]
-    RecommendedV5,
-    #[value(name = "recommended-v4")]
-    RecommendedV4,
-    #[value(name = "recommended-v3")]
-    RecommendedV3,
-    #[value(name = "recommended-v2")]
-    RecommendedV2,
-}
-
-impl SettingArg {
-    fn setting(self) -> Setting {
-        match self {
-            SettingArg::PaperLiteral => Setting::PaperLiteral,
-            SettingArg::Recommended => Setting::Recommended,
-            SettingArg::RecommendedV5 => Setting::RecommendedV5,
-            SettingArg::RecommendedV4 => Setting::RecommendedV4,
-            SettingArg::RecommendedV3 => Setting::RecommendedV3,
-            SettingArg::RecommendedV2 => Setting::RecommendedV2,
-        }
-    }
+/// `--setting`'s values: every named setting, by [`Setting::name`], so a new
+/// setting is on the command line as soon as it is in [`Setting::ALL`].
+fn setting_parser() -> impl TypedValueParser<Value = Setting> {
+    PossibleValuesParser::new(Setting::ALL.map(Setting::name))
+        .map(|name| Setting::ALL.into_iter().find(|s| s.name() == name).expect("one of the possible values"))
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -158,11 +140,11 @@ enum Command {
         #[arg(long, default_value_t = 1.0, value_parser = parse_scale)]
         steps_scale: f64,
         /// The learner setting every experiment runs with (recorded in the report).
-        #[arg(long, value_enum, default_value = "paper-literal")]
-        setting: SettingArg,
+        #[arg(long, value_parser = setting_parser(), default_value = "paper-literal")]
+        setting: Setting,
         /// Instead of the paper's report: steps and training time to a
         /// near-optimal greedy policy under each setting (paper-literal,
-        /// recommended, recommended-v2) in the paper's world, 6×4, 8×5, 8×8
+        /// recommended, recommended-v5 to v2) in the paper's world, 6×4, 8×5, 8×8
         /// and rooms (30 M-step budget at scale 1), and claim 7 under each;
         /// writes beyond.md and beyond.json.
         #[arg(long, conflicts_with = "setting")]
@@ -253,7 +235,7 @@ impl Experiment {
             share_steps(&mut config, steps);
         }
         if let Some(s) = self.setting {
-            config = config.under(s.setting());
+            config = config.under(s);
         }
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)
@@ -359,7 +341,7 @@ fn run(cli: Cli) -> Result<(), String> {
             if beyond {
                 return beyond::run(beyond::Args { seeds, first_seed, out, steps_scale, command });
             }
-            reproduce::run(reproduce::Args { seeds, first_seed, out, steps_scale, setting: setting.setting(), command })
+            reproduce::run(reproduce::Args { seeds, first_seed, out, steps_scale, setting, command })
         }
         Command::Sweep { experiment, sets, seeds, first_seed, shard, out } => {
             let base = experiment.config()?;
