@@ -121,9 +121,9 @@ impl Config {
     /// leaves a learner field out gets its version's default
     /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
     /// [`LearnerConfig::recommended_v2`]'s for 2, and so on to
-    /// [`LearnerConfig::recommended`]'s for 6), and one that gives a
-    /// `crystallise` object without every field gets the rest from its
-    /// version's rule. Errors name the offending field.
+    /// [`LearnerConfig::recommended`]'s for 6), and one that gives an object
+    /// (a `crystallise` rule) without every field gets the rest from its
+    /// version's. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
         let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
         let version = match tree.get("version") {
@@ -148,13 +148,12 @@ impl Config {
             {
                 for (k, v) in defaults {
                     match (given.get_mut(&k), v) {
-                        // A partial rule: the rest from this version's rule
-                        // (for versions 2–5 the same as serde's default).
-                        (Some(serde_json::Value::Object(rule)), serde_json::Value::Object(default))
-                            if k == "crystallise" =>
-                        {
+                        // A partial object (a crystallisation rule): the rest
+                        // from this version's (for versions 2–5 the same as
+                        // serde's default).
+                        (Some(serde_json::Value::Object(given)), serde_json::Value::Object(default)) => {
                             for (f, d) in default {
-                                rule.entry(f).or_insert(d);
+                                given.entry(f).or_insert(d);
                             }
                         }
                         (Some(_), _) => {}
