@@ -494,8 +494,14 @@ impl Session {
     /// rules ([`crate::config::InitialQ::value`]); the tables take it at the
     /// next reset of the learner.
     pub fn initial_q(&self) -> f64 {
-        let config = self.sim.config();
-        config.learner.initial_q.value(config)
+        crate::sim::start_values(self.sim.config()).q
+    }
+
+    /// Where the position skills' primitive choices start
+    /// (`learner.initial_q_position_moves`, `initial_q`'s value when null);
+    /// taken at the next reset like [`Session::initial_q`].
+    pub fn initial_q_position_moves(&self) -> f64 {
+        crate::sim::start_values(self.sim.config()).position_moves
     }
 
     /// Every skill's exploration scale and the newest crystallisation events;

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::config::{Config, LearnerConfig, LearnerKind};
 use crate::error::ConfigError;
 use crate::flat::Flat;
-use crate::nested::Nested;
+use crate::nested::{Nested, StartValues};
 use crate::rules::RuleSet;
 use crate::stats::Stats;
 use crate::world::{Transition, World, WorldConfig};
@@ -267,13 +267,23 @@ fn new_world(config: &Config) -> Result<World, ConfigError> {
     World::new(&config.world, derive_seed(config.seed, WORLD_STREAM))
 }
 
+/// Where the nested learner's Q values start for this world and these rules:
+/// `learner.initial_q`, and `learner.initial_q_position_moves` for the
+/// position skills' primitive choices (`initial_q` when null).
+pub fn start_values(config: &Config) -> StartValues {
+    let l = &config.learner;
+    let q = l.initial_q.value(config);
+    StartValues { q, position_moves: l.initial_q_position_moves.map_or(q, |m| m.value(config)) }
+}
+
 /// A fresh learner for `config`; the nested learner's Q values start at
-/// `learner.initial_q` for this world and these rules (the flat learner's at 0).
+/// [`start_values`] (the flat learner's at 0).
 fn new_learner(world: &World, config: &Config) -> Learner {
     let (params, seed) = (&config.learner, derive_seed(config.seed, LEARNER_STREAM));
-    let initial_q = params.initial_q.value(config);
     match params.kind {
-        LearnerKind::Nested => Learner::Nested(Box::new(Nested::new(world.layout(), params, initial_q, seed))),
+        LearnerKind::Nested => {
+            Learner::Nested(Box::new(Nested::new(world.layout(), params, start_values(config), seed)))
+        }
         LearnerKind::Flat => Learner::Flat(Box::new(Flat::new(world.layout(), params, seed))),
     }
 }

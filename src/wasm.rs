@@ -278,6 +278,13 @@ impl Playground {
         self.0.initial_q()
     }
 
+    /// Where `learner.initial_q_position_moves` starts the position skills'
+    /// primitive choices (`initialQ()` when it is null), likewise.
+    #[wasm_bindgen(js_name = initialQPositionMoves)]
+    pub fn initial_q_position_moves(&self) -> f64 {
+        self.0.initial_q_position_moves()
+    }
+
     /// Every skill's exploration scale and the newest crystallisation events
     /// (`{ threshold, skills, log }`), or `null` when crystallisation is off
     /// or the learner is flat.
@@ -395,10 +402,10 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
 }
 
 /// The named learner settings, `[{ name, initial_q, crystallise, share,
-/// share_across_completion, eta_q_crystallised }]`: the fields beyond the
-/// paper of the paper's algorithm ("paper-literal"), of the defaults for
-/// larger worlds ("recommended", version 6's) and of versions 5's to 2's
-/// ("recommended-v5", "recommended-v4", "recommended-v3", "recommended-v2").
+/// share_across_completion, eta_q_crystallised, initial_q_position_moves }]`:
+/// the fields beyond the paper of the paper's algorithm ("paper-literal"), of
+/// the defaults for larger worlds ("recommended", version 7's) and of
+/// versions 6's to 2's ("recommended-v6", …, "recommended-v2").
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]

@@ -287,16 +287,17 @@ fn reproduce_beyond_measures_every_world_under_every_setting_and_claim_7() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("beyond.json")).unwrap()).unwrap();
     let rows = json["rows"].as_array().unwrap();
-    assert_eq!(rows.len(), 5 * 6, "five worlds × six settings");
+    let settings = nestedq::config::Setting::ALL.len();
+    assert_eq!(rows.len(), 5 * settings, "five worlds × every setting");
     for r in rows {
         assert_eq!(r["seeds"], 2);
         let steps: Vec<f64> = r["steps"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
         assert!(steps[0] <= steps[1] && steps[1] <= steps[2] && steps[2] <= 600_000.0, "{r}");
     }
-    assert_eq!(json["seeds"].as_array().unwrap().len(), 5 * 6 * 2, "every (world, setting, seed)");
+    assert_eq!(json["seeds"].as_array().unwrap().len(), 5 * settings * 2, "every (world, setting, seed)");
     assert_eq!(json["schedule"]["budget"], 600_000, "30 M scaled by 0.02");
     let claim_7 = json["claim_7"].as_array().unwrap();
-    assert_eq!(claim_7.len(), 6);
+    assert_eq!(claim_7.len(), settings);
     assert!(claim_7.iter().all(|c| c["seeds"] == 2));
     let md = std::fs::read_to_string(out.join("beyond.md")).unwrap();
     assert!(md.contains("| 8×8 | paper-literal |") && md.contains("| rooms (8×8, walls) | recommended |"));

@@ -64,7 +64,7 @@ mod row_world;
 /// exploration scale `scale` and `eta_q_crystallised` = `c`.
 fn settled_q(c: f64, scale: f64) -> f64 {
     use nestedq::config::{Crystallise, LearnerConfig};
-    use nestedq::nested::Nested;
+    use nestedq::nested::{Nested, StartValues};
     use row_world::{RIGHT, UP, go};
     let params = LearnerConfig {
         eta_q: 0.5,
@@ -78,7 +78,7 @@ fn settled_q(c: f64, scale: f64) -> f64 {
     };
     params.validate().unwrap();
     let (mut world, rules) = row_world::row_world(3);
-    let mut n = Nested::new(world.layout(), &params, 0.0, 7);
+    let mut n = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
     let a = go(2);
     let states = world.layout().states();
     let qi = |x: usize, u: usize| ((a - nestedq::choices::PRIMITIVES) * states + x) * n.model.choices + u;

@@ -23,7 +23,7 @@ use row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, description, skill_choice};
 use nestedq::config::{Discount, LearnerConfig};
-use nestedq::nested::Nested;
+use nestedq::nested::{Nested, StartValues};
 use nestedq::rules::RuleSet;
 use nestedq::select::low_bits;
 use nestedq::world::{Floor, Light, Sensors, StateId, World};
@@ -56,7 +56,7 @@ struct Tiny {
 fn tiny(width: u32, params: LearnerConfig) -> Tiny {
     params.validate().expect("valid parameters");
     let (world, rules) = row_world::row_world(width);
-    let n = Nested::new(world.layout(), &params, 0.0, 7);
+    let n = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
     let t = Tiny { world, rules, n };
     for p in 0..width {
         assert_eq!(t.x(p), p, "a state is its cell in this world");
@@ -111,6 +111,27 @@ fn the_position_skills_are_numbered_after_the_lights_and_floors() {
     assert_eq!((go(0), go(1), go(2)), (11, 12, 13));
     assert_eq!(description(go(2)), "Spatial location 2");
     assert_eq!(description(blue_floor()), "Find blue panel");
+}
+
+#[test]
+fn a_fresh_learner_starts_the_position_skills_moves_at_their_own_value_and_every_other_q_at_initial_q() {
+    let (world, _) = row_world::row_world(3);
+    let start = StartValues { q: -7.5, position_moves: 0.25 };
+    let n = Nested::new(world.layout(), &params(), start, 7);
+    let states = world.layout().states();
+    for skill in skill_choice(0)..go(2) + 1 {
+        // Lights and floors come first (3 + 3 features), then one skill per cell.
+        let position = skill >= skill_choice(6);
+        for x in 0..states as StateId {
+            let row = n.q_row(skill, x);
+            for (u, &q) in row.iter().enumerate() {
+                let want = if position && u < PRIMITIVES { 0.25 } else { -7.5 };
+                assert_eq!(q, want, "Q^{skill}({x}, {u})");
+            }
+        }
+    }
+    let uniform = Nested::new(world.layout(), &params(), StartValues::uniform(-7.5), 7);
+    assert!(uniform.tables.q.iter().all(|&q| q == -7.5));
 }
 
 #[test]

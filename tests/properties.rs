@@ -99,6 +99,14 @@ fn rules(cells: u32) -> impl Strategy<Value = RuleSet> {
         .prop_map(|(rules, default_reward, completion)| RuleSet { rules, default_reward, completion })
 }
 
+fn initial_q() -> impl Strategy<Value = InitialQ> {
+    prop_oneof![
+        Just(InitialQ::Zero),
+        Just(InitialQ::Diameter),
+        (-MAX_INITIAL_Q..=MAX_INITIAL_Q).prop_map(InitialQ::Value)
+    ]
+}
+
 fn learner() -> impl Strategy<Value = LearnerConfig> {
     (
         (prop_oneof![Just(LearnerKind::Nested), Just(LearnerKind::Flat)], 0.0..=1.0, 0.0..=1.0, 0.0..=1.0),
@@ -110,11 +118,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
             prop_oneof![Just(ExternalReward::Once), Just(ExternalReward::EveryLevel)],
         ),
         (
-            prop_oneof![
-                Just(InitialQ::Zero),
-                Just(InitialQ::Diameter),
-                (-MAX_INITIAL_Q..=MAX_INITIAL_Q).prop_map(InitialQ::Value)
-            ],
+            initial_q(),
             proptest::option::of(
                 (2u32..=300, 0.0..=100.0, 0.0..=100.0, 0.0..=1.0)
                     .prop_map(|(window, improve, reopen, fade)| Crystallise { window, improve, reopen, fade }),
@@ -137,6 +141,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 Just(AcrossCompletion::Terminal)
             ],
             prop_oneof![Just(1.0), 0.0..=1.0],
+            proptest::option::of(initial_q()),
         ),
     )
         .prop_map(
@@ -145,7 +150,15 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
-                (initial_q, crystallise, share, stratify, share_across_completion, eta_q_crystallised),
+                (
+                    initial_q,
+                    crystallise,
+                    share,
+                    stratify,
+                    share_across_completion,
+                    eta_q_crystallised,
+                    initial_q_position_moves,
+                ),
             )| {
                 LearnerConfig {
                     kind,
@@ -168,6 +181,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     stratify,
                     share_across_completion,
                     eta_q_crystallised,
+                    initial_q_position_moves,
                 }
             },
         )
@@ -277,6 +291,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         stratify: Some(Stratify { window: 1, reach: 1.0, keep: 0.0 }),
         share_across_completion: AcrossCompletion::Terminal,
         eta_q_crystallised: 0.0,
+        initial_q_position_moves: Some(InitialQ::Value(nestedq::config::MAX_INITIAL_Q)),
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

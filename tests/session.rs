@@ -331,15 +331,21 @@ fn version_2_learner_fields_make_a_version_1_experiment_version_2() {
     assert_eq!((s.config().version, twin(&s).config().version), (4, 4));
     assert_eq!(s.setting(), Some(Setting::RecommendedV4));
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Version 5's settle a crystallised skill's η_Q, a field version 5
+    // Version 6's settle a crystallised skill's η_Q, a field version 5
     // introduced: the experiment becomes version 5.
-    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    s.set_learner(Setting::RecommendedV6.apply(&s.config().learner)).unwrap();
     assert_eq!((s.config().version, twin(&s).config().version), (5, 5));
+    assert_eq!(s.setting(), Some(Setting::RecommendedV6));
+    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+    // Version 7's start the position skills' moves at 0, a field version 7
+    // introduced: the experiment becomes version 7.
+    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    assert_eq!((s.config().version, twin(&s).config().version), (7, 7));
     assert_eq!(s.setting(), Some(Setting::Recommended));
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Back to the paper's fields: still version 5, and still a valid link.
+    // Back to the paper's fields: still version 7, and still a valid link.
     s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
-    assert_eq!(s.config().version, 5);
+    assert_eq!(s.config().version, 7);
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
 }
 

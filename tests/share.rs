@@ -16,7 +16,7 @@ use row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
 use nestedq::config::{AcrossCompletion, Config, LearnerConfig, Setting, Share, Stratify};
-use nestedq::nested::{Nested, RowBest};
+use nestedq::nested::{Nested, RowBest, StartValues};
 use nestedq::rules::RuleSet;
 use nestedq::select;
 use nestedq::snapshot::Snapshot;
@@ -58,7 +58,7 @@ struct Tiny {
 fn tiny(params: LearnerConfig) -> Tiny {
     params.validate().expect("valid parameters");
     let (world, rules) = row_world::row_world(3);
-    let n = Nested::new(world.layout(), &params, 0.0, 7);
+    let n = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
     assert_eq!(n.model.choices, PRIMITIVES + 9);
     Tiny { world, rules, n }
 }

@@ -140,7 +140,8 @@ fn a_version_5_document_that_leaves_a_learner_field_out_gets_version_5s_recommen
 #[test]
 fn a_version_6_document_that_leaves_a_learner_field_out_gets_version_6s_later_crystallisation() {
     let c = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner, LearnerConfig::recommended_v6());
+    assert_eq!(c.learner.initial_q_position_moves, None, "version 6 starts every Q alike");
     let rule = c.learner.crystallise.clone().unwrap();
     assert_eq!((rule.window, rule.fade, rule.improve, rule.reopen), (800, 0.85, 1.0, 4.0));
     assert_eq!(
@@ -160,16 +161,53 @@ fn a_version_6_document_that_leaves_a_learner_field_out_gets_version_6s_later_cr
     // Version 6 needs no new field: its rule in a version-5 document runs
     // the same and stays version 5 (a setting chosen there keeps the version).
     let v5 = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap();
-    let moved = v5.clone().under(Setting::Recommended);
-    assert_eq!((moved.version, moved.learner.clone()), (5, LearnerConfig::recommended()));
+    let moved = v5.clone().under(Setting::RecommendedV6);
+    assert_eq!((moved.version, moved.learner.clone()), (5, LearnerConfig::recommended_v6()));
     assert_eq!(Config::from_json(&moved.to_json()).unwrap(), moved, "written out and read back");
     // Every version's rule is written out whole, so it reads back the same
     // under any version's defaults.
     assert!(c.to_json().contains(r#""window": 800"#), "{}", c.to_json());
     assert_eq!(Config::from_json(&c.to_json()).unwrap(), c);
-    let e = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap_err();
+}
+
+#[test]
+fn a_version_7_document_that_leaves_a_learner_field_out_starts_the_position_skills_moves_at_0() {
+    let c = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner.initial_q_position_moves, Some(InitialQ::Zero));
+    assert_eq!(LearnerConfig { initial_q_position_moves: None, ..c.learner.clone() }, LearnerConfig::recommended_v6());
+    // null is the versions before 7: every Q from initial_q.
+    let text = format!(r#"{{"version": 7, "learner": {{"initial_q_position_moves": null}}, {}}}"#, phases());
+    let same = Config::from_json(&text).unwrap();
+    assert_eq!(same.learner, LearnerConfig::recommended_v6());
+    assert!(same.to_json().contains(r#""initial_q_position_moves": null"#), "{}", same.to_json());
+    assert_eq!(Config::from_json(&same.to_json()).unwrap(), same, "written out and read back");
+    for (json, want) in [(r#""diameter""#, InitialQ::Diameter), ("-3", InitialQ::Value(-3.0))] {
+        let text = format!(r#"{{"version": 7, "learner": {{"initial_q_position_moves": {json}}}, {}}}"#, phases());
+        assert_eq!(Config::from_json(&text).unwrap().learner.initial_q_position_moves, Some(want), "{json}");
+    }
+    for bad in [r#""half""#, "1e9", "true"] {
+        let text = format!(r#"{{"version": 7, "learner": {{"initial_q_position_moves": {bad}}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.initial_q_position_moves", "{bad}: {e:?}");
+    }
+    // A value other than null is version 7's: an older document naming it is
+    // refused by name, and a live edit (or a setting) upgrades the experiment.
+    for version in 2..=6 {
+        let text =
+            format!(r#"{{"version": {version}, "learner": {{"initial_q_position_moves": "zero"}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.initial_q_position_moves", "version {version}: {e:?}");
+        assert!(e.message.contains("version 7"), "{e:?}");
+    }
+    let v6 = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
+    assert!(!v6.to_json().contains("initial_q_position_moves"), "version 6 writes no new field");
+    let up = v6.clone().under(Setting::Recommended);
+    assert_eq!((up.version, up.learner.clone()), (7, LearnerConfig::recommended()));
+    assert_eq!(v6.under(Setting::RecommendedV6).version, 6);
+    let e = Config::from_json(&format!(r#"{{"version": 8, {}}}"#, phases())).unwrap_err();
     assert_eq!(e.field, "version");
-    assert!(e.message.contains("1 to 6") && e.message.contains("newer"), "{e:?}");
+    assert!(e.message.contains("1 to 7") && e.message.contains("newer"), "{e:?}");
 }
 
 #[test]
@@ -211,12 +249,13 @@ fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
 }
 
 #[test]
-fn a_configuration_is_written_as_version_6_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_configuration_is_written_as_version_7_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
     assert_eq!(c.version, CONFIG_VERSION);
     let text = c.to_json();
-    assert!(text.contains(r#""version": 6"#), "{text}");
+    assert!(text.contains(r#""version": 7"#), "{text}");
     assert!(text.contains(r#""eta_q_crystallised": 1.0"#), "{text}");
+    assert!(text.contains(r#""initial_q_position_moves": null"#), "{text}");
     assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
     // The paper's learner does not share: said, since left out it would.
     assert!(text.contains(r#""share": "off""#) && text.contains(r#""share_across_completion": true"#), "{text}");

@@ -45,16 +45,20 @@ fn the_same_seed_gives_the_native_checksum() {
     assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
 
     // rooms with the phase length the constants were taken at (1 M; 200 k
-    // since version 4): the checksum covers the configuration (version 6).
+    // since version 4): the checksum covers the configuration (version 7).
     let mut rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
     rooms["phases"][0]["steps"] = 1_000_000.into();
     let mut r = Playground::new(&rooms.to_string()).unwrap();
     r.run(20_000);
-    assert_eq!(r.checksum(), format!("{ROOMS_V6_SEED7_20K:016x}"));
-    // The same world as version-5 to 2 documents without a learner section.
-    for (version, want) in
-        [(5, ROOMS_V5_SEED7_20K), (4, ROOMS_V4_SEED7_20K), (3, ROOMS_V3_SEED7_20K), (2, ROOMS_SEED7_20K)]
-    {
+    assert_eq!(r.checksum(), format!("{ROOMS_V7_SEED7_20K:016x}"));
+    // The same world as version-6 to 2 documents without a learner section.
+    for (version, want) in [
+        (6, ROOMS_V6_SEED7_20K),
+        (5, ROOMS_V5_SEED7_20K),
+        (4, ROOMS_V4_SEED7_20K),
+        (3, ROOMS_V3_SEED7_20K),
+        (2, ROOMS_SEED7_20K),
+    ] {
         let mut old = rooms.clone();
         old["version"] = version.into();
         old.as_object_mut().unwrap().remove("learner");
@@ -190,6 +194,7 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert!(free.contains(&56) && free.contains(&28) && !free.contains(&4));
     assert_eq!(p.setting().as_deref(), Some("recommended"));
     assert!(p.initial_q() < -1.0);
+    assert_eq!(p.initial_q_position_moves(), 0.0, "version 7: the position skills' moves from 0");
     p.run(1_000);
     let c = p.crystal();
     assert_eq!(get(&c, "threshold").as_f64(), Some(0.05));
@@ -201,33 +206,44 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     // A version-1 experiment given version 2's recommended fields becomes version 2.
     let mut v1 = Playground::new(&version_1("eq16", 1)).unwrap();
     assert_eq!(v1.setting().as_deref(), Some("paper-literal"));
-    assert_eq!(v1.initial_q(), 0.0);
+    assert_eq!((v1.initial_q(), v1.initial_q_position_moves()), (0.0, 0.0));
     assert!(v1.crystal().is_null(), "crystallisation off");
     assert_eq!(v1.free_cells().length(), 15);
     let settings = js_sys::Array::from(&learner_settings());
     let names: Vec<String> = settings.iter().map(|s| get(&s, "name").as_string().unwrap()).collect();
     assert_eq!(
         names,
-        ["paper-literal", "recommended", "recommended-v5", "recommended-v4", "recommended-v3", "recommended-v2"]
+        [
+            "paper-literal",
+            "recommended",
+            "recommended-v6",
+            "recommended-v5",
+            "recommended-v4",
+            "recommended-v3",
+            "recommended-v2"
+        ]
     );
     assert_eq!(get(&settings.get(1), "share").as_string().as_deref(), Some("spatial"));
     assert_eq!(get(&settings.get(1), "share_across_completion").as_string().as_deref(), Some("terminal"));
     assert_eq!(get(&settings.get(1), "eta_q_crystallised").as_f64(), Some(0.1));
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "window").as_f64(), Some(800.0));
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "fade").as_f64(), Some(0.85));
-    assert_eq!(get(&settings.get(2), "eta_q_crystallised").as_f64(), Some(0.1));
-    assert_eq!(get(&get(&settings.get(2), "crystallise"), "window").as_f64(), Some(200.0));
-    assert_eq!(get(&settings.get(3), "share_across_completion").as_string().as_deref(), Some("terminal"));
-    assert_eq!(get(&settings.get(3), "eta_q_crystallised").as_f64(), Some(1.0));
-    assert_eq!(get(&settings.get(4), "share").as_string().as_deref(), Some("spatial"));
-    assert_eq!(get(&settings.get(4), "share_across_completion").as_bool(), Some(false));
-    assert_eq!(get(&settings.get(5), "share").as_string().as_deref(), Some("off"));
+    assert_eq!(get(&settings.get(1), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
+    assert!(get(&settings.get(2), "initial_q_position_moves").is_null(), "version 6: as initial_q");
+    assert_eq!(get(&get(&settings.get(2), "crystallise"), "window").as_f64(), Some(800.0));
+    assert_eq!(get(&settings.get(3), "eta_q_crystallised").as_f64(), Some(0.1));
+    assert_eq!(get(&get(&settings.get(3), "crystallise"), "window").as_f64(), Some(200.0));
+    assert_eq!(get(&settings.get(4), "share_across_completion").as_string().as_deref(), Some("terminal"));
+    assert_eq!(get(&settings.get(4), "eta_q_crystallised").as_f64(), Some(1.0));
+    assert_eq!(get(&settings.get(5), "share").as_string().as_deref(), Some("spatial"));
+    assert_eq!(get(&settings.get(5), "share_across_completion").as_bool(), Some(false));
+    assert_eq!(get(&settings.get(6), "share").as_string().as_deref(), Some("off"));
     assert_eq!(get(&settings.get(0), "share_across_completion").as_bool(), Some(true));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(0), "crystallise").is_null());
     assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
     // Version 2's rule (recommended-v2's).
-    let rule = get(&settings.get(5), "crystallise");
+    let rule = get(&settings.get(6), "crystallise");
     assert!(get(&rule, "window").as_f64().unwrap() >= 2.0);
     let mut learner: serde_json::Value =
         serde_json::from_str::<serde_json::Value>(&v1.config_json()).unwrap()["learner"].clone();

@@ -135,6 +135,17 @@ pub struct LearnerConfig {
     /// as before version 5. No effect without crystallisation.
     #[serde(skip_serializing_if = "is_one")]
     pub eta_q_crystallised: f64,
+    /// Where a position skill's primitive choices start (version 7,
+    /// docs/DESIGN.md §8): Q^f(x, a) for every position skill f and primitive
+    /// a, while every other entry starts at `initial_q`. A position skill
+    /// shares its primitive experience with the others (`share` `spatial` or
+    /// `primitives`/`all`), so starting these few entries optimistic costs one
+    /// try of each move in each state for all of them together, where an
+    /// optimistic skill entry costs up to a whole skill run per chooser.
+    /// `None` (absent, JSON `null`): at `initial_q` like every other entry, as
+    /// before version 7.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub initial_q_position_moves: Option<InitialQ>,
 }
 
 fn is_one(x: &f64) -> bool {
@@ -256,21 +267,25 @@ impl Share {
 }
 
 /// The named settings of the learner fields beyond the paper (initial_q,
-/// crystallise, share, share_across_completion, eta_q_crystallised): the
-/// paper's algorithm, the recommended defaults for larger worlds (version 6),
-/// and versions 5's, 4's, 3's and 2's.
+/// crystallise, share, share_across_completion, eta_q_crystallised,
+/// initial_q_position_moves): the paper's algorithm, the recommended defaults
+/// for larger worlds (version 7), and versions 6's, 5's, 4's, 3's and 2's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Setting {
     /// Q starts at 0, exploration never fades: the paper's algorithm.
     PaperLiteral,
-    /// [`LearnerConfig::recommended`]: diameter start values, crystallisation,
-    /// shared experience (returns, and steps for the position skills) that
-    /// reaches past a completion only the skills it ends, crystallised
-    /// skills' η_Q at a tenth, and crystallisation judged over 800 returns
-    /// fading by 0.85 ([`Crystallise::v6`]). The defaults of a version-6
-    /// document.
+    /// [`LearnerConfig::recommended`]: diameter start values but the
+    /// position skills' primitive choices at 0, crystallisation, shared
+    /// experience (returns, and steps for the position skills) that reaches
+    /// past a completion only the skills it ends, crystallised skills' η_Q
+    /// at a tenth, and crystallisation judged over 800 returns fading by
+    /// 0.85 ([`Crystallise::v6`]). The defaults of a version-7 document.
     Recommended,
+    /// [`LearnerConfig::recommended_v6`]: the same with every Q, the position
+    /// skills' primitive choices too, at the diameter value. The defaults of
+    /// a version-6 document.
+    RecommendedV6,
     /// [`LearnerConfig::recommended_v5`]: the same with version 2's
     /// crystallisation rule (200 returns, fading by 0.7). The defaults of a
     /// version-5 document.
@@ -287,9 +302,10 @@ pub enum Setting {
 }
 
 impl Setting {
-    pub const ALL: [Setting; 6] = [
+    pub const ALL: [Setting; 7] = [
         Setting::PaperLiteral,
         Setting::Recommended,
+        Setting::RecommendedV6,
         Setting::RecommendedV5,
         Setting::RecommendedV4,
         Setting::RecommendedV3,
@@ -301,6 +317,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => LearnerConfig::paper_literal(),
             Setting::Recommended => LearnerConfig::recommended(),
+            Setting::RecommendedV6 => LearnerConfig::recommended_v6(),
             Setting::RecommendedV5 => LearnerConfig::recommended_v5(),
             Setting::RecommendedV4 => LearnerConfig::recommended_v4(),
             Setting::RecommendedV3 => LearnerConfig::recommended_v3(),
@@ -317,15 +334,30 @@ impl Setting {
             share: l.share,
             share_across_completion: l.share_across_completion,
             eta_q_crystallised: l.eta_q_crystallised,
+            initial_q_position_moves: l.initial_q_position_moves,
         }
     }
 
     /// `learner` with this setting's [`SettingFields`]; every other field,
     /// stratify included, kept.
     pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
-        let SettingFields { initial_q, crystallise, share, share_across_completion, eta_q_crystallised } =
-            self.fields();
-        LearnerConfig { initial_q, crystallise, share, share_across_completion, eta_q_crystallised, ..learner.clone() }
+        let SettingFields {
+            initial_q,
+            crystallise,
+            share,
+            share_across_completion,
+            eta_q_crystallised,
+            initial_q_position_moves,
+        } = self.fields();
+        LearnerConfig {
+            initial_q,
+            crystallise,
+            share,
+            share_across_completion,
+            eta_q_crystallised,
+            initial_q_position_moves,
+            ..learner.clone()
+        }
     }
 
     /// The name used on the command line and in the page.
@@ -333,6 +365,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => "paper-literal",
             Setting::Recommended => "recommended",
+            Setting::RecommendedV6 => "recommended-v6",
             Setting::RecommendedV5 => "recommended-v5",
             Setting::RecommendedV4 => "recommended-v4",
             Setting::RecommendedV3 => "recommended-v3",
@@ -350,6 +383,7 @@ pub struct SettingFields {
     pub share: Share,
     pub share_across_completion: AcrossCompletion,
     pub eta_q_crystallised: f64,
+    pub initial_q_position_moves: Option<InitialQ>,
 }
 
 /// Where the Q values start (docs/DESIGN.md §8). Written in JSON as
@@ -496,6 +530,7 @@ impl Default for LearnerConfig {
             stratify: None,
             share_across_completion: AcrossCompletion::Always,
             eta_q_crystallised: 1.0,
+            initial_q_position_moves: None,
         }
     }
 }
@@ -507,9 +542,16 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-6 defaults: version 5's, with crystallisation judged
-    /// later ([`Crystallise::v6`]; measured in README "Learning that scales").
+    /// The version-7 defaults: version 6's, with the position skills'
+    /// primitive choices starting at 0 (measured in README "Learning that
+    /// scales").
     pub fn recommended() -> LearnerConfig {
+        LearnerConfig { initial_q_position_moves: Some(InitialQ::Zero), ..LearnerConfig::recommended_v6() }
+    }
+
+    /// The version-6 defaults: version 5's, with crystallisation judged
+    /// later ([`Crystallise::v6`]).
+    pub fn recommended_v6() -> LearnerConfig {
         LearnerConfig { crystallise: Some(Crystallise::v6()), ..LearnerConfig::recommended_v5() }
     }
 
@@ -553,6 +595,7 @@ impl LearnerConfig {
             3 => LearnerConfig::recommended_v3(),
             4 => LearnerConfig::recommended_v4(),
             5 => LearnerConfig::recommended_v5(),
+            6 => LearnerConfig::recommended_v6(),
             _ => LearnerConfig::recommended(),
         }
     }
@@ -576,6 +619,9 @@ impl LearnerConfig {
         check_range("learner.bottom_up_weight", self.bottom_up_weight, 0.0, 10.0)?;
         if let InitialQ::Value(v) = self.initial_q {
             check_range("learner.initial_q", v, -MAX_INITIAL_Q, MAX_INITIAL_Q)?;
+        }
+        if let Some(InitialQ::Value(v)) = self.initial_q_position_moves {
+            check_range("learner.initial_q_position_moves", v, -MAX_INITIAL_Q, MAX_INITIAL_Q)?;
         }
         if let Some(c) = &self.crystallise {
             check_int("learner.crystallise.window", c.window, 2, 1_000_000)?;

@@ -29,11 +29,14 @@ use crate::world::WorldConfig;
 /// version-5 document that leaves a learner field out gets
 /// [`LearnerConfig::recommended_v5`]'s (crystallised skills settle their
 /// values); version 6 has the same fields, and a version-6 document that
-/// leaves one out gets [`LearnerConfig::recommended`]'s (crystallisation
+/// leaves one out gets [`LearnerConfig::recommended_v6`]'s (crystallisation
 /// judged later, [`Crystallise::v6`]), a field its `crystallise` object leaves
-/// out included. Each version's defaults stay what they were, so every
+/// out included; version 7 adds `learner.initial_q_position_moves`, and a
+/// version-7 document that leaves a learner field out gets
+/// [`LearnerConfig::recommended`]'s (the position skills' primitive choices
+/// start at 0). Each version's defaults stay what they were, so every
 /// document replays as it did.
-pub const CONFIG_VERSION: u32 = 6;
+pub const CONFIG_VERSION: u32 = 7;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -121,7 +124,7 @@ impl Config {
     /// leaves a learner field out gets its version's default
     /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
     /// [`LearnerConfig::recommended_v2`]'s for 2, and so on to
-    /// [`LearnerConfig::recommended`]'s for 6), and one that gives an object
+    /// [`LearnerConfig::recommended`]'s for 7), and one that gives an object
     /// (a `crystallise` rule) without every field gets the rest from its
     /// version's. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
@@ -249,7 +252,12 @@ impl Config {
             "learner.eta_q_crystallised",
             "a value other than 1 needs",
         ));
-        v2.into_iter().chain(v4).chain(v5)
+        let v7 = self.learner.initial_q_position_moves.is_some().then_some((
+            7,
+            "learner.initial_q_position_moves",
+            "a value other than null needs",
+        ));
+        v2.into_iter().chain(v4).chain(v5).chain(v7)
     }
 
     /// The same experiment with `setting`'s learner fields
@@ -301,7 +309,7 @@ pub fn is_learner_field(name: &str) -> bool {
 
 /// The learner fields that serialise only off the paper's value
 /// (`skip_serializing_if`), each with the paper's value as a document writes it.
-fn paper_values() -> [(&'static str, serde_json::Value); 6] {
+fn paper_values() -> [(&'static str, serde_json::Value); 7] {
     [
         ("initial_q", serde_json::json!("zero")),
         ("crystallise", serde_json::Value::Null),
@@ -309,6 +317,7 @@ fn paper_values() -> [(&'static str, serde_json::Value); 6] {
         ("stratify", serde_json::Value::Null),
         ("share_across_completion", serde_json::json!(true)),
         ("eta_q_crystallised", serde_json::json!(1.0)),
+        ("initial_q_position_moves", serde_json::Value::Null),
     ]
 }
 

@@ -104,6 +104,24 @@ impl Access for Frozen<'_> {
     }
 }
 
+/// Where a fresh learner's Q values start: `learner.initial_q` and
+/// `learner.initial_q_position_moves` resolved for one experiment
+/// ([`crate::config::InitialQ::value`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StartValues {
+    /// Every Q^f(x, u) but the position skills' primitive choices.
+    pub q: f64,
+    /// Q^f(x, a) for a position skill f and a primitive a.
+    pub position_moves: f64,
+}
+
+impl StartValues {
+    /// Every entry at `q` (the learner of versions 1–6).
+    pub fn uniform(q: f64) -> StartValues {
+        StartValues { q, position_moves: q }
+    }
+}
+
 /// The nested learner: model, tables, stack and statistics.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Nested {
@@ -114,13 +132,23 @@ pub struct Nested {
 }
 
 impl Nested {
-    /// A learner that knows nothing yet: every Q^f(x, u) is `initial_q`
-    /// ([`crate::config::InitialQ::value`]), every B^u(x) 0.
-    pub fn new(layout: Layout, params: &LearnerConfig, initial_q: f64, seed: u64) -> Nested {
+    /// A learner that knows nothing yet: every Q^f(x, u) at `start.q` but a
+    /// position skill's primitive choices, at `start.position_moves`; every
+    /// B^u(x) 0.
+    pub fn new(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested {
         let model = Model::new(layout, params);
         let (nc, ns) = (model.choices, layout.states());
+        let mut q = vec![start.q; model.skills() * ns * nc];
+        if start.position_moves != start.q {
+            let spatial = model.spatial_mask();
+            for (k, row) in q.chunks_exact_mut(nc).enumerate() {
+                if spatial >> (PRIMITIVES + k / ns) & 1 == 1 {
+                    row[..PRIMITIVES].fill(start.position_moves);
+                }
+            }
+        }
         let tables = Tables {
-            q: vec![initial_q; model.skills() * ns * nc],
+            q,
             b: vec![0.0; ns * nc],
             recency: Recency::new(1 + model.skills(), ns, nc),
             crystal: params.crystallise.as_ref().map(|_| Crystal::new(model.skills())),

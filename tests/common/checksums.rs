@@ -24,3 +24,6 @@ pub const ROOMS_V5_SEED7_20K: u64 = 0x874e_b828_8942_31a6;
 /// crystallisation judged over 800 returns, fading by 0.85), seed 7, after
 /// 20,000 steps.
 pub const ROOMS_V6_SEED7_20K: u64 = 0xa1d6_c0cc_9c70_2361;
+/// rooms as version 7 writes it (version 7's recommended learner: the
+/// position skills' primitive choices start at 0), seed 7, after 20,000 steps.
+pub const ROOMS_V7_SEED7_20K: u64 = 0xf1a6_6d07_f3d3_3eb2;

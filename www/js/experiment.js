@@ -223,6 +223,8 @@ export class Experiment extends EventTarget {
   setting() { return this.handle.setting(); }
   /** The value learner.initial_q starts every Q at in this world (the tables take it at the next reset). */
   initialQ() { return this.handle.initialQ(); }
+  /** The value learner.initial_q_position_moves starts the position skills' moves at (initialQ() when null). */
+  initialQPositionMoves() { return this.handle.initialQPositionMoves(); }
   /** Crystallisation: { threshold, skills: [{ choice, name, scale, crystallised, reopened }], log: [{ step, choice, name, kind }] }, or null when off. */
   crystal() { return this.handle.crystal(); }
   /** The whole run as JSON, re-opened exactly by loadSnapshot. */
@@ -254,7 +256,7 @@ export class Experiment extends EventTarget {
   presetConfig(name) { return JSON.parse(this.engine(() => nq.presetJson(name))); }
   /** A seed from the browser's entropy. */
   freshSeed() { return this.engine(() => nq.freshSeed()); }
-  /** The named learner settings: [{ name, initial_q, crystallise }] (their version-2 learner fields). */
+  /** The named learner settings: [{ name, ...fields }], every learner field each one sets (Setting::fields). */
   learnerSettings() { return this.engine(() => nq.learnerSettings()); }
   /** The engine's bounds (max_side, max_seed, …). */
   limits() { return this.engine(() => nq.limits()); }

@@ -52,10 +52,12 @@ struct Experiment {
     learner: Option<LearnerArg>,
     /// The learner fields beyond the paper: paper-literal (Q from 0,
     /// exploration never fades, no sharing; the presets' setting),
-    /// recommended (diameter start values, crystallisation that also settles
-    /// η_Q, shared experience that reaches past a completion only the skills
-    /// it ends, crystallisation judged over 800 returns: version 6's
-    /// defaults), recommended-v5 (judged over 200 returns: version 5's),
+    /// recommended (diameter start values but the position skills' moves
+    /// from 0, crystallisation that also settles η_Q, shared experience that
+    /// reaches past a completion only the skills it ends, crystallisation
+    /// judged over 800 returns: version 7's defaults), recommended-v6 (every
+    /// Q from the diameter value: version 6's), recommended-v5 (judged over
+    /// 200 returns: version 5's),
     /// recommended-v4 (η_Q unchanged by crystallisation: version 4's),
     /// recommended-v3 (completions not shared: version 3's) or
     /// recommended-v2 (no sharing: version 2's) [default: the
@@ -144,7 +146,7 @@ enum Command {
         setting: Setting,
         /// Instead of the paper's report: steps and training time to a
         /// near-optimal greedy policy under each setting (paper-literal,
-        /// recommended, recommended-v5 to v2) in the paper's world, 6×4, 8×5, 8×8
+        /// recommended, recommended-v6 to v2) in the paper's world, 6×4, 8×5, 8×8
         /// and rooms (30 M-step budget at scale 1), and claim 7 under each;
         /// writes beyond.md and beyond.json.
         #[arg(long, conflicts_with = "setting")]

@@ -2,10 +2,10 @@
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 // On top, the setting: paper-literal (the paper's algorithm), recommended
-// (for larger worlds: version 6's defaults), recommended-v5, recommended-v4,
-// recommended-v3 or recommended-v2 (versions 5's, 4's, 3's and 2's),
-// the engine's named sets of the fields beyond the paper (initial_q,
-// crystallise, share, share_across_completion, eta_q_crystallised), with the one running shown
+// (for larger worlds: version 7's defaults), recommended-v6, …, recommended-v2
+// (versions 6's to 2's), the engine's named sets of the fields beyond the paper
+// (initial_q, crystallise, share, share_across_completion, eta_q_crystallised,
+// initial_q_position_moves), with the one running shown
 // ("custom" when the fields match none); then those fields themselves, and
 // the skills crystallisation has frozen (./crystal.js). A field an older
 // experiment's version cannot hold upgrades it (the engine does).
@@ -15,11 +15,12 @@ import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
 /** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v5': "version 5's defaults", 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v6': "version 6's defaults", 'recommended-v5': "version 5's defaults", 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
 const SETTING_TITLE = {
   'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter"), a skill\'s exploration fades once its returns stop improving (judged over windows of 800 returns, by 0.85 a window) and its learning rate with it, down to a tenth of η_Q (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-6 experiment that leaves them out).',
-  'recommended-v5': 'The same, with crystallisation judged sooner (windows of 200 returns, fading by 0.7 a window): the defaults of a version-5 experiment that leaves them out.',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter") but the position skills\' moves, which start at 0 (optimistic, and cheap: one step tried is shared by every position skill), a skill\'s exploration fades once its returns stop improving (judged over windows of 800 returns, by 0.85 a window) and its learning rate with it, down to a tenth of η_Q (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-7 experiment that leaves them out).',
+  'recommended-v6': 'The same, with the position skills\' moves starting at the diameter value like every other Q: the defaults of a version-6 experiment that leaves them out.',
+  'recommended-v5': 'Version 6\'s, with crystallisation judged sooner (windows of 200 returns, fading by 0.7 a window): the defaults of a version-5 experiment that leaves them out.',
   'recommended-v4': 'Version 5\'s, with η_Q unchanged by crystallisation: the defaults of a version-4 experiment that leaves them out.',
   'recommended-v3': 'The same as version 4\'s, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
   'recommended-v2': 'Diameter start values and crystallisation without shared experience: the defaults of a version-2 experiment that leaves them out.',
@@ -28,6 +29,8 @@ const SETTING_TITLE = {
 const ACROSS = [['true', 'with every skill'], ['terminal', 'with the skills it ends'], ['false', 'with none']];
 const acrossValue = (v) => (v === 'true' ? true : v === 'false' ? false : v);
 const INITIAL = [['zero', 'zero (the paper\'s)'], ['diameter', 'diameter (−cost of crossing the world)'], ['number', 'a number']];
+/** initial_q_position_moves: null ("same") or a start value like initial_q's. */
+const MOVES = [['same', 'as initial Q'], ...INITIAL];
 const CRYSTAL = [
   ['window', 'window', 'Returns of a skill per judgement: its mean return over the window is compared with the previous window\'s. Integer, at least 2.', 1],
   ['improve', 'improve', 'Improvement, in standard errors of the difference of the two means, that counts as still learning (else the exploration fades).', 'any'],
@@ -69,12 +72,12 @@ export class LearnerPanel {
     this.inputs = {};
     this.settings = experiment.learnerSettings();
     const options = this.settings.map((s) => [s.name, SETTING_LABEL[s.name] ? `${s.name} (${SETTING_LABEL[s.name]})` : s.name]);
-    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 4\'s, or versions 3\'s and 2\'s). Choosing one sets initial_q, crystallisation and shared experience below (live; a new initial_q takes effect at the next reset).' });
+    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 7\'s, or an earlier version\'s). Choosing one sets the start values, crystallisation and shared experience below (live; new start values take effect at the next reset).' });
     this.setting.querySelector('option[value="custom"]').disabled = true;
     this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
     this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
-    this.initialKind = select(INITIAL, 'zero', { id: 'learner-initial_q', title: 'Where every Q^f(x, u) starts: 0 (the paper\'s; optimistic, so every untried choice is tried in every state), "diameter" (minus the discounted cost of crossing the world once by its longest shortest path, from C, R_FEAT and the rules), or a number.' });
-    this.initialValue = el('input', { id: 'learner-initial_q-value', type: 'number', step: 'any', class: 'short', 'aria-label': 'initial Q value', title: 'The starting value of every Q (|value| at most 1e6).' });
+    this.initial = this.startInput('initial_q', INITIAL, 'Where every Q^f(x, u) starts: 0 (the paper\'s; optimistic, so every untried choice is tried in every state), "diameter" (minus the discounted cost of crossing the world once by its longest shortest path, from C, R_FEAT and the rules), or a number.', () => this.exp.initialQ());
+    this.moves = this.startInput('initial_q_position_moves', MOVES, 'Where a position skill\'s primitive moves start (initial_q_position_moves, version 7): "as initial Q" (null; versions 1–6), or a start value of their own. At 0 they are optimistic: each move is tried once in each state, and the position skills share what one step teaches, so that costs a few steps per state in all.', () => this.exp.initialQPositionMoves());
     this.initialStart = el('output', { id: 'learner-initial_q-start', title: 'The value the setting resolves to in this world, with these costs and rules.' });
     this.crystallise = el('input', { id: 'learner-crystallise', type: 'checkbox', title: 'Crystallisation (paper §4): a skill\'s exploration fades while its returns stop improving and comes back in full when they drop. Off: exploration never fades (the paper\'s algorithm).' });
     this.crystalInputs = {};
@@ -124,8 +127,9 @@ export class LearnerPanel {
       el('div', { class: 'row' }, el('label', { for: 'learner-setting', text: 'Setting' }), this.setting),
       el('p', { class: 'hint' }, this.settingNow),
       this.scaleHint,
-      el('div', { class: 'row' }, el('label', { for: 'learner-initial_q', text: 'initial Q' }), this.initialKind, this.initialValue),
-      el('p', { class: 'hint' }, this.initialStart, ' A new initial Q takes effect at the next reset of the learner ("Reset learner"); the tables keep their values until then.'),
+      el('div', { class: 'row' }, el('label', { for: 'learner-initial_q', text: 'initial Q' }), this.initial.kind, this.initial.value),
+      el('div', { class: 'row' }, el('label', { for: 'learner-initial_q_position_moves', text: 'position skills\' moves start' }), this.moves.kind, this.moves.value),
+      el('p', { class: 'hint' }, this.initialStart, ' New start values take effect at the next reset of the learner ("Reset learner"); the tables keep their values until then.'),
       el('div', { class: 'row' }, this.crystallise, el('label', { for: 'learner-crystallise', text: 'crystallisation (exploration fades, paper §4)' })),
       crystalGrid,
       el('div', { class: 'row' }, el('label', { for: 'learner-share', text: 'shared experience' }), this.share),
@@ -146,16 +150,6 @@ export class LearnerPanel {
       const { name: _, ...fields } = structuredClone(s);
       Object.assign(l, fields);
     }));
-    this.initialKind.addEventListener('change', () => this.edit((l) => {
-      const kind = this.initialKind.value;
-      // A number starts from the value in force here, to be edited.
-      l.initial_q = kind === 'number' ? Math.round(this.exp.initialQ() * 100) / 100 : kind;
-    }));
-    this.initialValue.addEventListener('change', () => this.edit((l) => {
-      const x = Number(this.initialValue.value);
-      if (this.initialValue.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.initial_q: must be "zero", "diameter" or a number, got "${this.initialValue.value}"`);
-      l.initial_q = x;
-    }));
     this.crystallise.addEventListener('change', () => this.edit((l) => {
       // On: the recommended rule (the engine's), to be edited.
       const rule = this.settings.find((s) => s.crystallise)?.crystallise ?? null;
@@ -165,6 +159,33 @@ export class LearnerPanel {
     this.flat.addEventListener('change', () => report(() => this.exp.setCompareFlat(this.flat.checked)));
     this.mask.addEventListener('change', () => this.edit((l) => { l.mask_stack = this.mask.checked; }));
     for (const ev of ['rebuild', 'config', 'flat']) experiment.addEventListener(ev, () => this.render());
+  }
+
+  /**
+   * A start value's select and number input, edited live: `learner[key]` is
+   * "zero", "diameter", a number or (when `options` has "same") null.
+   * `inForce()` is the value it resolves to here, where a new number starts.
+   */
+  startInput(key, options, title, inForce) {
+    const kind = select(options, options[0][0], { id: `learner-${key}`, title });
+    const value = el('input', { id: `learner-${key}-value`, type: 'number', step: 'any', class: 'short', 'aria-label': `${key} value`, title: 'The starting value (|value| at most 1e6).' });
+    const words = options.map(([k]) => (k === 'same' ? 'null' : k === 'number' ? 'a number' : `"${k}"`));
+    kind.addEventListener('change', () => this.edit((l) => {
+      const k = kind.value;
+      l[key] = k === 'number' ? Math.round(inForce() * 100) / 100 : k === 'same' ? null : k;
+    }));
+    value.addEventListener('change', () => this.edit((l) => {
+      const x = Number(value.value);
+      if (value.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.${key}: must be ${words.slice(0, -1).join(', ')} or ${words.at(-1)}, got "${value.value}"`);
+      l[key] = x;
+    }));
+    const show = (v) => {
+      const number = typeof v === 'number';
+      kind.value = number ? 'number' : v;
+      value.hidden = !number;
+      value.value = number ? v : '';
+    };
+    return { kind, value, show };
   }
 
   /** An input for the number `learner[key]`, edited live; anything but `what` is refused naming the field. */
@@ -205,15 +226,15 @@ export class LearnerPanel {
     this.setting.dataset.running = name;
     const what = name === 'custom' ? 'initial Q, crystallisation and shared experience match no named setting' : SETTING_TITLE[name] ?? '';
     this.settingNow.value = `Running: ${name}. ${what} (configuration version ${config.version}).`;
-    const q = l.initial_q ?? 'zero';
-    const number = typeof q === 'number';
-    this.initialKind.value = number ? 'number' : q;
-    this.initialValue.hidden = !number;
-    this.initialValue.value = number ? q : '';
+    this.initial.show(l.initial_q ?? 'zero');
+    const moves = l.initial_q_position_moves ?? null;
+    this.moves.show(moves ?? 'same');
     const flat = l.kind !== 'nested';
+    this.moves.kind.disabled = flat;
+    const start = `In this ${gridName(config.world)} world every Q starts at ${fmt(exp.initialQ(), 2)}`;
     this.initialStart.value = flat
       ? 'The flat learner\'s Q values always start at 0.'
-      : `In this ${gridName(config.world)} world every Q starts at ${fmt(exp.initialQ(), 2)}.`;
+      : moves === null ? `${start}.` : `${start}, the position skills' moves at ${fmt(exp.initialQPositionMoves(), 2)}.`;
     const rule = l.crystallise ?? null;
     this.crystallise.checked = rule !== null;
     for (const [key, input] of Object.entries(this.crystalInputs)) {
