@@ -187,19 +187,18 @@ fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery(
     every_claim_but(Setting::RecommendedV2, &[&claims::SPATIAL_FIRST]);
 }
 
-/// The recommended learner (version 6's: version 2's plus shared experience
+/// The recommended learner (version 7's: version 2's plus shared experience
 /// that reaches past a completion only the skills it ends, crystallised
-/// skills' η_Q at a tenth, crystallisation judged over 800 returns): the
-/// same, and claim 8's first half is not shown either — eq18 learned from
-/// scratch is no longer slow enough for the transfer to beat it in the first
-/// tenth (measured: transfer −0.029 ± 0.010, scratch −0.027 ± 0.007 per
-/// step, 5 of 10 seeds; paper-literal scratch −0.619): both learn eq18
-/// within about 5 k steps, and the transfer leads only in the first 5 k
-/// (README "Learning that scales"). Q9 is still kept through the switch
-/// (claim 8's second half).
+/// skills' η_Q at a tenth, crystallisation judged over 800 returns, and the
+/// position skills' moves starting at 0): the same. Claim 8's first half,
+/// not shown under version 6's defaults (eq18 from scratch learned about as
+/// fast as the transfer: 5 of 10 seeds), holds again: from scratch the
+/// position skills first try their moves (measured: transfer −0.027 ±
+/// 0.012, scratch −0.052 ± 0.012 per step over the first tenth, 10 of 10
+/// seeds; README "Learning that scales").
 #[test]
-fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery_and_the_transfer_lead() {
-    every_claim_but(Setting::Recommended, &[&claims::SPATIAL_FIRST, &claims::TRANSFER_FASTER]);
+fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
+    every_claim_but(Setting::Recommended, &[&claims::SPATIAL_FIRST]);
 }
 
 #[test]

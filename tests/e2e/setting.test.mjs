@@ -1,10 +1,10 @@
 // The learner's setting (issue 9 item 1, issue 10): the panel says which
 // setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds), recommended-v5, recommended-v4, recommended-v3 and recommended-v2 (versions 5's to 2's defaults) or custom —
-// and switching it, initial_q or crystallisation (its settling of η_Q included) edits the learner live, the share link
-// following; a version-1 link switched to recommended-v2 becomes version 2, to
-// recommended-v4 version 4 and to recommended-v5 or recommended version 5 (version 6's later crystallisation needs
-// no new field), without an error; a grid larger than the paper's warns under paper-literal; and the
+// larger worlds), recommended-v6, recommended-v5, recommended-v4, recommended-v3 and recommended-v2 (versions 6's to 2's
+// defaults) or custom — and switching it, initial_q, the position skills' start or crystallisation (its settling of η_Q
+// included) edits the learner live, the share link following; a version-1 link switched to recommended-v2 becomes
+// version 2, to recommended-v4 version 4, to recommended-v5 or recommended-v6 version 5 (version 6's later
+// crystallisation needs no new field) and to recommended version 7, without an error; a grid larger than the paper's warns under paper-literal; and the
 // crystallised skills the engine reports after training rooms are the ones
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
@@ -32,12 +32,15 @@ async function enter(page, sel, value) {
 
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
-  const [paper, recommended, v5, v4, v3, v2] = await settings(page);
-  assert.deepEqual([paper.name, recommended.name, v5.name, v4.name, v3.name, v2.name], ['paper-literal', 'recommended', 'recommended-v5', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
-  assert.deepEqual([paper.share, recommended.share, v5.share, v4.share, v3.share, v2.share], ['off', 'spatial', 'spatial', 'spatial', 'spatial', 'off']);
-  assert.deepEqual([paper, recommended, v5, v4, v3, v2].map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', false, true]);
-  assert.deepEqual([paper, recommended, v5, v4, v3, v2].map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 1, 1, 1]);
-  assert.deepEqual([recommended, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [200, 0.7], [200, 0.7]]);
+  const all = await settings(page);
+  const [paper, recommended, v6, v5, v4, v3, v2] = all;
+  assert.deepEqual(all.map((s) => s.name), ['paper-literal', 'recommended', 'recommended-v6', 'recommended-v5', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
+  assert.deepEqual(all.map((s) => s.share), ['off', 'spatial', 'spatial', 'spatial', 'spatial', 'spatial', 'off']);
+  assert.deepEqual(all.map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', 'terminal', false, true]);
+  assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 0.1, 1, 1, 1]);
+  assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero', null, null, null, null, null]);
+  assert.deepEqual([recommended, v6, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [800, 0.85], [200, 0.7], [200, 0.7]]);
+  assert.match(await page.locator('#learner-setting option[value="recommended-v6"]').textContent(), /recommended-v6 \(version 6's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v5"]').textContent(), /recommended-v5 \(version 5's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v4"]').textContent(), /recommended-v4 \(version 4's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v3"]').textContent(), /recommended-v3 \(version 3's defaults\)/);
@@ -60,13 +63,34 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.equal(await running(page), 'recommended');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\./);
   assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');
+  assert.equal(await page.locator('#learner-initial_q_position_moves').inputValue(), 'zero');
+  assert.equal(l.initial_q_position_moves, 'zero');
   assert.equal(await page.locator('#learner-crystallise').isChecked(), true);
   assert.equal(await page.locator('#learner-eta_q_crystallised').inputValue(), '0.1');
   assert.equal(l.eta_q_crystallised, 0.1);
   const q = await page.evaluate(() => window.playground.experiment.initialQ());
   assert.ok(q < 0, `diameter starts below 0, got ${q}`);
-  assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}\\.`));
+  assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}, the position skills' moves at 0\\.00\\.`));
   assert.equal(await steps(page), 2000, 'live: the learner is kept');
+
+  // The position skills' start: "as initial Q" is null (version 6's), a
+  // number is live and shown, a bad one refused naming the field.
+  await page.selectOption('#learner-initial_q_position_moves', 'same');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended-v6');
+  assert.equal((await linked(page)).learner.initial_q_position_moves, null);
+  assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}\\.$`));
+  await page.selectOption('#learner-initial_q_position_moves', 'number');
+  await page.waitForFunction(() => typeof window.playground.experiment.config.learner.initial_q_position_moves === 'number');
+  await enter(page, '#learner-initial_q_position_moves-value', -2);
+  await page.waitForFunction(() => window.playground.experiment.config.learner.initial_q_position_moves === -2);
+  assert.match(await text(page, '#learner-initial_q-start'), /the position skills' moves at −2\.00\./);
+  assert.equal(await running(page), 'custom');
+  await enter(page, '#learner-initial_q_position_moves-value', 5e6);
+  await page.waitForSelector('#message.error');
+  assert.match(await text(page, '#message-text'), /^learner\.initial_q_position_moves: /);
+  assert.equal(await page.locator('#learner-initial_q_position_moves-value').inputValue(), '-2', 'the value in force is shown again');
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
 
   // The settling factor: a value out of [0, 1] is refused naming the field,
   // one inside is live and off every named setting.
@@ -91,7 +115,8 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.selectOption('#learner-setting', 'paper-literal');
   await page.waitForFunction(() => window.playground.experiment.setting() === 'paper-literal');
   l = (await linked(page)).learner;
-  assert.deepEqual([l.initial_q, l.crystallise, l.eta_q_crystallised], ['zero', null, 1]);
+  assert.deepEqual([l.initial_q, l.crystallise, l.eta_q_crystallised, l.initial_q_position_moves], ['zero', null, 1, null]);
+  assert.equal(await page.locator('#learner-initial_q_position_moves').inputValue(), 'same');
   assert.equal(await page.locator('#learner-crystallise-window').isDisabled(), true);
   assert.equal(await page.locator('#learner-eta_q_crystallised').isDisabled(), true);
 
@@ -116,7 +141,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.context().close();
 });
 
-test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 and recommended version 5, without an error', async () => {
+test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 and recommended-v6 version 5, to recommended version 7, without an error', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
@@ -131,7 +156,7 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   const c = await linked(page);
   assert.equal(c.version, 2);
   assert.equal(c.learner.initial_q, 'diameter');
-  assert.deepEqual(c.learner.crystallise, (await settings(page))[5].crystallise, "version 2's rule");
+  assert.deepEqual(c.learner.crystallise, (await settings(page)).find((s) => s.name === 'recommended-v2').crystallise, "version 2's rule");
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v2\..*configuration version 2\)/);
   // Version 4's defaults share a completion with the skills it ends: a value version 4 introduced.
@@ -147,12 +172,18 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
   assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v5\..*configuration version 5\)/);
   // Version 6's judge crystallisation later: a rule version 5 can hold, so it stays version 5.
-  await page.selectOption('#learner-setting', 'recommended');
-  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
+  await page.selectOption('#learner-setting', 'recommended-v6');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended-v6');
   assert.equal((await linked(page)).learner.crystallise.window, 800);
   assert.equal((await linked(page)).version, 5);
   assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 5\)/);
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v6\..*configuration version 5\)/);
+  // Version 7's start the position skills' moves at 0: a field version 7 introduced.
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.config.version === 7);
+  assert.equal((await linked(page)).learner.initial_q_position_moves, 'zero');
+  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
+  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 7\)/);
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();
@@ -191,7 +222,7 @@ const crystalState = (page) => page.evaluate(() => {
 test('the crystallised skills and the log after training rooms are the engine\'s', async () => {
   const { page, errors } = await open(env.browser, env.base);
   await loadPreset(page, 'rooms');
-  // The preset's rule (version 6's: windows of 800 returns, fading by 0.85)
+  // The preset's rule (version 7's: windows of 800 returns, fading by 0.85)
   // crystallises few skills, if any, in 100 k steps: they show the engine's
   // state, whatever it is.
   await runSteps(page, 100_000);
