@@ -89,6 +89,9 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.waitForSelector('#message.error');
   assert.match(await text(page, '#message-text'), /^learner\.initial_q_position_moves: /);
   assert.equal(await page.locator('#learner-initial_q_position_moves-value').inputValue(), '-2', 'the value in force is shown again');
+  // Leave the field as a user would (Playwright's selectOption would blur it
+  // after the select's change, re-committing the value shown).
+  await page.locator('#learner-initial_q_position_moves-value').blur();
   await page.selectOption('#learner-setting', 'recommended');
   await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
 
