@@ -139,9 +139,10 @@ pub struct LearnerConfig {
     /// docs/DESIGN.md §8): Q^f(x, a) for every position skill f and primitive
     /// a, while every other entry starts at `initial_q`. A position skill
     /// shares its primitive experience with the others (`share` `spatial` or
-    /// `primitives`/`all`), so starting these few entries optimistic costs a
-    /// few tries of each move in each state for all of them together, where
-    /// an optimistic skill entry costs up to a whole skill run per chooser.
+    /// `primitives`/`all`), so one step tried corrects such an entry for all
+    /// of them, where an optimistic skill entry costs up to a whole skill run
+    /// per chooser (measured in README "Learning that scales": more runs pass
+    /// at 200 k steps, the first near-optimal policy on 8 × 8 comes later).
     /// `None` (absent, JSON `null`): at `initial_q` like every other entry, as
     /// before version 7.
     #[serde(skip_serializing_if = "Option::is_none")]
