@@ -408,6 +408,14 @@ impl InitialQ {
         *self == InitialQ::Zero
     }
 
+    /// A fixed value must lie within ±[`MAX_INITIAL_Q`]; `field` names it.
+    fn validate(&self, field: &str) -> Result<(), ConfigError> {
+        match *self {
+            InitialQ::Value(v) => check_range(field, v, -MAX_INITIAL_Q, MAX_INITIAL_Q),
+            InitialQ::Zero | InitialQ::Diameter => Ok(()),
+        }
+    }
+
     /// The starting value for the experiment `config`: D from its world (a
     /// breadth-first search past the walls), min r_EXT over all its phases.
     pub fn value(&self, config: &Config) -> f64 {
@@ -618,11 +626,9 @@ impl LearnerConfig {
         check_int("learner.max_skill_steps", self.max_skill_steps, 1, MAX_SKILL_STEPS)?;
         check_int("learner.max_depth", self.max_depth, 0, MAX_DEPTH)?;
         check_range("learner.bottom_up_weight", self.bottom_up_weight, 0.0, 10.0)?;
-        if let InitialQ::Value(v) = self.initial_q {
-            check_range("learner.initial_q", v, -MAX_INITIAL_Q, MAX_INITIAL_Q)?;
-        }
-        if let Some(InitialQ::Value(v)) = self.initial_q_position_moves {
-            check_range("learner.initial_q_position_moves", v, -MAX_INITIAL_Q, MAX_INITIAL_Q)?;
+        self.initial_q.validate("learner.initial_q")?;
+        if let Some(moves) = self.initial_q_position_moves {
+            moves.validate("learner.initial_q_position_moves")?;
         }
         if let Some(c) = &self.crystallise {
             check_int("learner.crystallise.window", c.window, 2, 1_000_000)?;
