@@ -24,6 +24,21 @@ async function loadPreset(page, name) {
   await page.waitForFunction((n) => document.querySelector('#about-what').textContent.startsWith(n), name);
 }
 
+/**
+ * Chooses the named setting, waits until it runs, and checks that the
+ * experiment is now configuration `version`, with no version error, and that
+ * the panel says so. Returns the linked configuration.
+ */
+async function switchTo(page, name, version) {
+  await page.selectOption('#learner-setting', name);
+  await page.waitForFunction((n) => window.playground.experiment.setting() === n, name);
+  const c = await linked(page);
+  assert.equal(c.version, version, name);
+  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
+  assert.match(await text(page, '#learner-setting-now'), new RegExp(`^Running: ${name}\\..*configuration version ${version}\\)`));
+  return c;
+}
+
 /** Types `value` into the input `sel` and commits it. */
 async function enter(page, sel, value) {
   await page.fill(sel, String(value));
@@ -154,39 +169,17 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   assert.equal(await running(page), 'paper-literal', 'a version-1 experiment runs the paper\'s algorithm');
   assert.match(await text(page, '#learner-setting-now'), /configuration version 1\)/);
   await runSteps(page, 1000);
-  await page.selectOption('#learner-setting', 'recommended-v2');
-  await page.waitForFunction(() => window.playground.experiment.config.version === 2);
-  const c = await linked(page);
-  assert.equal(c.version, 2);
+  const c = await switchTo(page, 'recommended-v2', 2);
   assert.equal(c.learner.initial_q, 'diameter');
   assert.deepEqual(c.learner.crystallise, (await settings(page)).find((s) => s.name === 'recommended-v2').crystallise, "version 2's rule");
-  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v2\..*configuration version 2\)/);
   // Version 4's defaults share a completion with the skills it ends: a value version 4 introduced.
-  await page.selectOption('#learner-setting', 'recommended-v4');
-  await page.waitForFunction(() => window.playground.experiment.config.version === 4);
-  assert.equal((await linked(page)).learner.share_across_completion, 'terminal');
-  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v4\..*configuration version 4\)/);
+  assert.equal((await switchTo(page, 'recommended-v4', 4)).learner.share_across_completion, 'terminal');
   // Version 5's settle a crystallised skill's η_Q: a field version 5 introduced.
-  await page.selectOption('#learner-setting', 'recommended-v5');
-  await page.waitForFunction(() => window.playground.experiment.config.version === 5);
-  assert.equal((await linked(page)).learner.eta_q_crystallised, 0.1);
-  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v5\..*configuration version 5\)/);
+  assert.equal((await switchTo(page, 'recommended-v5', 5)).learner.eta_q_crystallised, 0.1);
   // Version 6's judge crystallisation later: a rule version 5 can hold, so it stays version 5.
-  await page.selectOption('#learner-setting', 'recommended-v6');
-  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended-v6');
-  assert.equal((await linked(page)).learner.crystallise.window, 800);
-  assert.equal((await linked(page)).version, 5);
-  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended-v6\..*configuration version 5\)/);
+  assert.equal((await switchTo(page, 'recommended-v6', 5)).learner.crystallise.window, 800);
   // Version 7's start the position skills' moves at 0: a field version 7 introduced.
-  await page.selectOption('#learner-setting', 'recommended');
-  await page.waitForFunction(() => window.playground.experiment.config.version === 7);
-  assert.equal((await linked(page)).learner.initial_q_position_moves, 'zero');
-  assert.equal(await page.locator('#message').isVisible(), false, 'no version error');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\..*configuration version 7\)/);
+  assert.equal((await switchTo(page, 'recommended', 7)).learner.initial_q_position_moves, 'zero');
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();
