@@ -402,10 +402,11 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
 }
 
 /// The named learner settings, `[{ name, initial_q, crystallise, share,
-/// share_across_completion, eta_q_crystallised, initial_q_position_moves }]`:
-/// the fields beyond the paper of the paper's algorithm ("paper-literal"), of
-/// the defaults for larger worlds ("recommended", version 7's) and of
-/// versions 6's to 2's ("recommended-v6", …, "recommended-v2").
+/// share_across_completion, eta_q_crystallised, initial_q_position_moves,
+/// bottom_up_weight_crystallised }]`: the fields beyond the paper of the
+/// paper's algorithm ("paper-literal"), of the defaults for larger worlds
+/// ("recommended", version 8's) and of versions 7's to 2's
+/// ("recommended-v7", …, "recommended-v2").
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]

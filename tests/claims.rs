@@ -187,15 +187,15 @@ fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery(
     every_claim_but(Setting::RecommendedV2, &[&claims::SPATIAL_FIRST]);
 }
 
-/// The recommended learner (version 7's: version 2's plus shared experience
+/// The recommended learner (version 8's: version 2's plus shared experience
 /// that reaches past a completion only the skills it ends, crystallised
-/// skills' η_Q at a tenth, crystallisation judged over 800 returns, and the
-/// position skills' moves starting at 0): the same. Claim 8's first half,
-/// not shown under version 6's defaults (eq18 from scratch learned about as
-/// fast as the transfer: 5 of 10 seeds), holds again: from scratch the
-/// position skills first try their moves (measured: transfer −0.027 ±
-/// 0.012, scratch −0.052 ± 0.012 per step over the first tenth, 10 of 10
-/// seeds; README "Learning that scales").
+/// skills' η_Q at a tenth and their w_B·B fading, crystallisation judged
+/// over 800 returns, and the position skills' moves starting at 0): the
+/// same. Claim 8's first half, not shown under version 6's defaults (eq18
+/// from scratch learned about as fast as the transfer: 5 of 10 seeds), holds
+/// again: from scratch the position skills first try their moves (measured:
+/// transfer −0.018 ± 0.007, scratch −0.051 ± 0.007 per step over the first
+/// tenth, 10 of 10 seeds; README "Learning that scales").
 #[test]
 fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
     every_claim_but(Setting::Recommended, &[&claims::SPATIAL_FIRST]);

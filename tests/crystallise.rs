@@ -106,3 +106,54 @@ fn a_crystallised_skill_learns_at_its_share_of_eta_q_and_a_re_opened_one_at_eta_
     // c = 1 (versions 1–4): η_Q whatever the scale.
     assert_eq!(settled_q(1.0, 0.0), 0.4375);
 }
+
+/// The greedy choice of "position 2" in cell 0 of the row of three cells when
+/// Q says "Right" (−1) and B says "position 1" (Q −2, B +1, w_B 2), with
+/// crystallisation `on`, the skill's exploration scale `scale` and
+/// `bottom_up_weight_crystallised` = `c`: Eq. 8's argument is
+/// Q + (c + (1 − c)·scale)·w_B·B.
+fn settled_choice(on: bool, c: f64, scale: f64) -> nestedq::choices::Choice {
+    use nestedq::config::{Crystallise, LearnerConfig};
+    use nestedq::nested::{Nested, StartValues};
+    use rand::SeedableRng;
+    use row_world::{RIGHT, go};
+    let params = LearnerConfig {
+        crystallise: on.then(Crystallise::default),
+        bottom_up_weight_crystallised: c,
+        ..LearnerConfig::default()
+    };
+    params.validate().unwrap();
+    assert_eq!(params.bottom_up_weight, 2.0);
+    let (world, _) = row_world::row_world(3);
+    let mut n = Nested::new(world.layout(), &params, StartValues::uniform(-10.0), 7);
+    let (a, x) = (go(2), 0);
+    let states = world.layout().states();
+    let qi = |u: usize| ((a - nestedq::choices::PRIMITIVES) * states + x) * n.model.choices + u;
+    n.tables.q[qi(RIGHT)] = -1.0;
+    n.tables.q[qi(go(1))] = -2.0;
+    n.tables.b[x * n.model.choices + go(1)] = 1.0;
+    n.q_changed();
+    if let Some(cr) = n.tables.crystal.as_mut() {
+        cr.scale[a - nestedq::choices::PRIMITIVES] = scale;
+    }
+    n.greedy_choice(a, x as u32, &mut rand_pcg::Pcg64Mcg::seed_from_u64(1)).0
+}
+
+#[test]
+fn a_crystallised_skill_weighs_the_bottom_up_term_by_its_share_and_an_exploring_one_in_full() {
+    use row_world::{RIGHT, go};
+    // Exploring in full (scale 1): −2 + 2·1 = 0 beats −1, whatever c.
+    assert_eq!(settled_choice(true, 0.0, 1.0), go(1));
+    // Crystallised (scale 0), c = 0: Q alone, −2 against −1.
+    assert_eq!(settled_choice(true, 0.0, 0.0), RIGHT);
+    // On the way: scale 0.25 gives −2 + 0.5 = −1.5, scale 0.75 −0.5.
+    assert_eq!(settled_choice(true, 0.0, 0.25), RIGHT);
+    assert_eq!(settled_choice(true, 0.0, 0.75), go(1));
+    // c keeps a share at scale 0: 0.4 gives −1.2, 0.6 gives −0.8.
+    assert_eq!(settled_choice(true, 0.4, 0.0), RIGHT);
+    assert_eq!(settled_choice(true, 0.6, 0.0), go(1));
+    // c = 1 (versions 1–7): w_B·B whatever the scale; and no effect without
+    // crystallisation.
+    assert_eq!(settled_choice(true, 1.0, 0.0), go(1));
+    assert_eq!(settled_choice(false, 0.0, 0.0), go(1));
+}

@@ -142,6 +142,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
             ],
             prop_oneof![Just(1.0), 0.0..=1.0],
             proptest::option::of(initial_q()),
+            prop_oneof![Just(1.0), 0.0..=1.0],
         ),
     )
         .prop_map(
@@ -158,6 +159,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     share_across_completion,
                     eta_q_crystallised,
                     initial_q_position_moves,
+                    bottom_up_weight_crystallised,
                 ),
             )| {
                 LearnerConfig {
@@ -182,6 +184,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     share_across_completion,
                     eta_q_crystallised,
                     initial_q_position_moves,
+                    bottom_up_weight_crystallised,
                 }
             },
         )
@@ -292,6 +295,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         share_across_completion: AcrossCompletion::Terminal,
         eta_q_crystallised: 0.0,
         initial_q_position_moves: Some(InitialQ::Value(nestedq::config::MAX_INITIAL_Q)),
+        bottom_up_weight_crystallised: 0.0,
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

@@ -339,13 +339,19 @@ fn version_2_learner_fields_make_a_version_1_experiment_version_2() {
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
     // Version 7's start the position skills' moves at 0, a field version 7
     // introduced: the experiment becomes version 7.
-    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    s.set_learner(Setting::RecommendedV7.apply(&s.config().learner)).unwrap();
     assert_eq!((s.config().version, twin(&s).config().version), (7, 7));
+    assert_eq!(s.setting(), Some(Setting::RecommendedV7));
+    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+    // Version 8's fade a crystallised skill's w_B·B, a field version 8
+    // introduced: the experiment becomes version 8.
+    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
+    assert_eq!((s.config().version, twin(&s).config().version), (8, 8));
     assert_eq!(s.setting(), Some(Setting::Recommended));
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Back to the paper's fields: still version 7, and still a valid link.
+    // Back to the paper's fields: still version 8, and still a valid link.
     s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
-    assert_eq!(s.config().version, 7);
+    assert_eq!(s.config().version, 8);
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
 }
 

@@ -173,7 +173,7 @@ fn a_version_6_document_that_leaves_a_learner_field_out_gets_version_6s_later_cr
 #[test]
 fn a_version_7_document_that_leaves_a_learner_field_out_starts_the_position_skills_moves_at_0() {
     let c = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner, LearnerConfig::recommended_v7());
     assert_eq!(c.learner.initial_q_position_moves, Some(InitialQ::Zero));
     assert_eq!(LearnerConfig { initial_q_position_moves: None, ..c.learner.clone() }, LearnerConfig::recommended_v6());
     // null is the versions before 7: every Q from initial_q.
@@ -202,12 +202,50 @@ fn a_version_7_document_that_leaves_a_learner_field_out_starts_the_position_skil
     }
     let v6 = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
     assert!(!v6.to_json().contains("initial_q_position_moves"), "version 6 writes no new field");
-    let up = v6.clone().under(Setting::Recommended);
-    assert_eq!((up.version, up.learner.clone()), (7, LearnerConfig::recommended()));
+    let up = v6.clone().under(Setting::RecommendedV7);
+    assert_eq!((up.version, up.learner.clone()), (7, LearnerConfig::recommended_v7()));
     assert_eq!(v6.under(Setting::RecommendedV6).version, 6);
-    let e = Config::from_json(&format!(r#"{{"version": 8, {}}}"#, phases())).unwrap_err();
+}
+
+#[test]
+fn a_version_8_document_that_leaves_a_learner_field_out_fades_a_crystallised_skills_bottom_up_term() {
+    let c = Config::from_json(&format!(r#"{{"version": 8, {}}}"#, phases())).unwrap();
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    assert_eq!(c.learner.bottom_up_weight_crystallised, 0.0);
+    assert_eq!(
+        LearnerConfig { bottom_up_weight_crystallised: 1.0, ..c.learner.clone() },
+        LearnerConfig::recommended_v7()
+    );
+    // 1 is the versions before 8: w_B·B unchanged by crystallisation.
+    let text = format!(r#"{{"version": 8, "learner": {{"bottom_up_weight_crystallised": 1}}, {}}}"#, phases());
+    let same = Config::from_json(&text).unwrap();
+    assert_eq!(same.learner, LearnerConfig::recommended_v7());
+    assert!(same.to_json().contains(r#""bottom_up_weight_crystallised": 1.0"#), "{}", same.to_json());
+    assert_eq!(Config::from_json(&same.to_json()).unwrap(), same, "written out and read back");
+    let half = format!(r#"{{"version": 8, "learner": {{"bottom_up_weight_crystallised": 0.5}}, {}}}"#, phases());
+    assert_eq!(Config::from_json(&half).unwrap().learner.bottom_up_weight_crystallised, 0.5);
+    for bad in ["-0.1", "1.5", r#""half""#] {
+        let text = format!(r#"{{"version": 8, "learner": {{"bottom_up_weight_crystallised": {bad}}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.bottom_up_weight_crystallised", "{bad}: {e:?}");
+    }
+    // A value other than 1 is version 8's: an older document naming it is
+    // refused by name, and a live edit (or a setting) upgrades the experiment.
+    for version in 2..=7 {
+        let text =
+            format!(r#"{{"version": {version}, "learner": {{"bottom_up_weight_crystallised": 0}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, "learner.bottom_up_weight_crystallised", "version {version}: {e:?}");
+        assert!(e.message.contains("version 8"), "{e:?}");
+    }
+    let v7 = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap();
+    assert!(!v7.to_json().contains("bottom_up_weight_crystallised"), "version 7 writes no new field");
+    let up = v7.clone().under(Setting::Recommended);
+    assert_eq!((up.version, up.learner.clone()), (8, LearnerConfig::recommended()));
+    assert_eq!(v7.under(Setting::RecommendedV7).version, 7);
+    let e = Config::from_json(&format!(r#"{{"version": 9, {}}}"#, phases())).unwrap_err();
     assert_eq!(e.field, "version");
-    assert!(e.message.contains("1 to 7") && e.message.contains("newer"), "{e:?}");
+    assert!(e.message.contains("1 to 8") && e.message.contains("newer"), "{e:?}");
 }
 
 #[test]
@@ -249,12 +287,13 @@ fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
 }
 
 #[test]
-fn a_configuration_is_written_as_version_7_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_configuration_is_written_as_version_8_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
     assert_eq!(c.version, CONFIG_VERSION);
     let text = c.to_json();
-    assert!(text.contains(r#""version": 7"#), "{text}");
+    assert!(text.contains(r#""version": 8"#), "{text}");
     assert!(text.contains(r#""eta_q_crystallised": 1.0"#), "{text}");
+    assert!(text.contains(r#""bottom_up_weight_crystallised": 1.0"#), "{text}");
     assert!(text.contains(r#""initial_q_position_moves": null"#), "{text}");
     assert!(text.contains(r#""initial_q": "zero""#) && text.contains(r#""crystallise": null"#), "{text}");
     // The paper's learner does not share: said, since left out it would.

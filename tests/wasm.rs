@@ -45,14 +45,15 @@ fn the_same_seed_gives_the_native_checksum() {
     assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
 
     // rooms with the phase length the constants were taken at (1 M; 200 k
-    // since version 4): the checksum covers the configuration (version 7).
+    // since version 4): the checksum covers the configuration (version 8).
     let mut rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
     rooms["phases"][0]["steps"] = 1_000_000.into();
     let mut r = Playground::new(&rooms.to_string()).unwrap();
     r.run(20_000);
-    assert_eq!(r.checksum(), format!("{ROOMS_V7_SEED7_20K:016x}"));
-    // The same world as version-6 to 2 documents without a learner section.
+    assert_eq!(r.checksum(), format!("{ROOMS_V8_SEED7_20K:016x}"));
+    // The same world as version-7 to 2 documents without a learner section.
     for (version, want) in [
+        (7, ROOMS_V7_SEED7_20K),
         (6, ROOMS_V6_SEED7_20K),
         (5, ROOMS_V5_SEED7_20K),
         (4, ROOMS_V4_SEED7_20K),
@@ -216,6 +217,7 @@ fn walls_free_cells_settings_and_crystallisation_read() {
         [
             "paper-literal",
             "recommended",
+            "recommended-v7",
             "recommended-v6",
             "recommended-v5",
             "recommended-v4",
@@ -229,21 +231,24 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "window").as_f64(), Some(800.0));
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "fade").as_f64(), Some(0.85));
     assert_eq!(get(&settings.get(1), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
-    assert!(get(&settings.get(2), "initial_q_position_moves").is_null(), "version 6: as initial_q");
-    assert_eq!(get(&get(&settings.get(2), "crystallise"), "window").as_f64(), Some(800.0));
-    assert_eq!(get(&settings.get(3), "eta_q_crystallised").as_f64(), Some(0.1));
-    assert_eq!(get(&get(&settings.get(3), "crystallise"), "window").as_f64(), Some(200.0));
-    assert_eq!(get(&settings.get(4), "share_across_completion").as_string().as_deref(), Some("terminal"));
-    assert_eq!(get(&settings.get(4), "eta_q_crystallised").as_f64(), Some(1.0));
-    assert_eq!(get(&settings.get(5), "share").as_string().as_deref(), Some("spatial"));
-    assert_eq!(get(&settings.get(5), "share_across_completion").as_bool(), Some(false));
-    assert_eq!(get(&settings.get(6), "share").as_string().as_deref(), Some("off"));
+    assert_eq!(get(&settings.get(1), "bottom_up_weight_crystallised").as_f64(), Some(0.0));
+    assert_eq!(get(&settings.get(2), "bottom_up_weight_crystallised").as_f64(), Some(1.0), "version 7: unchanged");
+    assert_eq!(get(&settings.get(2), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
+    assert!(get(&settings.get(3), "initial_q_position_moves").is_null(), "version 6: as initial_q");
+    assert_eq!(get(&get(&settings.get(3), "crystallise"), "window").as_f64(), Some(800.0));
+    assert_eq!(get(&settings.get(4), "eta_q_crystallised").as_f64(), Some(0.1));
+    assert_eq!(get(&get(&settings.get(4), "crystallise"), "window").as_f64(), Some(200.0));
+    assert_eq!(get(&settings.get(5), "share_across_completion").as_string().as_deref(), Some("terminal"));
+    assert_eq!(get(&settings.get(5), "eta_q_crystallised").as_f64(), Some(1.0));
+    assert_eq!(get(&settings.get(6), "share").as_string().as_deref(), Some("spatial"));
+    assert_eq!(get(&settings.get(6), "share_across_completion").as_bool(), Some(false));
+    assert_eq!(get(&settings.get(7), "share").as_string().as_deref(), Some("off"));
     assert_eq!(get(&settings.get(0), "share_across_completion").as_bool(), Some(true));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(0), "crystallise").is_null());
     assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
     // Version 2's rule (recommended-v2's).
-    let rule = get(&settings.get(6), "crystallise");
+    let rule = get(&settings.get(7), "crystallise");
     assert!(get(&rule, "window").as_f64().unwrap() >= 2.0);
     let mut learner: serde_json::Value =
         serde_json::from_str::<serde_json::Value>(&v1.config_json()).unwrap()["learner"].clone();

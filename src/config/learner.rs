@@ -147,6 +147,18 @@ pub struct LearnerConfig {
     /// before version 7.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub initial_q_position_moves: Option<InitialQ>,
+    /// The factor on the bottom-up term of a crystallised skill's choice
+    /// (version 8, docs/DESIGN.md §8): in skill f's choice (Eq. 8) w_B·B^u(x)
+    /// is weighted by c + (1 − c)·s_f, s_f its exploration scale, so a skill
+    /// that has settled chooses by its own values. B is learned only from
+    /// runs that end by their own rule, and whether a run is cut off on its
+    /// way depends on the configuration the state does not show, so B over-
+    /// rates a choice whose failing runs are cut off (measured in README
+    /// "Learning that scales"); Q, which every run updates, does not. 1
+    /// (absent): w_B unchanged, as before version 8. No effect without
+    /// crystallisation, nor at the top level, whose choice is B alone.
+    #[serde(skip_serializing_if = "is_one")]
+    pub bottom_up_weight_crystallised: f64,
 }
 
 fn is_one(x: &f64) -> bool {
@@ -269,8 +281,9 @@ impl Share {
 
 /// The named settings of the learner fields beyond the paper (initial_q,
 /// crystallise, share, share_across_completion, eta_q_crystallised,
-/// initial_q_position_moves): the paper's algorithm, the recommended defaults
-/// for larger worlds (version 7), and versions 6's, 5's, 4's, 3's and 2's.
+/// initial_q_position_moves, bottom_up_weight_crystallised): the paper's
+/// algorithm, the recommended defaults for larger worlds (version 8), and
+/// versions 7's, 6's, 5's, 4's, 3's and 2's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Setting {
@@ -281,8 +294,13 @@ pub enum Setting {
     /// experience (returns, and steps for the position skills) that reaches
     /// past a completion only the skills it ends, crystallised skills' η_Q
     /// at a tenth, and crystallisation judged over 800 returns fading by
-    /// 0.85 ([`Crystallise::v6`]). The defaults of a version-7 document.
+    /// 0.85 ([`Crystallise::v6`]), and a crystallised skill's choice by its
+    /// own values (w_B·B fading with its exploration). The defaults of a
+    /// version-8 document.
     Recommended,
+    /// [`LearnerConfig::recommended_v7`]: the same with w_B·B unchanged by
+    /// crystallisation. The defaults of a version-7 document.
+    RecommendedV7,
     /// [`LearnerConfig::recommended_v6`]: the same with every Q, the position
     /// skills' primitive choices too, at the diameter value. The defaults of
     /// a version-6 document.
@@ -303,9 +321,10 @@ pub enum Setting {
 }
 
 impl Setting {
-    pub const ALL: [Setting; 7] = [
+    pub const ALL: [Setting; 8] = [
         Setting::PaperLiteral,
         Setting::Recommended,
+        Setting::RecommendedV7,
         Setting::RecommendedV6,
         Setting::RecommendedV5,
         Setting::RecommendedV4,
@@ -318,6 +337,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => LearnerConfig::paper_literal(),
             Setting::Recommended => LearnerConfig::recommended(),
+            Setting::RecommendedV7 => LearnerConfig::recommended_v7(),
             Setting::RecommendedV6 => LearnerConfig::recommended_v6(),
             Setting::RecommendedV5 => LearnerConfig::recommended_v5(),
             Setting::RecommendedV4 => LearnerConfig::recommended_v4(),
@@ -336,6 +356,7 @@ impl Setting {
             share_across_completion: l.share_across_completion,
             eta_q_crystallised: l.eta_q_crystallised,
             initial_q_position_moves: l.initial_q_position_moves,
+            bottom_up_weight_crystallised: l.bottom_up_weight_crystallised,
         }
     }
 
@@ -349,6 +370,7 @@ impl Setting {
             share_across_completion,
             eta_q_crystallised,
             initial_q_position_moves,
+            bottom_up_weight_crystallised,
         } = self.fields();
         LearnerConfig {
             initial_q,
@@ -357,6 +379,7 @@ impl Setting {
             share_across_completion,
             eta_q_crystallised,
             initial_q_position_moves,
+            bottom_up_weight_crystallised,
             ..learner.clone()
         }
     }
@@ -366,6 +389,7 @@ impl Setting {
         match self {
             Setting::PaperLiteral => "paper-literal",
             Setting::Recommended => "recommended",
+            Setting::RecommendedV7 => "recommended-v7",
             Setting::RecommendedV6 => "recommended-v6",
             Setting::RecommendedV5 => "recommended-v5",
             Setting::RecommendedV4 => "recommended-v4",
@@ -385,6 +409,7 @@ pub struct SettingFields {
     pub share_across_completion: AcrossCompletion,
     pub eta_q_crystallised: f64,
     pub initial_q_position_moves: Option<InitialQ>,
+    pub bottom_up_weight_crystallised: f64,
 }
 
 /// Where the Q values start (docs/DESIGN.md §8). Written in JSON as
@@ -540,6 +565,7 @@ impl Default for LearnerConfig {
             share_across_completion: AcrossCompletion::Always,
             eta_q_crystallised: 1.0,
             initial_q_position_moves: None,
+            bottom_up_weight_crystallised: 1.0,
         }
     }
 }
@@ -551,10 +577,16 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-7 defaults: version 6's, with the position skills'
-    /// primitive choices starting at 0 (measured in README "Learning that
+    /// The version-8 defaults: version 7's, with a crystallised skill's
+    /// w_B·B fading with its exploration (measured in README "Learning that
     /// scales").
     pub fn recommended() -> LearnerConfig {
+        LearnerConfig { bottom_up_weight_crystallised: 0.0, ..LearnerConfig::recommended_v7() }
+    }
+
+    /// The version-7 defaults: version 6's, with the position skills'
+    /// primitive choices starting at 0.
+    pub fn recommended_v7() -> LearnerConfig {
         LearnerConfig { initial_q_position_moves: Some(InitialQ::Zero), ..LearnerConfig::recommended_v6() }
     }
 
@@ -605,6 +637,7 @@ impl LearnerConfig {
             4 => LearnerConfig::recommended_v4(),
             5 => LearnerConfig::recommended_v5(),
             6 => LearnerConfig::recommended_v6(),
+            7 => LearnerConfig::recommended_v7(),
             _ => LearnerConfig::recommended(),
         }
     }
@@ -637,6 +670,7 @@ impl LearnerConfig {
             check_range("learner.crystallise.fade", c.fade, 0.0, 1.0)?;
         }
         check_range("learner.eta_q_crystallised", self.eta_q_crystallised, 0.0, 1.0)?;
+        check_range("learner.bottom_up_weight_crystallised", self.bottom_up_weight_crystallised, 0.0, 1.0)?;
         if let Some(st) = &self.stratify {
             check_int("learner.stratify.window", st.window, 1, 1_000_000)?;
             check_range("learner.stratify.reach", st.reach, 0.0, 1.0)?;

@@ -33,10 +33,13 @@ use crate::world::WorldConfig;
 /// judged later, [`Crystallise::v6`]), a field its `crystallise` object leaves
 /// out included; version 7 adds `learner.initial_q_position_moves`, and a
 /// version-7 document that leaves a learner field out gets
-/// [`LearnerConfig::recommended`]'s (the position skills' primitive choices
-/// start at 0). Each version's defaults stay what they were, so every
-/// document replays as it did.
-pub const CONFIG_VERSION: u32 = 7;
+/// [`LearnerConfig::recommended_v7`]'s (the position skills' primitive
+/// choices start at 0); version 8 adds
+/// `learner.bottom_up_weight_crystallised`, and a version-8 document that
+/// leaves a learner field out gets [`LearnerConfig::recommended`]'s (a
+/// crystallised skill chooses by its own values). Each version's defaults
+/// stay what they were, so every document replays as it did.
+pub const CONFIG_VERSION: u32 = 8;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -124,7 +127,7 @@ impl Config {
     /// leaves a learner field out gets its version's default
     /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
     /// [`LearnerConfig::recommended_v2`]'s for 2, and so on to
-    /// [`LearnerConfig::recommended`]'s for 7), and one that gives an object
+    /// [`LearnerConfig::recommended`]'s for 8), and one that gives an object
     /// (a `crystallise` rule) without every field gets the rest from its
     /// version's. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
@@ -257,7 +260,12 @@ impl Config {
             "learner.initial_q_position_moves",
             "a value other than null needs",
         ));
-        v2.into_iter().chain(v4).chain(v5).chain(v7)
+        let v8 = (self.learner.bottom_up_weight_crystallised != 1.0).then_some((
+            8,
+            "learner.bottom_up_weight_crystallised",
+            "a value other than 1 needs",
+        ));
+        v2.into_iter().chain(v4).chain(v5).chain(v7).chain(v8)
     }
 
     /// The same experiment with `setting`'s learner fields
@@ -309,7 +317,7 @@ pub fn is_learner_field(name: &str) -> bool {
 
 /// The learner fields that serialise only off the paper's value
 /// (`skip_serializing_if`), each with the paper's value as a document writes it.
-fn paper_values() -> [(&'static str, serde_json::Value); 7] {
+fn paper_values() -> [(&'static str, serde_json::Value); 8] {
     [
         ("initial_q", serde_json::json!("zero")),
         ("crystallise", serde_json::Value::Null),
@@ -318,6 +326,7 @@ fn paper_values() -> [(&'static str, serde_json::Value); 7] {
         ("share_across_completion", serde_json::json!(true)),
         ("eta_q_crystallised", serde_json::json!(1.0)),
         ("initial_q_position_moves", serde_json::Value::Null),
+        ("bottom_up_weight_crystallised", serde_json::json!(1.0)),
     ]
 }
 

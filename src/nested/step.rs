@@ -54,7 +54,9 @@ impl Returned {
 }
 
 /// Eq. 8's argument for each choice: B^u(x) at the top level; Q^f(x, u) +
-/// w_B·B^u(x) for skill f; plus the exploration bonus E when exploring.
+/// w_u·B^u(x) for skill f, w_u weighted by c + (1 − c)·s_f when f
+/// crystallises (c = `bottom_up_weight_crystallised`, docs/DESIGN.md §8);
+/// plus the exploration bonus E when exploring.
 #[inline]
 pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, explore: bool, scores: &mut [f64]) {
     let nc = m.choices;
@@ -63,8 +65,17 @@ pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, expl
         scores.copy_from_slice(b);
     } else {
         let q = &t.q[((chooser - 1) * m.layout.states() + x as usize) * nc..][..nc];
+        // A crystallising skill chooses more by its own values: 1 (exactly,
+        // so w·B is unchanged) when c = 1 or the skill is still exploring.
+        let settle = match &t.crystal {
+            Some(cr) => {
+                let c = m.params.bottom_up_weight_crystallised;
+                c + (1.0 - c) * cr.scale[chooser - 1]
+            }
+            None => 1.0,
+        };
         for (((s, &q), &b), &w) in scores.iter_mut().zip(q).zip(b).zip(&m.bottom_up_weight) {
-            *s = q + w * b;
+            *s = q + settle * w * b; // Eq. 8
         }
     }
     if explore {

@@ -1,10 +1,11 @@
 // The learner's setting (issue 9 item 1, issue 10): the panel says which
 // setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds), recommended-v6, recommended-v5, recommended-v4, recommended-v3 and recommended-v2 (versions 6's to 2's
-// defaults) or custom — and switching it, initial_q, the position skills' start or crystallisation (its settling of η_Q
-// included) edits the learner live, the share link following; a version-1 link switched to recommended-v2 becomes
-// version 2, to recommended-v4 version 4, to recommended-v5 or recommended-v6 version 5 (version 6's later
-// crystallisation needs no new field) and to recommended version 7, without an error; a grid larger than the paper's warns under paper-literal; and the
+// larger worlds), recommended-v7, recommended-v6, recommended-v5, recommended-v4, recommended-v3 and recommended-v2
+// (versions 7's to 2's defaults) or custom — and switching it, initial_q, the position skills' start or crystallisation
+// (its settling of η_Q and of w_B included) edits the learner live, the share link following; a version-1 link switched
+// to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 or recommended-v6 version 5
+// (version 6's later crystallisation needs no new field), to recommended-v7 version 7 and to recommended version 8,
+// without an error; a grid larger than the paper's warns under paper-literal; and the
 // crystallised skills the engine reports after training rooms are the ones
 // the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
@@ -48,13 +49,15 @@ async function enter(page, sel, value) {
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
   const all = await settings(page);
-  const [paper, recommended, v6, v5, v4, v3, v2] = all;
-  assert.deepEqual(all.map((s) => s.name), ['paper-literal', 'recommended', 'recommended-v6', 'recommended-v5', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
-  assert.deepEqual(all.map((s) => s.share), ['off', 'spatial', 'spatial', 'spatial', 'spatial', 'spatial', 'off']);
-  assert.deepEqual(all.map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', 'terminal', false, true]);
-  assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 0.1, 1, 1, 1]);
-  assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero', null, null, null, null, null]);
-  assert.deepEqual([recommended, v6, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [800, 0.85], [200, 0.7], [200, 0.7]]);
+  const [paper, recommended, v7, v6, v5, v4, v3, v2] = all;
+  assert.deepEqual(all.map((s) => s.name), ['paper-literal', 'recommended', 'recommended-v7', 'recommended-v6', 'recommended-v5', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
+  assert.deepEqual(all.map((s) => s.share), ['off', 'spatial', 'spatial', 'spatial', 'spatial', 'spatial', 'spatial', 'off']);
+  assert.deepEqual(all.map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', 'terminal', 'terminal', false, true]);
+  assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 0.1, 0.1, 1, 1, 1]);
+  assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero', 'zero', null, null, null, null, null]);
+  assert.deepEqual(all.map((s) => s.bottom_up_weight_crystallised), [1, 0, 1, 1, 1, 1, 1, 1]);
+  assert.deepEqual([recommended, v7, v6, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [800, 0.85], [800, 0.85], [200, 0.7], [200, 0.7]]);
+  assert.match(await page.locator('#learner-setting option[value="recommended-v7"]').textContent(), /recommended-v7 \(version 7's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v6"]').textContent(), /recommended-v6 \(version 6's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v5"]').textContent(), /recommended-v5 \(version 5's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v4"]').textContent(), /recommended-v4 \(version 4's defaults\)/);
@@ -83,6 +86,8 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.equal(await page.locator('#learner-crystallise').isChecked(), true);
   assert.equal(await page.locator('#learner-eta_q_crystallised').inputValue(), '0.1');
   assert.equal(l.eta_q_crystallised, 0.1);
+  assert.equal(await page.locator('#learner-bottom_up_weight_crystallised').inputValue(), '0');
+  assert.equal(l.bottom_up_weight_crystallised, 0);
   const q = await page.evaluate(() => window.playground.experiment.initialQ());
   assert.ok(q < 0, `diameter starts below 0, got ${q}`);
   assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}, the position skills' moves at 0\\.00\\.`));
@@ -91,8 +96,9 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   // The position skills' start: "as initial Q" is null (version 6's), a
   // number is live and shown, a bad one refused naming the field.
   await page.selectOption('#learner-initial_q_position_moves', 'same');
-  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended-v6');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.initial_q_position_moves === null);
   assert.equal((await linked(page)).learner.initial_q_position_moves, null);
+  assert.equal(await running(page), 'custom', 'version 6\'s start with version 8\'s w_B: no named setting');
   assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}\\.$`));
   await page.selectOption('#learner-initial_q_position_moves', 'number');
   await page.waitForFunction(() => typeof window.playground.experiment.config.learner.initial_q_position_moves === 'number');
@@ -107,6 +113,19 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   // Leave the field as a user would (Playwright's selectOption would blur it
   // after the select's change, re-committing the value shown).
   await page.locator('#learner-initial_q_position_moves-value').blur();
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
+
+  // w_B of a crystallised skill: 1 is version 7's; a value out of [0, 1] is
+  // refused naming the field.
+  await enter(page, '#learner-bottom_up_weight_crystallised', 1);
+  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended-v7');
+  assert.equal((await linked(page)).learner.bottom_up_weight_crystallised, 1);
+  await enter(page, '#learner-bottom_up_weight_crystallised', -0.5);
+  await page.waitForSelector('#message.error');
+  assert.match(await text(page, '#message-text'), /^learner\.bottom_up_weight_crystallised: .*\[0, 1\]/);
+  assert.equal(await page.locator('#learner-bottom_up_weight_crystallised').inputValue(), '1', 'the value in force is shown again');
+  await page.locator('#learner-bottom_up_weight_crystallised').blur();
   await page.selectOption('#learner-setting', 'recommended');
   await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
 
@@ -137,6 +156,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.equal(await page.locator('#learner-initial_q_position_moves').inputValue(), 'same');
   assert.equal(await page.locator('#learner-crystallise-window').isDisabled(), true);
   assert.equal(await page.locator('#learner-eta_q_crystallised').isDisabled(), true);
+  assert.equal(await page.locator('#learner-bottom_up_weight_crystallised').isDisabled(), true);
 
   // initial_q as a number; a bad one is refused naming the field.
   await page.selectOption('#learner-initial_q', 'number');
@@ -159,7 +179,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.context().close();
 });
 
-test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 and recommended-v6 version 5, to recommended version 7, without an error', async () => {
+test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 and recommended-v6 version 5, to recommended-v7 version 7, to recommended version 8, without an error', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
@@ -179,7 +199,9 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   // Version 6's judge crystallisation later: a rule version 5 can hold, so it stays version 5.
   assert.equal((await switchTo(page, 'recommended-v6', 5)).learner.crystallise.window, 800);
   // Version 7's start the position skills' moves at 0: a field version 7 introduced.
-  assert.equal((await switchTo(page, 'recommended', 7)).learner.initial_q_position_moves, 'zero');
+  assert.equal((await switchTo(page, 'recommended-v7', 7)).learner.initial_q_position_moves, 'zero');
+  // Version 8's fade a crystallised skill's w_B: a field version 8 introduced.
+  assert.equal((await switchTo(page, 'recommended', 8)).learner.bottom_up_weight_crystallised, 0);
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();
@@ -218,7 +240,7 @@ const crystalState = (page) => page.evaluate(() => {
 test('the crystallised skills and the log after training rooms are the engine\'s', async () => {
   const { page, errors } = await open(env.browser, env.base);
   await loadPreset(page, 'rooms');
-  // The preset's rule (version 7's: windows of 800 returns, fading by 0.85)
+  // The preset's rule (version 8's: windows of 800 returns, fading by 0.85)
   // crystallises few skills, if any, in 100 k steps: they show the engine's
   // state, whatever it is.
   await runSteps(page, 100_000);

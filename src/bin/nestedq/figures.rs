@@ -26,6 +26,7 @@ const GREY: RGBColor = RGBColor(150, 150, 150);
 const TEAL: RGBColor = RGBColor(23, 190, 207);
 const PINK: RGBColor = RGBColor(227, 119, 194);
 const BROWN: RGBColor = RGBColor(140, 86, 75);
+const OLIVE: RGBColor = RGBColor(188, 189, 34);
 const FONT: &str = "sans-serif";
 
 type Res<T> = Result<T, String>;
@@ -575,6 +576,7 @@ pub fn beyond_steps(
         let colour = |s: Setting| match s {
             Setting::PaperLiteral => ORANGE,
             Setting::Recommended => BLUE,
+            Setting::RecommendedV7 => OLIVE,
             Setting::RecommendedV6 => BROWN,
             Setting::RecommendedV5 => PINK,
             Setting::RecommendedV4 => TEAL,
@@ -610,6 +612,6 @@ pub fn beyond_steps(
     Ok(Figure {
         file: file.into(),
         title: "Steps to a near-optimal greedy policy".into(),
-        caption: "One dot per seed (orange paper-literal, blue recommended, brown recommended-v6, pink recommended-v5, teal recommended-v4, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
+        caption: "One dot per seed (orange paper-literal, blue recommended, olive recommended-v7, brown recommended-v6, pink recommended-v5, teal recommended-v4, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
     })
 }

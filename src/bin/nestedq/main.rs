@@ -55,7 +55,9 @@ struct Experiment {
     /// recommended (diameter start values but the position skills' moves
     /// from 0, crystallisation that also settles η_Q, shared experience that
     /// reaches past a completion only the skills it ends, crystallisation
-    /// judged over 800 returns: version 7's defaults), recommended-v6 (every
+    /// judged over 800 returns, a crystallised skill choosing by its own
+    /// values: version 8's defaults), recommended-v7 (w_B·B unchanged by
+    /// crystallisation: version 7's), recommended-v6 (every
     /// Q from the diameter value: version 6's), recommended-v5 (judged over
     /// 200 returns: version 5's),
     /// recommended-v4 (η_Q unchanged by crystallisation: version 4's),
@@ -146,7 +148,7 @@ enum Command {
         setting: Setting,
         /// Instead of the paper's report: steps and training time to a
         /// near-optimal greedy policy under each setting (paper-literal,
-        /// recommended, recommended-v6 to v2) in the paper's world, 6×4, 8×5, 8×8
+        /// recommended, recommended-v7 to v2) in the paper's world, 6×4, 8×5, 8×8
         /// and rooms (30 M-step budget at scale 1), and claim 7 under each;
         /// writes beyond.md and beyond.json.
         #[arg(long, conflicts_with = "setting")]

@@ -2,10 +2,10 @@
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
 // On top, the setting: paper-literal (the paper's algorithm), recommended
-// (for larger worlds: version 7's defaults), recommended-v6, …, recommended-v2
-// (versions 6's to 2's), the engine's named sets of the fields beyond the paper
+// (for larger worlds: version 8's defaults), recommended-v7, …, recommended-v2
+// (versions 7's to 2's), the engine's named sets of the fields beyond the paper
 // (initial_q, crystallise, share, share_across_completion, eta_q_crystallised,
-// initial_q_position_moves), with the one running shown
+// initial_q_position_moves, bottom_up_weight_crystallised), with the one running shown
 // ("custom" when the fields match none); then those fields themselves, and
 // the skills crystallisation has frozen (./crystal.js). A field an older
 // experiment's version cannot hold upgrades it (the engine does).
@@ -15,11 +15,12 @@ import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
 /** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v6': "version 6's defaults", 'recommended-v5': "version 5's defaults", 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v7': "version 7's defaults", 'recommended-v6': "version 6's defaults", 'recommended-v5': "version 5's defaults", 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
 const SETTING_TITLE = {
   'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter") but the position skills\' moves, which start at 0 (optimistic: each is tried, and one step tried teaches every position skill), a skill\'s exploration fades once its returns stop improving (judged over windows of 800 returns, by 0.85 a window) and its learning rate with it, down to a tenth of η_Q (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-7 experiment that leaves them out).',
-  'recommended-v6': 'The same, with the position skills\' moves starting at the diameter value like every other Q: the defaults of a version-6 experiment that leaves them out.',
+  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter") but the position skills\' moves, which start at 0 (optimistic: each is tried, and one step tried teaches every position skill), a skill\'s exploration fades once its returns stop improving (judged over windows of 800 returns, by 0.85 a window) and its learning rate with it, down to a tenth of η_Q, and the weight of B in its choice with it, down to its own values alone (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-8 experiment that leaves them out).',
+  'recommended-v7': 'The same, with the weight of B in a skill\'s choice unchanged by crystallisation: the defaults of a version-7 experiment that leaves them out.',
+  'recommended-v6': 'Version 7\'s, with the position skills\' moves starting at the diameter value like every other Q: the defaults of a version-6 experiment that leaves them out.',
   'recommended-v5': 'Version 6\'s, with crystallisation judged sooner (windows of 200 returns, fading by 0.7 a window): the defaults of a version-5 experiment that leaves them out.',
   'recommended-v4': 'Version 5\'s, with η_Q unchanged by crystallisation: the defaults of a version-4 experiment that leaves them out.',
   'recommended-v3': 'The same as version 4\'s, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
@@ -72,7 +73,7 @@ export class LearnerPanel {
     this.inputs = {};
     this.settings = experiment.learnerSettings();
     const options = this.settings.map((s) => [s.name, SETTING_LABEL[s.name] ? `${s.name} (${SETTING_LABEL[s.name]})` : s.name]);
-    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 7\'s, or an earlier version\'s). Choosing one sets the start values, crystallisation and shared experience below (live; new start values take effect at the next reset).' });
+    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 8\'s, or an earlier version\'s). Choosing one sets the start values, crystallisation and shared experience below (live; new start values take effect at the next reset).' });
     this.setting.querySelector('option[value="custom"]').disabled = true;
     this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
     this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
@@ -95,6 +96,9 @@ export class LearnerPanel {
     const settleTitle = 'The share of η_Q a crystallised skill learns at (eta_q_crystallised, version 5): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (versions 1–4). Range [0, 1].';
     this.settle = this.numberInput('eta_q_crystallised', settleTitle, 'any', 'a number in [0, 1]');
     crystalGrid.append(el('label', { for: this.settle.id, title: settleTitle, text: 'η_Q when crystallised ×' }), this.settle);
+    const choiceTitle = 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised, version 8): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (versions 1–7). Range [0, 1].';
+    this.settleChoice = this.numberInput('bottom_up_weight_crystallised', choiceTitle, 'any', 'a number in [0, 1]');
+    crystalGrid.append(el('label', { for: this.settleChoice.id, title: choiceTitle, text: 'w_B when crystallised ×' }), this.settleChoice);
     this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
     this.acrossCompletion = select(ACROSS, 'true', { id: 'learner-share-across-completion', title: 'Who shared experience tells of the step that completes the task, and of a run during which it was completed (docs/DESIGN.md §8). Such a step is followed by the jump back to the start, which depends on the configuration the state does not show: a skill that looks past it learns of a short cut that exists in one configuration only (measured: position skills that loop between two cells). "with the skills it ends": only the skills whose feature holds on that arrival, which end there and never look past it (a run that completed the task before its end: none). "with none": such experience is only the own of the skills that took it.' });
@@ -243,6 +247,8 @@ export class LearnerPanel {
     }
     this.settle.disabled = rule === null;
     this.settle.value = l.eta_q_crystallised ?? 1;
+    this.settleChoice.disabled = rule === null;
+    this.settleChoice.value = l.bottom_up_weight_crystallised ?? 1;
     this.share.value = l.share ?? 'off';
     this.acrossCompletion.value = String(l.share_across_completion ?? true);
     this.acrossCompletion.disabled = this.share.value === 'off';
