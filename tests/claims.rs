@@ -189,12 +189,12 @@ fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery(
 
 /// The recommended learner (version 8's: version 2's plus shared experience
 /// that reaches past a completion only the skills it ends, crystallised
-/// skills' η_Q at a tenth and their w_B·B fading, crystallisation judged
+/// skills' η_Q at a tenth and their w_B·B at a quarter, crystallisation judged
 /// over 800 returns, and the position skills' moves starting at 0): the
 /// same. Claim 8's first half, not shown under version 6's defaults (eq18
 /// from scratch learned about as fast as the transfer: 5 of 10 seeds), holds
 /// again: from scratch the position skills first try their moves (measured:
-/// transfer −0.018 ± 0.007, scratch −0.051 ± 0.007 per step over the first
+/// transfer −0.020 ± 0.008, scratch −0.050 ± 0.007 per step over the first
 /// tenth, 10 of 10 seeds; README "Learning that scales").
 #[test]
 fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {

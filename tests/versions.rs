@@ -211,7 +211,7 @@ fn a_version_7_document_that_leaves_a_learner_field_out_starts_the_position_skil
 fn a_version_8_document_that_leaves_a_learner_field_out_fades_a_crystallised_skills_bottom_up_term() {
     let c = Config::from_json(&format!(r#"{{"version": 8, {}}}"#, phases())).unwrap();
     assert_eq!(c.learner, LearnerConfig::recommended());
-    assert_eq!(c.learner.bottom_up_weight_crystallised, 0.0);
+    assert_eq!(c.learner.bottom_up_weight_crystallised, 0.25);
     assert_eq!(
         LearnerConfig { bottom_up_weight_crystallised: 1.0, ..c.learner.clone() },
         LearnerConfig::recommended_v7()

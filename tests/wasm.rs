@@ -231,7 +231,7 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "window").as_f64(), Some(800.0));
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "fade").as_f64(), Some(0.85));
     assert_eq!(get(&settings.get(1), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
-    assert_eq!(get(&settings.get(1), "bottom_up_weight_crystallised").as_f64(), Some(0.0));
+    assert_eq!(get(&settings.get(1), "bottom_up_weight_crystallised").as_f64(), Some(0.25));
     assert_eq!(get(&settings.get(2), "bottom_up_weight_crystallised").as_f64(), Some(1.0), "version 7: unchanged");
     assert_eq!(get(&settings.get(2), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(3), "initial_q_position_moves").is_null(), "version 6: as initial_q");

@@ -294,9 +294,9 @@ pub enum Setting {
     /// experience (returns, and steps for the position skills) that reaches
     /// past a completion only the skills it ends, crystallised skills' η_Q
     /// at a tenth, and crystallisation judged over 800 returns fading by
-    /// 0.85 ([`Crystallise::v6`]), and a crystallised skill's choice by its
-    /// own values (w_B·B fading with its exploration). The defaults of a
-    /// version-8 document.
+    /// 0.85 ([`Crystallise::v6`]), and a crystallised skill's choice more by
+    /// its own values (w_B·B fading with its exploration to a quarter). The
+    /// defaults of a version-8 document.
     Recommended,
     /// [`LearnerConfig::recommended_v7`]: the same with w_B·B unchanged by
     /// crystallisation. The defaults of a version-7 document.
@@ -578,10 +578,11 @@ impl LearnerConfig {
     }
 
     /// The version-8 defaults: version 7's, with a crystallised skill's
-    /// w_B·B fading with its exploration (measured in README "Learning that
-    /// scales").
+    /// w_B·B fading with its exploration to a quarter (measured in README
+    /// "Learning that scales": to nothing, some greedy policies on 8 × 8
+    /// loop).
     pub fn recommended() -> LearnerConfig {
-        LearnerConfig { bottom_up_weight_crystallised: 0.0, ..LearnerConfig::recommended_v7() }
+        LearnerConfig { bottom_up_weight_crystallised: 0.25, ..LearnerConfig::recommended_v7() }
     }
 
     /// The version-7 defaults: version 6's, with the position skills'

@@ -37,7 +37,7 @@ use crate::world::WorldConfig;
 /// choices start at 0); version 8 adds
 /// `learner.bottom_up_weight_crystallised`, and a version-8 document that
 /// leaves a learner field out gets [`LearnerConfig::recommended`]'s (a
-/// crystallised skill chooses by its own values). Each version's defaults
+/// crystallised skill's w_B·B fades to a quarter). Each version's defaults
 /// stay what they were, so every document replays as it did.
 pub const CONFIG_VERSION: u32 = 8;
 /// The oldest configuration version this build reads.

@@ -28,6 +28,6 @@ pub const ROOMS_V6_SEED7_20K: u64 = 0xa1d6_c0cc_9c70_2361;
 /// position skills' primitive choices start at 0), seed 7, after 20,000 steps.
 pub const ROOMS_V7_SEED7_20K: u64 = 0xf1a6_6d07_f3d3_3eb2;
 /// rooms as version 8 writes it (version 8's recommended learner: a
-/// crystallised skill's w_B·B fades with its exploration), seed 7, after
+/// crystallised skill's w_B·B fades with its exploration to a quarter), seed 7, after
 /// 20,000 steps.
-pub const ROOMS_V8_SEED7_20K: u64 = 0xab56_0073_39c7_d12d;
+pub const ROOMS_V8_SEED7_20K: u64 = 0x2a7c_1668_0290_8791;

@@ -55,7 +55,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.deepEqual(all.map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', 'terminal', 'terminal', false, true]);
   assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 0.1, 0.1, 1, 1, 1]);
   assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero', 'zero', null, null, null, null, null]);
-  assert.deepEqual(all.map((s) => s.bottom_up_weight_crystallised), [1, 0, 1, 1, 1, 1, 1, 1]);
+  assert.deepEqual(all.map((s) => s.bottom_up_weight_crystallised), [1, 0.25, 1, 1, 1, 1, 1, 1]);
   assert.deepEqual([recommended, v7, v6, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [800, 0.85], [800, 0.85], [200, 0.7], [200, 0.7]]);
   assert.match(await page.locator('#learner-setting option[value="recommended-v7"]').textContent(), /recommended-v7 \(version 7's defaults\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended-v6"]').textContent(), /recommended-v6 \(version 6's defaults\)/);
@@ -86,8 +86,8 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.equal(await page.locator('#learner-crystallise').isChecked(), true);
   assert.equal(await page.locator('#learner-eta_q_crystallised').inputValue(), '0.1');
   assert.equal(l.eta_q_crystallised, 0.1);
-  assert.equal(await page.locator('#learner-bottom_up_weight_crystallised').inputValue(), '0');
-  assert.equal(l.bottom_up_weight_crystallised, 0);
+  assert.equal(await page.locator('#learner-bottom_up_weight_crystallised').inputValue(), '0.25');
+  assert.equal(l.bottom_up_weight_crystallised, 0.25);
   const q = await page.evaluate(() => window.playground.experiment.initialQ());
   assert.ok(q < 0, `diameter starts below 0, got ${q}`);
   assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}, the position skills' moves at 0\\.00\\.`));
@@ -201,7 +201,7 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   // Version 7's start the position skills' moves at 0: a field version 7 introduced.
   assert.equal((await switchTo(page, 'recommended-v7', 7)).learner.initial_q_position_moves, 'zero');
   // Version 8's fade a crystallised skill's w_B: a field version 8 introduced.
-  assert.equal((await switchTo(page, 'recommended', 8)).learner.bottom_up_weight_crystallised, 0);
+  assert.equal((await switchTo(page, 'recommended', 8)).learner.bottom_up_weight_crystallised, 0.25);
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();

@@ -55,8 +55,8 @@ struct Experiment {
     /// recommended (diameter start values but the position skills' moves
     /// from 0, crystallisation that also settles η_Q, shared experience that
     /// reaches past a completion only the skills it ends, crystallisation
-    /// judged over 800 returns, a crystallised skill choosing by its own
-    /// values: version 8's defaults), recommended-v7 (w_B·B unchanged by
+    /// judged over 800 returns, a crystallised skill's w_B·B fading to a
+    /// quarter: version 8's defaults), recommended-v7 (w_B·B unchanged by
     /// crystallisation: version 7's), recommended-v6 (every
     /// Q from the diameter value: version 6's), recommended-v5 (judged over
     /// 200 returns: version 5's),
