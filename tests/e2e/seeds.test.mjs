@@ -141,14 +141,19 @@ test('Cancel terminates the workers: the finished rows stay, nothing more arrive
   assert.match(await text(page, '#seeds-status'), /of 4 seeds, .* steps; about .* left/);
   assert.equal(await page.evaluate(() => window.playground.seeds.pool.running.size), 2, 'two workers run at once');
   await page.click('#seeds-cancel');
-  assert.match(await text(page, '#seeds-status'), /^Cancelled: 0 of 4 seeds had finished/);
+  // On a loaded machine a seed may finish before the click lands: it stays.
+  const cancelled = (await text(page, '#seeds-status')).match(/^Cancelled: (\d) of 4 seeds had finished/);
+  assert.ok(cancelled, await text(page, '#seeds-status'));
+  const finished = Number(cancelled[1]);
+  assert.ok(finished < 4, 'Cancel came before the last seed finished');
   assert.equal(await page.evaluate(() => window.playground.seeds.pool.running.size), 0, 'every worker terminated');
   const before = await page.evaluate(() => window.playground.seeds.pool.states.map((s) => s.steps));
   await page.waitForTimeout(1500);
   assert.deepEqual(await page.evaluate(() => window.playground.seeds.pool.states.map((s) => s.steps)), before, 'no progress after Cancel');
-  assert.equal(await page.locator('#seeds-table [data-checksum]').count(), 0);
+  assert.equal(await page.locator('#seeds-table [data-checksum]').count(), finished, 'the finished rows stay, no other');
   assert.ok(await page.isEnabled('#seeds-run'));
-  assert.deepEqual(await page.$$eval('#seeds-list li', (lis) => lis.map((li) => li.dataset.status)), ['cancelled', 'cancelled', 'cancelled', 'cancelled']);
+  const statuses = await page.$$eval('#seeds-list li', (lis) => lis.map((li) => li.dataset.status));
+  assert.deepEqual([...statuses].sort(), [...Array(finished).fill('done'), ...Array(4 - finished).fill('cancelled')].sort());
   assert.deepEqual(errors, []);
   await context.close();
 });
