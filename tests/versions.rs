@@ -15,6 +15,17 @@ fn phases() -> &'static str {
     r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#
 }
 
+/// A document of each version in `older` whose learner sets `field` to
+/// `json` is refused, naming the field and the version that holds it.
+fn refused_before(needs: u32, older: std::ops::RangeInclusive<u32>, field: &str, json: &str) {
+    for version in older {
+        let text = format!(r#"{{"version": {version}, "learner": {{"{field}": {json}}}, {}}}"#, phases());
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.field, format!("learner.{field}"), "version {version}: {e:?}");
+        assert!(e.message.contains(&format!("version {needs}")), "version {version}: {e:?}");
+    }
+}
+
 #[test]
 fn a_link_made_before_version_2_replays_bit_for_bit() {
     let c = link::decode(V1_LINK).unwrap();
@@ -85,13 +96,7 @@ fn a_version_4_document_that_leaves_a_learner_field_out_gets_version_4s_recommen
         assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "{json} reads back the same");
     }
     // "terminal" is version 4's: an older document naming it is refused, by name.
-    for version in [2, 3] {
-        let text =
-            format!(r#"{{"version": {version}, "learner": {{"share_across_completion": "terminal"}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.share_across_completion", "{e:?}");
-        assert!(e.message.contains("version 4"), "{e:?}");
-    }
+    refused_before(4, 2..=3, "share_across_completion", r#""terminal""#);
     let text = format!(r#"{{"version": 4, "learner": {{"share_across_completion": "sometimes"}}, {}}}"#, phases());
     let e = Config::from_json(&text).unwrap_err();
     assert_eq!(e.field, "learner.share_across_completion", "{e:?}");
@@ -193,13 +198,7 @@ fn a_version_7_document_that_leaves_a_learner_field_out_starts_the_position_skil
     }
     // A value other than null is version 7's: an older document naming it is
     // refused by name, and a live edit (or a setting) upgrades the experiment.
-    for version in 2..=6 {
-        let text =
-            format!(r#"{{"version": {version}, "learner": {{"initial_q_position_moves": "zero"}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.initial_q_position_moves", "version {version}: {e:?}");
-        assert!(e.message.contains("version 7"), "{e:?}");
-    }
+    refused_before(7, 2..=6, "initial_q_position_moves", r#""zero""#);
     let v6 = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
     assert!(!v6.to_json().contains("initial_q_position_moves"), "version 6 writes no new field");
     let up = v6.clone().under(Setting::RecommendedV7);
@@ -231,13 +230,7 @@ fn a_version_8_document_that_leaves_a_learner_field_out_fades_a_crystallised_ski
     }
     // A value other than 1 is version 8's: an older document naming it is
     // refused by name, and a live edit (or a setting) upgrades the experiment.
-    for version in 2..=7 {
-        let text =
-            format!(r#"{{"version": {version}, "learner": {{"bottom_up_weight_crystallised": 0}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.bottom_up_weight_crystallised", "version {version}: {e:?}");
-        assert!(e.message.contains("version 8"), "{e:?}");
-    }
+    refused_before(8, 2..=7, "bottom_up_weight_crystallised", "0");
     let v7 = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap();
     assert!(!v7.to_json().contains("bottom_up_weight_crystallised"), "version 7 writes no new field");
     let up = v7.clone().under(Setting::Recommended);
