@@ -176,6 +176,14 @@ impl Crystal {
     pub fn crystallised(&self, skill: usize) -> bool {
         self.scale[skill] <= CRYSTALLISED
     }
+
+    /// The factor c + (1 − c)·scale that a crystallising skill puts on what
+    /// it settles (its η_Q, `eta_q_crystallised`; its w_B·B,
+    /// `bottom_up_weight_crystallised`): 1 while it explores in full, c once
+    /// frozen, and exactly 1 whatever the scale when c = 1.
+    pub fn settled(&self, skill: usize, c: f64) -> f64 {
+        c + (1.0 - c) * self.scale[skill]
+    }
 }
 
 #[cfg(test)]

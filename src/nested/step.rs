@@ -67,13 +67,8 @@ pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, expl
         let q = &t.q[((chooser - 1) * m.layout.states() + x as usize) * nc..][..nc];
         // A crystallising skill chooses more by its own values: 1 (exactly,
         // so w·B is unchanged) when c = 1 or the skill is still exploring.
-        let settle = match &t.crystal {
-            Some(cr) => {
-                let c = m.params.bottom_up_weight_crystallised;
-                c + (1.0 - c) * cr.scale[chooser - 1]
-            }
-            None => 1.0,
-        };
+        let settle =
+            t.crystal.as_ref().map_or(1.0, |cr| cr.settled(chooser - 1, m.params.bottom_up_weight_crystallised));
         for (((s, &q), &b), &w) in scores.iter_mut().zip(q).zip(b).zip(&m.bottom_up_weight) {
             *s = q + settle * w * b; // Eq. 8
         }
@@ -360,13 +355,7 @@ fn learn_q(
     };
     // A crystallising skill settles its values (docs/DESIGN.md §8):
     // η_Q·(c + (1 − c)·scale), c = eta_q_crystallised.
-    let eta = match &t.crystal {
-        Some(cr) => {
-            let c = p.eta_q_crystallised;
-            p.eta_q * (c + (1.0 - c) * cr.scale[skill - PRIMITIVES])
-        }
-        None => p.eta_q,
-    };
+    let eta = t.crystal.as_ref().map_or(p.eta_q, |cr| p.eta_q * cr.settled(skill - PRIMITIVES, p.eta_q_crystallised));
     let i = m.q_index(skill, x_v) + u;
     let old = t.q[i];
     let e_q = g * next - old + r; // Eq. 11
