@@ -29,6 +29,15 @@ fn claims_table_lists_every_claim_with_the_checks_own_counts() {
     );
     let spatial = by(2)[0];
     assert_eq!(spatial.passed, r.eq16.iter().filter(|e| e.mastery.spatial_first()).count());
+    let unmastered = r.eq16.iter().filter(|e| e.mastery.q25.is_none()).count();
+    let said = format!("Q25 in {unmastered}");
+    assert_eq!(
+        spatial.measured.contains("no mastery step"),
+        r.eq16.iter().any(|e| e.mastery.steps().contains(&None)),
+        "the row says when a skill has no mastery step: {}",
+        spatial.measured
+    );
+    assert_eq!(unmastered > 0, spatial.measured.contains(&said), "and for how many seeds: {}", spatial.measured);
     let traces = by(3);
     assert_eq!(traces[0].total, 8, "four traces per seed");
     assert_eq!(traces[0].passed, r.eq16.iter().map(|e| claims::functional_count(&e.summary)).sum::<usize>());

@@ -128,9 +128,22 @@ pub struct Mastery {
 }
 
 impl Mastery {
-    pub fn of(stats: &Stats) -> Mastery {
-        let at = |u| mastery_step(&stats.history.curve(u, stats.steps));
+    /// The skills claim 2 orders, in the order of [`Mastery::steps`].
+    pub const SKILLS: [Choice; 4] = [POSITION_0, POSITION_14, FIND_BLUE, FIND_GREEN];
+
+    /// The mastery step of each of [`Mastery::SKILLS`], by any measure `at`.
+    pub fn by(at: impl Fn(Choice) -> Option<u64>) -> Mastery {
         Mastery { q11: at(POSITION_0), q25: at(POSITION_14), q9: at(FIND_BLUE), q10: at(FIND_GREEN) }
+    }
+
+    /// By [`mastery_step`] on the run's performance curves.
+    pub fn of(stats: &Stats) -> Mastery {
+        Mastery::by(|u| mastery_step(&stats.history.curve(u, stats.steps)))
+    }
+
+    /// The mastery steps of [`Mastery::SKILLS`], in that order.
+    pub fn steps(&self) -> [Option<u64>; 4] {
+        [self.q11, self.q25, self.q9, self.q10]
     }
 
     /// Claim 2: both spatial skills mastered no later than either find-panel
@@ -325,12 +338,28 @@ pub const SPATIAL_FIRST: Claim = Claim {
     measured: |r| {
         let m = r.eq16.iter().map(|x| x.mastery);
         let spatial: Vec<f64> = m.clone().filter_map(|m| Some(m.q11?.max(m.q25?) as f64)).collect();
-        let panels: Vec<f64> = m.filter_map(|m| Some(m.q9?.min(m.q10?) as f64)).collect();
-        format!(
+        let panels: Vec<f64> = m.clone().filter_map(|m| Some(m.q9?.min(m.q10?) as f64)).collect();
+        // A skill without a mastery step leaves its seed out of the spreads:
+        // say how often, so that "–" is not read as "never learned".
+        let unmastered: Vec<String> = (0..Mastery::SKILLS.len())
+            .filter_map(|i| {
+                let n = m.clone().filter(|m| m.steps()[i].is_none()).count();
+                (n > 0).then(|| format!("Q{} in {n}", Mastery::SKILLS[i]))
+            })
+            .collect();
+        let mut text = format!(
             "mastered at step: later of Q11/Q25 {}; earlier of Q9/Q10 {}",
             spread_text(&spatial, 0),
             spread_text(&panels, 0)
-        )
+        );
+        if !unmastered.is_empty() {
+            text += &format!(
+                "; no mastery step (never invoked, or its final level no better than its first window's) for {} of {} seeds",
+                unmastered.join(", "),
+                r.eq16.len()
+            );
+        }
+        text
     },
 };
 
@@ -537,6 +566,39 @@ mod tests {
         assert_eq!(BOTTOM_UP_PEAKS.need.of(20), 18);
         assert_eq!(ROUTES_ON_9.need.of(20), 1);
         assert_eq!(PRIMITIVES_MINUS_ONE.need.of(5), 5);
+    }
+
+    /// A curve of one invocation per 100-step bucket with these means.
+    fn curve(means: &[f64]) -> Vec<Point> {
+        means.iter().enumerate().map(|(i, &m)| Point { start: i as u64 * 100, count: 1, mean: Some(m) }).collect()
+    }
+
+    #[test]
+    fn mastery_is_the_first_window_three_quarters_of_the_way_to_the_final_level() {
+        // 16 buckets at −10, then 16 at −2: the threshold is −10 + 0.75·8 = −4,
+        // and a window of 8 starting at bucket i holds 16 − i buckets at −10,
+        // so its mean reaches −4 when at most 2 do: from bucket 14.
+        let steps: Vec<f64> = (0..32).map(|i| if i < 16 { -10.0 } else { -2.0 }).collect();
+        assert_eq!(mastery_step(&curve(&steps)), Some(1_400));
+        // Buckets nobody returned in count for nothing.
+        let mut gappy = curve(&steps);
+        for p in &mut gappy[16..19] {
+            *p = Point { count: 0, mean: None, ..*p };
+        }
+        // From 14: two −10s and three −2s, −5.2; from 15: one −10 and four −2s, −3.6.
+        assert_eq!(mastery_step(&gappy), Some(1_500));
+    }
+
+    #[test]
+    fn no_mastery_step_without_improvement_or_without_enough_curve() {
+        assert_eq!(mastery_step(&curve(&[-3.0; 32])), None, "flat: never improved");
+        // Q25 under the recommended learner: at its final level at once, then
+        // lower as it is called from farther away.
+        let falling: Vec<f64> = (0..32).map(|i| if i < 8 { -10.0 } else { -12.8 }).collect();
+        assert_eq!(mastery_step(&curve(&falling)), None);
+        assert_eq!(mastery_step(&curve(&[-10.0; 15])), None, "shorter than two windows");
+        let never = vec![Point { start: 0, count: 0, mean: None }; 32];
+        assert_eq!(mastery_step(&never), None, "never invoked");
     }
 
     #[test]
