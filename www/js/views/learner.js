@@ -64,6 +64,12 @@ const CHOICES = [
   ['external_reward', 'r_EXT counted', 'once, at the level that issued the primitive (default), or at every level of the stack (literal reading).', [['once', 'once'], ['every_level', 'at every level']]],
 ];
 
+/** What a crystallised skill keeps, each weighted by c + (1 − c)·scale (1, absent: unchanged): [field, label, title]. */
+const SETTLED = [
+  ['eta_q_crystallised', 'η_Q when crystallised ×', 'The share of η_Q a crystallised skill learns at (eta_q_crystallised, version 5): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (versions 1–4). Range [0, 1].'],
+  ['bottom_up_weight_crystallised', 'w_B when crystallised ×', 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised, version 8): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (versions 1–7). Range [0, 1].'],
+];
+
 export class LearnerPanel {
   /** `paperWorld`: the paper's world (the eq16 preset's), for the hint on larger grids. */
   constructor(root, { experiment, report, paperWorld }) {
@@ -93,12 +99,12 @@ export class LearnerPanel {
       this.crystalInputs[key] = input;
       crystalGrid.append(el('label', { for: input.id, title, text }), input);
     }
-    const settleTitle = 'The share of η_Q a crystallised skill learns at (eta_q_crystallised, version 5): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (versions 1–4). Range [0, 1].';
-    this.settle = this.numberInput('eta_q_crystallised', settleTitle, 'any', 'a number in [0, 1]');
-    crystalGrid.append(el('label', { for: this.settle.id, title: settleTitle, text: 'η_Q when crystallised ×' }), this.settle);
-    const choiceTitle = 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised, version 8): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (versions 1–7). Range [0, 1].';
-    this.settleChoice = this.numberInput('bottom_up_weight_crystallised', choiceTitle, 'any', 'a number in [0, 1]');
-    crystalGrid.append(el('label', { for: this.settleChoice.id, title: choiceTitle, text: 'w_B when crystallised ×' }), this.settleChoice);
+    this.settledInputs = {};
+    for (const [key, text, title] of SETTLED) {
+      const input = this.numberInput(key, title, 'any', 'a number in [0, 1]');
+      this.settledInputs[key] = input;
+      crystalGrid.append(el('label', { for: input.id, title, text }), input);
+    }
     this.share = select(SHARE, 'off', { id: 'learner-share', title: 'Shared experience (docs/DESIGN.md §8): each primitive step also updates every other skill\'s Q for that step, with the skill\'s own feature reward, end and choices; and/or a skill\'s completed run updates the skills it is valid experience for (not on the stack, their feature not passed on the way). "returns + steps for places" shares steps only with the position skills. Off: each skill learns from its own decisions only.' });
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
     this.acrossCompletion = select(ACROSS, 'true', { id: 'learner-share-across-completion', title: 'Who shared experience tells of the step that completes the task, and of a run during which it was completed (docs/DESIGN.md §8). Such a step is followed by the jump back to the start, which depends on the configuration the state does not show: a skill that looks past it learns of a short cut that exists in one configuration only (measured: position skills that loop between two cells). "with the skills it ends": only the skills whose feature holds on that arrival, which end there and never look past it (a run that completed the task before its end: none). "with none": such experience is only the own of the skills that took it.' });
@@ -245,10 +251,10 @@ export class LearnerPanel {
       input.disabled = rule === null;
       input.value = rule === null ? '' : rule[key];
     }
-    this.settle.disabled = rule === null;
-    this.settle.value = l.eta_q_crystallised ?? 1;
-    this.settleChoice.disabled = rule === null;
-    this.settleChoice.value = l.bottom_up_weight_crystallised ?? 1;
+    for (const [key, input] of Object.entries(this.settledInputs)) {
+      input.disabled = rule === null;
+      input.value = l[key] ?? 1;
+    }
     this.share.value = l.share ?? 'off';
     this.acrossCompletion.value = String(l.share_across_completion ?? true);
     this.acrossCompletion.disabled = this.share.value === 'off';

@@ -84,7 +84,7 @@ export class WorldView {
   /** The canvas's tooltip: the grid, its numbering, the walls, what is drawn. */
   describe(view) {
     const walls = view.walls.length ? ` Dark cells are walls (${view.walls.length}: ${view.walls.join(', ')}); the animat cannot enter them.` : '';
-    return `The ${view.width} × ${view.height} gridworld, cells numbered ${numbering(view)}; the dashed square is the start cell. Blue and green squares are the panels of the current configuration; the orange trail is the animat's recent path.${walls} Click a cell to put the animat there.`;
+    return `The ${view.width} × ${view.height} gridworld, cells numbered ${numbering(view)}; the dashed square is the start cell. Blue and green squares are the panels of the current configuration; the orange trail is the animat's recent path.${walls} Click a cell to put the animat there (a flat baseline running beside it, "compare with flat", is not moved).`;
   }
 
   renderStack(stack) {

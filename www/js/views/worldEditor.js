@@ -126,7 +126,7 @@ export class WorldEditor {
     drawFloors(fit(canvas, w.width, w.height, size), { width: w.width, height: w.height, floors, start: w.start, size, walls });
     const name = el('input', { type: 'text', value: conf.name, maxlength: 32, 'aria-label': `configuration ${i + 1} name`, title: 'The configuration\'s name.' });
     name.addEventListener('change', () => this.edit((x) => { x.configurations[i].name = name.value; }));
-    const current = el('button', { class: 'small', text: view.configuration === i ? 'current' : 'make current', disabled: view.configuration === i, title: 'Switch the world to this configuration now (the animat stays where it is).' });
+    const current = el('button', { class: 'small', text: view.configuration === i ? 'current' : 'make current', disabled: view.configuration === i, title: 'Switch the world to this configuration now (the animat stays where it is; a flat baseline running beside it keeps its own).' });
     current.addEventListener('click', () => this.report(() => {
       const now = this.exp.worldView(); // where the animat is now, not when this grid was drawn
       this.exp.place(now.position, i, now.light_index);
