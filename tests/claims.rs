@@ -181,7 +181,7 @@ fn every_claim_but(setting: Setting, printed: &[&Claim]) {
 /// 2, the order of mastery, which is an effect of the paper's optimistic
 /// start values (with Q starting below the true values the find-panel skills
 /// are mastered as early as the spatial ones: measured 0–3 of 10 seeds,
-/// README "Learning that scales").
+/// docs/MEASURED.md).
 #[test]
 fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
     every_claim_but(Setting::RecommendedV2, &[&claims::SPATIAL_FIRST]);
@@ -195,7 +195,9 @@ fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery(
 /// from scratch learned about as fast as the transfer: 5 of 10 seeds), holds
 /// again: from scratch the position skills first try their moves (measured:
 /// transfer −0.020 ± 0.008, scratch −0.050 ± 0.007 per step over the first
-/// tenth, 10 of 10 seeds; README "Learning that scales").
+/// tenth, 10 of 10 seeds; README "Learning that scales"). Claim 2 is 0 of 10
+/// here (Q25 is at its final level within the first 32 k-step window) and 6
+/// of 10 measured at 256-step resolution (`examples/mastery_probe.rs`).
 #[test]
 fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
     every_claim_but(Setting::Recommended, &[&claims::SPATIAL_FIRST]);

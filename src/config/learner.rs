@@ -141,7 +141,7 @@ pub struct LearnerConfig {
     /// shares its primitive experience with the others (`share` `spatial` or
     /// `primitives`/`all`), so one step tried corrects such an entry for all
     /// of them, where an optimistic skill entry costs up to a whole skill run
-    /// per chooser (measured in README "Learning that scales": more runs pass
+    /// per chooser (measured in docs/MEASURED.md: more runs pass
     /// at 200 k steps, the first near-optimal policy on 8 × 8 comes later).
     /// `None` (absent, JSON `null`): at `initial_q` like every other entry, as
     /// before version 7.
