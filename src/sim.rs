@@ -241,7 +241,8 @@ impl Simulation {
     }
 
     /// Mean r_EXT per step of the greedy policy over `steps` steps, on a copy
-    /// of the world with learning frozen and exploration off.
+    /// of the world as training left it (the animat's cell, light and
+    /// configuration; an empty stack) with learning frozen and exploration off.
     pub fn greedy_reward_per_step(&self, steps: u64) -> f64 {
         let mut world = self.world.clone();
         let mut sum = 0.0;
