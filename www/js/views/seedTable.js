@@ -25,7 +25,7 @@ export class SeedTable {
     if (rowsToDraw(this, r, current) === null) return;
     this.table.replaceChildren(el('tr', {},
       el('th', { text: 'seed' }), el('th', { text: 'reward/step', title: 'Mean external reward per step over the last 10% of training.' }),
-      el('th', { text: 'greedy', title: 'Mean external reward per step of the greedy policy, learning frozen (10,000 steps).' }),
+      el('th', { text: 'greedy', title: 'Mean external reward per step of the greedy policy over 10,000 steps, learning frozen and exploration off, from where training left the animat (a policy that loops only from some cell scores near −1 when training stops there).' }),
       el('th', { text: 'optimum' }), el('th', { text: 'trace shapes (depth 2)' }), el('th', { text: 'checksum' })));
     if (!r) return;
     const rows = [...r.rows.map((row) => ({ seed: row.seed, row })), ...[...r.failed].map(([seed, error]) => ({ seed, error }))]
