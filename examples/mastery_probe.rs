@@ -1,6 +1,7 @@
 //! Probe for claim 2 (the order of mastery) at a finer time resolution than
 //! the report's: `cargo run --release --example mastery_probe -- SETTING STEPS SEEDS`
-//! (SETTING `paper-literal` or `recommended`; e.g. `recommended 60000 10`).
+//! (SETTING any of the settings' names, `paper-literal`, `recommended`,
+//! `recommended-v7` … `recommended-v2`; e.g. `recommended 60000 10`).
 //!
 //! For each seed of `eq16` trained STEPS steps it prints two orders:
 //! - `curve`: the claim's own measure ([`mastery_step`](nestedq::experiments::claims::mastery_step), 75 % of the
@@ -62,10 +63,12 @@ fn order(m: &Mastery) -> &'static str {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let setting = match args.get(1).map(String::as_str) {
-        Some("paper-literal") => Setting::PaperLiteral,
-        _ => Setting::Recommended,
-    };
+    let name = args.get(1).map_or("recommended", String::as_str);
+    let setting = Setting::ALL.into_iter().find(|s| s.name() == name).unwrap_or_else(|| {
+        let names: Vec<_> = Setting::ALL.iter().map(|s| s.name()).collect();
+        eprintln!("SETTING {name:?}: one of {}", names.join(", "));
+        std::process::exit(2)
+    });
     let steps: u64 = args.get(2).map_or(60_000, |s| s.parse().expect("STEPS"));
     let seeds: u64 = args.get(3).map_or(10, |s| s.parse().expect("SEEDS"));
     let (mut curve_ok, mut greedy_ok) = (0, 0);
