@@ -64,7 +64,7 @@ fn order(m: &Mastery) -> &'static str {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let name = args.get(1).map_or("recommended", String::as_str);
-    let setting = Setting::ALL.into_iter().find(|s| s.name() == name).unwrap_or_else(|| {
+    let setting = Setting::from_name(name).unwrap_or_else(|| {
         let names: Vec<_> = Setting::ALL.iter().map(|s| s.name()).collect();
         eprintln!("SETTING {name:?}: one of {}", names.join(", "));
         std::process::exit(2)

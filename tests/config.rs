@@ -1,7 +1,7 @@
 //! Configuration (JSON, defaults, validation), the live setters of a
 //! simulation, and determinism — through the public API only.
 
-use nestedq::config::{CONFIG_VERSION, Crystallise, InitialQ, LearnerConfig, LearnerKind};
+use nestedq::config::{CONFIG_VERSION, Crystallise, InitialQ, LearnerConfig, LearnerKind, Setting};
 use nestedq::presets::{self, PRESETS};
 use nestedq::rules::{Completion, Rule, RuleSet};
 use nestedq::summary;
@@ -592,5 +592,15 @@ fn hostile_json_is_refused_naming_the_field() {
     let full = text(&|_| {});
     for cut in [0, 1, full.len() / 2, full.len() - 1] {
         assert!(Config::from_json(&full[..cut]).is_err());
+    }
+}
+
+#[test]
+fn every_setting_is_found_by_its_name_and_no_other_word_names_one() {
+    for s in Setting::ALL {
+        assert_eq!(Setting::from_name(s.name()), Some(s), "{}", s.name());
+    }
+    for word in ["", "Recommended", "recommended-v1", "recommended-v9", "paper"] {
+        assert_eq!(Setting::from_name(word), None, "{word:?}");
     }
 }

@@ -384,6 +384,11 @@ impl Setting {
         }
     }
 
+    /// The setting called `name` ([`Setting::name`]), if any.
+    pub fn from_name(name: &str) -> Option<Setting> {
+        Setting::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// The name used on the command line and in the page.
     pub fn name(self) -> &'static str {
         match self {

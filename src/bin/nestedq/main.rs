@@ -72,7 +72,7 @@ struct Experiment {
 /// setting is on the command line as soon as it is in [`Setting::ALL`].
 fn setting_parser() -> impl TypedValueParser<Value = Setting> {
     PossibleValuesParser::new(Setting::ALL.map(Setting::name))
-        .map(|name| Setting::ALL.into_iter().find(|s| s.name() == name).expect("one of the possible values"))
+        .map(|name| Setting::from_name(&name).expect("one of the possible values"))
 }
 
 #[derive(Clone, Copy, ValueEnum)]
