@@ -94,6 +94,7 @@ lint: setup-wasm
 	$(CARGO) clippy --release --all-targets -- -D warnings
 	$(CARGO) clippy --release --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
 	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
+	RUSTDOCFLAGS='-D warnings' $(CARGO) doc --no-deps --lib
 
 test-native: setup
 	$(CARGO) test --release --all-targets
@@ -140,6 +141,11 @@ bench-memory: wasm setup-npm setup-browser
 # Learning speed and frame rate of the page at maximum speed (README figures).
 bench-browser: wasm setup-npm setup-browser
 	node bench/browser.mjs
+
+# The engine builds as shipped side by side, make wasm's and make site's
+# (size and steps per second in one Chromium page; README "Publishing").
+bench-site: wasm site setup-browser
+	node bench/builds.mjs
 
 # The Seeds panel in Chromium: 2 workers against 1, the main view's frame
 # rate while workers run, memory of 8 rooms seeds (README figures).

@@ -6,6 +6,7 @@
 //!
 //! Where each of the paper's equations lives:
 //! - Eqs. 1–3 (features, choices): [`choices`], [`world::Layout::features_of`]
+//! - Eq. 4 (the sensed state x_l): [`world::Layout::state_id`]
 //! - Eq. 7 (r_FEAT), Eqs. 8–15 (choice, rewards, Q and B learning): [`nested`]
 //! - the recency exploration E of Eq. 8: [`explore`]
 //! - Eqs. 16–18 (the tasks): [`presets`]

@@ -87,7 +87,7 @@ fn phase(name: &str, steps: u64, rules: RuleSet) -> Phase {
 
 /// The configuration of a named preset: the paper's experiments with the
 /// paper's world and its algorithm ([`LearnerConfig::paper_literal`], written
-/// out, so the version-2 document says so).
+/// out, so the document, of the newest configuration version, says so).
 pub fn preset(name: &str) -> Result<Config, ConfigError> {
     let mut world = WorldConfig::default();
     let phases = match name {

@@ -1,6 +1,6 @@
 //! Parameter sweeps: the cross product of settings × seeds as numbered runs,
 //! sharding them for a batch scheduler's array job (every N-th run), the one
-//! JSON line each run leaves ([`line`]), and merging the shards' lines back
+//! JSON line each run leaves ([`line()`]), and merging the shards' lines back
 //! into one summary. `nestedq sweep` and `nestedq merge` do the threads and
 //! files; [`SeedRun`] runs one line step by step, with bounded curves, for the
 //! page's Seeds panel (one Web Worker per seed), and writes the same line.
@@ -368,7 +368,7 @@ pub struct PerformanceCurves {
     pub values: Vec<Vec<Option<f64>>>,
 }
 
-/// What one seed left: its sweep [`line`] (as the JSON text `nestedq sweep`
+/// What one seed left: its sweep [`line()`] (as the JSON text `nestedq sweep`
 /// writes), its trace shapes and the curves the Seeds panel draws.
 #[derive(Debug, Clone, Serialize)]
 pub struct SeedRow {
@@ -498,7 +498,7 @@ impl SeedRun {
         self.done()
     }
 
-    /// The sweep line of the finished run ([`line`]); `None` before the end.
+    /// The sweep line of the finished run ([`line()`]); `None` before the end.
     pub fn summary(&self) -> Option<RunSummary> {
         self.done().then(|| summary::summarize(&self.sim, self.window.as_ref().expect("the window precedes the end")))
     }

@@ -366,3 +366,18 @@ fn sweep_values_may_be_json_with_commas_of_their_own() {
     assert_eq!(lines[0]["settings"]["learner.stratify"]["window"], 20, "a bare learner field name expands");
     assert_eq!(lines[1]["settings"]["learner.stratify"], serde_json::Value::Null);
 }
+
+/// The README's first example, `nestedq trace … --seed 1 …`, shows the lines
+/// the binary prints (up to its `...`): a user who types it sees that table.
+#[test]
+fn the_readme_trace_example_is_what_the_binary_prints() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let block = readme.split("```\n$ nestedq trace ").nth(1).expect("the README has a trace example");
+    let (command, shown) = block.split_once('\n').unwrap();
+    let shown: Vec<&str> = shown.lines().take_while(|l| *l != "..." && *l != "```").collect();
+    assert!(shown.len() >= 5, "the example shows a table: {shown:?}");
+    let args: Vec<&str> = std::iter::once("trace").chain(command.split_whitespace()).collect();
+    let printed = ok(&args);
+    let printed: Vec<&str> = printed.lines().take(shown.len()).collect();
+    assert_eq!(printed, shown, "README's `nestedq trace {command}` differs from what it prints");
+}

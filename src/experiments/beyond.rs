@@ -3,7 +3,7 @@
 //! whether the policy it ends with loops (docs/DESIGN.md §8). Pure: the
 //! caller supplies the clock that times training and owns the threads.
 //!
-//! One seed is a [`Trial`]: train [`Schedule::every`] steps, evaluate the
+//! One seed is a [`run_seed`] (its [`SeedOutcome`]): train [`Schedule::every`] steps, evaluate the
 //! greedy policy for [`Schedule::eval`] steps on a copy of the world, and
 //! stop after two consecutive evaluations within [`TOLERANCE`] of the
 //! optimum or at [`Schedule::budget`]. The steps to threshold are those at

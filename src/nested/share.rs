@@ -27,7 +27,7 @@ pub struct RowBest {
 }
 
 impl RowBest {
-    /// The cache for tables `q` (layout of [`Model::q_index`]).
+    /// The cache for tables `q` (the model's layout: skill, then state, then choice).
     pub fn build(m: &Model, q: &[f64], locked: u128) -> RowBest {
         let ns = m.layout.states();
         let mut best = vec![0u8; m.skills() * ns];

@@ -1,4 +1,4 @@
-//! The sensor vocabulary (paper §2.1, Eqs. 1–2): what the animat senses — the
+//! The sensor vocabulary (paper §2.1, Eqs. 1, 2 and 4): what the animat senses — the
 //! signal light, the floor colour under it, its cell — and the dense numbering
 //! of sensed states and features that the learner's tables are indexed by.
 
@@ -58,7 +58,7 @@ pub struct Sensors {
     pub position: u32,
 }
 
-/// A sensed state as a dense index: `(light · 3 + floor) · cells + position`.
+/// A sensed state x_l (Eq. 4) as a dense index: `(light · 3 + floor) · cells + position`.
 pub type StateId = u32;
 
 impl Layout {
