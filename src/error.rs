@@ -48,13 +48,60 @@ where
 {
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
+        let at_root = path == ".";
         let field = match (path.as_str(), prefix) {
             (".", _) => prefix.to_string(),
             (_, "") => path,
             _ => format!("{prefix}.{path}"),
         };
-        ConfigError::new(field, e.into_inner().to_string())
+        let message = e.into_inner().to_string();
+        // A value of the wrong kind at a named field: the path says where, so
+        // the parser's "at line 1 column 342" is noise (a syntax error keeps it).
+        let wrong_value = ["invalid ", "unknown ", "missing "].iter().any(|p| message.starts_with(p));
+        let message = if at_root || !wrong_value { message } else { plain(strip_location(&message)) };
+        ConfigError::new(field, message)
     })
+}
+
+/// The message without serde_json's trailing " at line L column C".
+fn strip_location(message: &str) -> &str {
+    match message.rfind(" at line ") {
+        Some(i) if message[i + 9..].split_once(" column ").is_some_and(|(l, c)| is_digits(l) && is_digits(c)) => {
+            &message[..i]
+        }
+        _ => message,
+    }
+}
+
+fn is_digits(s: &str) -> bool {
+    !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit())
+}
+
+/// serde's words for a whole-number field given something else ("invalid
+/// value: integer `-5`, expected u32") in a user's words: "must be a whole
+/// number, 0 or more, got -5". The field's own range is checked once the value
+/// is a whole number. Any other message is kept as it is.
+fn plain(message: &str) -> String {
+    let Some((given, expected)) = message.split_once(", expected ") else { return message.to_string() };
+    let unsigned = matches!(expected, "u8" | "u16" | "u32" | "u64" | "usize");
+    if !unsigned {
+        return message.to_string();
+    }
+    let quoted = |s: &str| s.split('`').nth(1).map(str::to_string);
+    if let Some(n) = given.strip_prefix("invalid value: integer ").and_then(quoted) {
+        return if n.starts_with('-') {
+            format!("must be a whole number, 0 or more, got {n}")
+        } else {
+            format!("is too large, got {n}")
+        };
+    }
+    if let Some(x) = given.strip_prefix("invalid type: floating point ").and_then(quoted) {
+        return format!("must be a whole number, got {x}");
+    }
+    if let Some(what) = given.strip_prefix("invalid type: ") {
+        return format!("must be a whole number, got {what}");
+    }
+    message.to_string()
 }
 
 /// Parses one JSON document of at most `max_bytes` from `text` as a `T`, as
@@ -120,5 +167,48 @@ pub(crate) fn check_int<T: PartialOrd + fmt::Display + Copy>(
         Ok(())
     } else {
         Err(ConfigError::new(field, format!("must be an integer in [{lo}, {hi}], got {value}")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Learner {
+        max_skill_steps: u32,
+        light: Option<crate::world::Light>,
+    }
+
+    fn refusal(json: &str) -> String {
+        from_json_at::<Learner>("learner", json, 1 << 10).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_whole_number_field_given_something_else_is_refused_in_words_without_the_parsers_position() {
+        assert_eq!(
+            refusal(r#"{"max_skill_steps": -5}"#),
+            "learner.max_skill_steps: must be a whole number, 0 or more, got -5"
+        );
+        assert_eq!(refusal(r#"{"max_skill_steps": 2.5}"#), "learner.max_skill_steps: must be a whole number, got 2.5");
+        assert_eq!(
+            refusal(r#"{"max_skill_steps": 99999999999}"#),
+            "learner.max_skill_steps: is too large, got 99999999999"
+        );
+        assert_eq!(
+            refusal(r#"{"max_skill_steps": "x"}"#),
+            r#"learner.max_skill_steps: must be a whole number, got string "x""#
+        );
+        assert_eq!(
+            refusal(r#"{"max_skill_steps": 5, "light": "red"}"#),
+            "learner.light: unknown variant `red`, expected one of `none`, `blue`, `green`"
+        );
+    }
+
+    #[test]
+    fn a_syntax_error_keeps_the_parsers_position() {
+        assert_eq!(refusal("{\"max_skill_steps\":\n }"), "learner.max_skill_steps: expected value at line 2 column 2");
+        assert!(refusal("{").contains("at line 1 column 1"), "{}", refusal("{"));
     }
 }

@@ -43,6 +43,30 @@ export function select(options, value, attrs = {}) {
   return s;
 }
 
+/**
+ * The finite number typed in `input`; otherwise an error naming `field` and
+ * `what` it must be. A number input the browser cannot read gives '': "no number".
+ */
+export function numberField(input, field, what = 'a number') {
+  const text = input.value.trim();
+  const x = Number(text);
+  if (text !== '' && Number.isFinite(x)) return x;
+  throw new Error(`${field}: must be ${what}, got ${text === '' ? 'no number' : `"${input.value}"`}`);
+}
+
+/**
+ * The whole number typed in `input`, if it lies in [min, max]. Otherwise the
+ * field shows `fallback` again (what is in force) and the error names `field`
+ * and the range. A number input the browser cannot read gives '' (nothing).
+ */
+export function intField(input, field, min, max, fallback) {
+  const text = input.value.trim();
+  const n = text === '' ? NaN : Number(text);
+  if (Number.isInteger(n) && n >= min && n <= max) return n;
+  input.value = String(fallback);
+  throw new Error(`${field}: must be an integer in [${min}, ${max}], got ${text === '' ? 'no number' : text}`);
+}
+
 /** Formats a number with a fixed number of decimals and a true minus sign. */
 export function fmt(x, digits = 3) {
   if (x === null || x === undefined || !Number.isFinite(x)) return '–';

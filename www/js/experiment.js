@@ -117,20 +117,23 @@ export class Experiment extends EventTarget {
    * Edits one `section` of the configuration ('rules' — those in force —,
    * 'world' or 'learner'): `change` gets a copy to modify. Applied live, or
    * as a new run when the grid size or the learner kind changed (a new size
-   * moves the start and rule positions into the grid and drops panels
-   * outside it). Throws the engine's error, leaving the run as it was.
+   * moves the start, rule positions and panels into the grid, `fitToGrid`,
+   * and leaves what it changed, in words, in `fitted`). Throws the engine's
+   * error, leaving the run as it was.
    */
   edit(section, change) {
     if (!SECTIONS.includes(section)) throw new Error(`edit: unknown section "${section}" (one of ${SECTIONS.join(', ')})`);
     const part = structuredClone(section === 'rules' ? this.rules : this.config[section]);
     change(part);
+    this.fitted = [];
     const now = this.config[section];
     const resized = section === 'world' && (part.width !== now.width || part.height !== now.height);
     if (resized || (section === 'learner' && part.kind !== now.kind)) {
       const config = structuredClone(this.config);
       config[section] = part;
-      if (resized) fitToGrid(config);
+      const fitted = resized ? fitToGrid(config, now) : [];
       this.load(config);
+      this.fitted = fitted;
       return;
     }
     const json = JSON.stringify(part);
@@ -273,15 +276,62 @@ function lastPanic() {
   }
 }
 
-/** Moves `config`'s start and rule positions into its grid and drops panels and walls outside it, walls on the start and panels on walls (a valid size only: else the engine names the field). */
-function fitToGrid(config) {
+/**
+ * Fits `config` (resized from `old` columns × rows) to its grid: the start
+ * and rule positions outside it move to the last cell, walls outside it or on
+ * the start go, and a panel outside it moves to the cell nearest the one at
+ * its row and column, clamped into the new grid, that holds no wall and no
+ * other panel of its configuration (dropped only when there is none). Returns
+ * what it changed, in words, for the editor to say (a valid size only: else
+ * the engine names the field).
+ */
+export function fitToGrid(config, old) {
   const w = config.world;
   const cells = w.width * w.height;
-  if (!Number.isInteger(cells) || cells <= 0) return;
-  if (w.start >= cells) w.start = cells - 1;
-  if (w.walls) w.walls = w.walls.filter((c) => c < cells && c !== w.start);
-  for (const c of w.configurations) c.panels = c.panels.filter((p) => p.cell < cells && !w.walls?.includes(p.cell));
-  for (const phase of config.phases) {
-    for (const r of phase.rules.rules) if (r.position !== null && r.position >= cells) r.position = cells - 1;
+  const changes = [];
+  if (!Number.isInteger(cells) || cells <= 0) return changes;
+  if (w.start >= cells) {
+    changes.push(`the start moved from cell ${w.start} to ${cells - 1}`);
+    w.start = cells - 1;
   }
+  if (w.walls) {
+    const gone = w.walls.filter((c) => c >= cells || c === w.start);
+    if (gone.length) changes.push(`wall${gone.length > 1 ? 's' : ''} ${gone.join(', ')} removed`);
+    w.walls = w.walls.filter((c) => !gone.includes(c));
+  }
+  const walls = new Set(w.walls ?? []);
+  const at = (c) => [Math.floor(c / w.width), c % w.width];
+  for (const conf of w.configurations) {
+    const kept = [];
+    const outside = [];
+    for (const p of conf.panels) (p.cell < cells && !walls.has(p.cell) ? kept : outside).push(p);
+    for (const p of outside) {
+      const taken = new Set(kept.map((k) => k.cell));
+      const row = Math.min(Math.floor(p.cell / old.width), w.height - 1);
+      const col = Math.min(p.cell % old.width, w.width - 1);
+      let best = null;
+      for (let c = 0; c < cells; c++) {
+        if (walls.has(c) || taken.has(c)) continue;
+        const [r, k] = at(c);
+        const d = Math.abs(r - row) + Math.abs(k - col);
+        if (best === null || d < best.d) best = { c, d };
+      }
+      if (best === null) {
+        changes.push(`${conf.name}'s ${p.colour} panel at cell ${p.cell} removed (no free cell)`);
+        continue;
+      }
+      changes.push(`${conf.name}'s ${p.colour} panel moved from cell ${p.cell} to ${best.c}`);
+      kept.push({ ...p, cell: best.c });
+    }
+    conf.panels = kept;
+  }
+  for (const phase of config.phases) {
+    for (const r of phase.rules.rules) {
+      if (r.position !== null && r.position >= cells) {
+        changes.push(`a rule's position ${r.position} became ${cells - 1}`);
+        r.position = cells - 1;
+      }
+    }
+  }
+  return changes;
 }

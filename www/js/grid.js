@@ -103,6 +103,9 @@ export function drawPath(ctx, cells, { width, height, size, colour = '255,140,0'
   ctx.lineJoin = 'round';
   ctx.lineWidth = lineWidth;
   for (let i = 1; i < cells.length; i++) {
+    // Only moves between neighbouring cells: the jump back to the start after a
+    // completion (or a placement) is not a walk, and would cross walls.
+    if (!adjacent(cells[i - 1], cells[i], width)) continue;
     const [x0, y0] = centre(cells[i - 1], width, height, size);
     const [x1, y1] = centre(cells[i], width, height, size);
     const a = fade ? 0.15 + (0.75 * i) / cells.length : 0.85;
@@ -112,6 +115,13 @@ export function drawPath(ctx, cells, { width, height, size, colour = '255,140,0'
     ctx.lineTo(x1, y1);
     ctx.stroke();
   }
+}
+
+/** Whether cells a and b (row-major, `width` columns) share a side. */
+export function adjacent(a, b, width) {
+  const [ra, ca] = [Math.floor(a / width), a % width];
+  const [rb, cb] = [Math.floor(b / width), b % width];
+  return Math.abs(ra - rb) + Math.abs(ca - cb) === 1;
 }
 
 export function drawAnimat(ctx, cell, { width, height, size }) {

@@ -38,10 +38,25 @@ const ANALYSIS_MS = 500;
 
 const message = new Message($('#message'));
 
-/** Runs `fn`, showing any error's message (which names the field) on the page; an engine panic is the panic view's. */
+/**
+ * Runs a user's action `fn`, showing any error's message (which names the
+ * field) on the page; an engine panic is the panic view's. When it succeeds,
+ * an error left by an earlier action is cleared: it no longer describes the page.
+ */
 function report(fn) {
+  return attempt(fn, true);
+}
+
+/** Renders a view like `report`, but leaves a standing error alone. */
+function reportRender(fn) {
+  return attempt(fn, false);
+}
+
+function attempt(fn, action) {
   try {
-    return fn();
+    const out = fn();
+    if (action) message.resolved();
+    return out;
   } catch (e) {
     if (!(e instanceof EnginePanic)) message.error(e.message ?? String(e));
     return undefined;
@@ -73,7 +88,7 @@ const worldEditor = new WorldEditor($('#world-editor'), { experiment: exp, repor
 const paperWorld = exp.presetConfig(DEFAULT_PRESET).world;
 const learner = new LearnerPanel($('#learner-panel'), { experiment: exp, report, paperWorld });
 /** Views refreshed every ANALYSIS_MS: objects with render(). */
-const detail = new SkillDetail($('#skill-detail'), { experiment: exp });
+const detail = new SkillDetail($('#skill-detail'), { experiment: exp, report });
 const structure = new Structure($('#structure'), { experiment: exp, onSelect: (u) => detail.show(u) });
 detail.onSkill = (u) => structure.select(u);
 const analysis = [
@@ -86,11 +101,11 @@ const analysis = [
   detail,
   new Heatmap($('#heatmap'), { experiment: exp }),
   new SkillPlot($('#skill-plot'), { experiment: exp }),
-  new BottomUp($('#bottom-up'), { experiment: exp }),
+  new BottomUp($('#bottom-up'), { experiment: exp, report }),
 ];
 
 // Many seeds at once, in Web Workers (seeds/); its views re-render from the panel.
-const seeds = new SeedsPanel($('#seeds-panel'), { experiment: exp, report, engine });
+const seeds = new SeedsPanel($('#seeds-panel'), { experiment: exp, report, reportRender, engine });
 seeds.views = [
   new SeedReward($('#seeds-reward'), { seeds }),
   new SeedSkill($('#seeds-skill'), { seeds }),
@@ -136,7 +151,7 @@ runner.addEventListener('frame', (ev) => {
     dirty = false;
   }
   if (analysisDirty && (!running || now - lastAnalysis > ANALYSIS_MS)) {
-    for (const v of analysis) report(() => v.render());
+    for (const v of analysis) reportRender(() => v.render());
     analysisDirty = false;
     lastAnalysis = now;
   }
@@ -151,6 +166,7 @@ function openFromHash() {
   if (hash.length > 1) {
     try {
       exp.loadLink(hash);
+      message.resolved(); // e.g. an earlier link's "could not be opened"
       noteOtherEngine(exp.linkEngine);
       return;
     } catch (e) {

@@ -31,13 +31,16 @@ function seconds(s) {
 
 export class SeedsPanel {
   /**
-   * `report` runs a function showing its error; `engine`: the page's compiled
-   * engine module, for the workers; `views` (set later) are re-rendered on every change.
+   * `report` runs a user's action showing its error, `reportRender` a render
+   * (which leaves a standing error alone; `report` when not given); `engine`:
+   * the page's compiled engine module, for the workers; `views` (set later)
+   * are re-rendered on every change.
    */
-  constructor(root, { experiment, report, engine }) {
+  constructor(root, { experiment, report, reportRender = report, engine }) {
     this.exp = experiment;
     this.engine = engine;
     this.report = report;
+    this.reportRender = reportRender;
     this.root = root;
     this.views = [];
     this.results = null;
@@ -243,6 +246,6 @@ export class SeedsPanel {
   }
 
   renderNow() {
-    for (const v of this.views) this.report(() => v.render());
+    for (const v of this.views) this.reportRender(() => v.render());
   }
 }

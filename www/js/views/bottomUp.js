@@ -1,7 +1,7 @@
 // Bottom-up responses B^u(x) for the picked choices u in one state (Fig. 7):
 // the animat's current state, or one the user picks, as a bar chart (SVG).
 // Lights, cells and choices are read from the engine and the world.
-import { el, svg, select, fmt } from '../dom.js';
+import { el, svg, select, fmt, intField } from '../dom.js';
 import { ChoicePicker } from './choicePicker.js';
 import { groupRanges, lightNames, label } from './worldText.js';
 
@@ -14,7 +14,7 @@ const TOP = 8;
 const NAMED_BAR = 16;
 
 export class BottomUp {
-  constructor(root, { experiment }) {
+  constructor(root, { experiment, report }) {
     this.exp = experiment;
     this.picker = new ChoicePicker({
       id: 'bu-picks',
@@ -36,7 +36,13 @@ export class BottomUp {
         el('label', { for: 'bu-cell', text: 'cell' }), this.cell, this.atStart),
       this.picker.root, this.chart, this.note);
     const pick = () => { this.follow.checked = false; this.render(); };
-    for (const c of [this.light, this.conf, this.cell]) c.addEventListener('change', pick);
+    for (const c of [this.light, this.conf]) c.addEventListener('change', pick);
+    // A cell outside the grid is answered on the page; the last cell shown stays.
+    this.cell.addEventListener('change', () => report(() => {
+      const w = this.exp.config.world;
+      intField(this.cell, 'Bottom-up, cell', 0, w.width * w.height - 1, this.shown ?? w.start);
+      pick();
+    }));
     this.follow.addEventListener('change', () => this.render());
     this.atStart.addEventListener('click', () => {
       const w = this.exp.config.world;
@@ -88,6 +94,7 @@ export class BottomUp {
     }
     const args = [Number(this.light.value), Number(this.conf.value), Number(this.cell.value)];
     const b = exp.bottomUp(...args);
+    this.shown = args[2];
     const avail = exp.available(...args);
     this.draw(b, avail, this.picker.ids);
     let best = -1;

@@ -1,7 +1,7 @@
 // Run controls: preset, play/pause, one step, speed, run N steps (with its
 // progress, an estimate of the time left and a cancel button), resets,
 // seed. Keyboard: space = play/pause, → = one step (not while typing).
-import { el, select, int } from '../dom.js';
+import { el, select, int, intField } from '../dom.js';
 import { SPEEDS } from '../loop.js';
 
 export class Controls {
@@ -9,7 +9,7 @@ export class Controls {
     this.exp = experiment;
     this.runner = runner;
     const presets = experiment.presetNames().map((n) => [n, n]);
-    this.preset = select(presets, 'eq16', { id: 'preset', title: 'A preset experiment of the paper: eq16 (§3.1, Tables 1–4, Figs. 5–8), eq17/eq18 (§3.3 tasks), routes (§3.2), transfer (§3.3: eq17 then eq18 on the same learner).' });
+    this.preset = select(presets, 'eq16', { id: 'preset', title: 'A preset experiment of the paper: eq16 (§3.1, Tables 1–4, Figs. 5–8), eq17/eq18 (§3.3 tasks), routes (§3.2), transfer (§3.3: eq17 then eq18 on the same learner); rooms (beyond the paper: two rooms of a larger grid joined by a doorway).' });
     const load = el('button', { id: 'load-preset', text: 'Load preset', title: 'Start a new run of the chosen preset (the seed is kept).' });
     this.playBtn = el('button', { id: 'play', class: 'primary', text: 'Play', title: 'Play / pause learning (space).' });
     const step = el('button', { id: 'step', text: 'Step', title: 'One primitive step (→).' });
@@ -53,9 +53,14 @@ export class Controls {
     runner.addEventListener('advanced', () => this.showProgress());
     resetL.addEventListener('click', () => { runner.cancel(); this.exp.resetLearner(); });
     resetW.addEventListener('click', () => this.exp.resetWorld());
-    this.seed.addEventListener('change', () => report(() => this.newSeed(this.seed.value)));
+    this.seed.addEventListener('change', () => report(() => {
+      // A refused seed (an empty field too) keeps the run, and the field shows its seed again.
+      this.newSeed(intField(this.seed, 'seed', 0, this.exp.limits().max_seed, this.exp.config.seed));
+    }));
     fresh.addEventListener('click', () => report(() => this.newSeed(this.exp.freshSeed())));
     runner.addEventListener('state', () => this.sync());
+    // A new run (a preset, a link, a snapshot, a seed): the fields show it.
+    experiment.addEventListener('rebuild', () => { this.shownSeed = undefined; this.shownPreset = undefined; });
     document.addEventListener('keydown', (ev) => {
       const t = ev.target;
       if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || t?.isContentEditable) return;
@@ -64,10 +69,8 @@ export class Controls {
     });
   }
 
-  newSeed(value) {
-    const s = Number(value);
-    const max = this.exp.limits().max_seed;
-    if (!Number.isInteger(s) || s < 0 || s > max) throw new Error(`seed: must be an integer in [0, ${max}], got ${value}`);
+  /** A new run of this experiment with seed `s` (a valid seed). */
+  newSeed(s) {
     this.runner.cancel();
     this.exp.load({ ...this.exp.config, seed: s });
   }
@@ -79,9 +82,19 @@ export class Controls {
     this.runN.disabled = this.runner.busy;
     this.runN.textContent = this.runner.busy ? 'Running…' : 'Run';
     this.showProgress(true);
+    // The seed field and the preset menu follow the experiment when it changes
+    // (a new run, a link), not on every play or pause: a preset picked but not
+    // yet loaded, or a seed being typed, stays as the user left it.
     const seed = String(this.exp.config.seed);
-    if (this.seed.value !== seed && document.activeElement !== this.seed) this.seed.value = seed;
-    if (this.exp.config.preset && this.exp.presetNames().includes(this.exp.config.preset)) this.preset.value = this.exp.config.preset;
+    if (seed !== this.shownSeed && document.activeElement !== this.seed) {
+      this.seed.value = seed;
+      this.shownSeed = seed;
+    }
+    const preset = this.exp.config.preset;
+    if (preset !== this.shownPreset) {
+      if (preset && this.exp.presetNames().includes(preset)) this.preset.value = preset;
+      this.shownPreset = preset;
+    }
   }
 
   /** The pending "Run"'s progress and time left (at most about 5 times a second). */

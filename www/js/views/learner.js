@@ -9,7 +9,7 @@
 // ("custom" when the fields match none); then those fields themselves, and
 // the skills crystallisation has frozen (./crystal.js). A field an older
 // experiment's version cannot hold upgrades it (the engine does).
-import { el, select, fmt } from '../dom.js';
+import { el, select, fmt, numberField } from '../dom.js';
 import { editSection } from './editing.js';
 import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
@@ -92,9 +92,7 @@ export class LearnerPanel {
     for (const [key, text, title, step] of CRYSTAL) {
       const input = el('input', { id: `learner-crystallise-${key}`, type: 'number', step, class: 'short', title });
       input.addEventListener('change', () => this.edit((l) => {
-        const x = Number(input.value);
-        if (input.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.crystallise.${key}: must be a number, got "${input.value}"`);
-        l.crystallise = { ...l.crystallise, [key]: x };
+        l.crystallise = { ...l.crystallise, [key]: numberField(input, `learner.crystallise.${key}`) };
       }));
       this.crystalInputs[key] = input;
       crystalGrid.append(el('label', { for: input.id, title, text }), input);
@@ -185,9 +183,7 @@ export class LearnerPanel {
       l[key] = k === 'number' ? Math.round(inForce() * 100) / 100 : k === 'same' ? null : k;
     }));
     value.addEventListener('change', () => this.edit((l) => {
-      const x = Number(value.value);
-      if (value.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.${key}: must be ${words.slice(0, -1).join(', ')} or ${words.at(-1)}, got "${value.value}"`);
-      l[key] = x;
+      l[key] = numberField(value, `learner.${key}`, `${words.slice(0, -1).join(', ')} or ${words.at(-1)}`);
     }));
     const show = (v) => {
       const number = typeof v === 'number';
@@ -202,9 +198,7 @@ export class LearnerPanel {
   numberInput(key, title, step, what = 'a number') {
     const input = el('input', { id: `learner-${key}`, type: 'number', step, class: 'short', title });
     input.addEventListener('change', () => this.edit((l) => {
-      const x = Number(input.value);
-      if (input.value.trim() === '' || !Number.isFinite(x)) throw new Error(`learner.${key}: must be ${what}, got "${input.value}"`);
-      l[key] = x;
+      l[key] = numberField(input, `learner.${key}`, what);
     }));
     return input;
   }

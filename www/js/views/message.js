@@ -1,5 +1,7 @@
 // The page's message line: what went wrong (the engine's error, which names
-// the field) or what just happened. Errors stay until dismissed.
+// the field) or what just happened. It stays in view at the top of the window
+// (the stylesheet), wherever the edit was made. An error stays until
+// dismissed or until the user's next action succeeds (`resolved`).
 import { el } from '../dom.js';
 
 export class Message {
@@ -33,6 +35,11 @@ export class Message {
     this.text.textContent = text;
     this.root.className = `message ${kind}`;
     this.root.hidden = false;
+  }
+
+  /** A later action succeeded: an error it followed no longer applies. */
+  resolved() {
+    if (this.kind === 'error') this.clear();
   }
 
   clear() {

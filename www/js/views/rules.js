@@ -2,7 +2,7 @@
 // conditions, reward, completes), the default reward and what completes a
 // task. Every edit applies at once to the rules in force, keeping what was
 // learned (the §3.3 transfer experiment by hand).
-import { el, select } from '../dom.js';
+import { el, select, numberField } from '../dom.js';
 import { editSection } from './editing.js';
 
 const LIGHTS = [['', 'any'], ['none', 'none'], ['blue', 'blue'], ['green', 'green']];
@@ -38,16 +38,9 @@ export class RulesEditor {
       this.exp.edit('rules', (r) => Object.assign(r, preset)); // every field replaced
     }));
     add.addEventListener('click', () => this.edit((r) => r.rules.push({ light: null, floor: null, position: null, reward: 0, completes: false })));
-    this.defaultReward.addEventListener('change', () => this.edit((r) => { r.default_reward = this.number(this.defaultReward, 'rules.default_reward'); }));
+    this.defaultReward.addEventListener('change', () => this.edit((r) => { r.default_reward = numberField(this.defaultReward, 'rules.default_reward'); }));
     this.completion.addEventListener('change', () => this.edit((r) => { r.completion = this.completion.value; }));
     for (const ev of ['rebuild', 'config']) experiment.addEventListener(ev, () => this.render());
-  }
-
-  number(input, field) {
-    const v = input.value.trim();
-    const x = Number(v);
-    if (v === '' || !Number.isFinite(x)) throw new Error(`${field}: must be a number, got "${input.value}"`);
-    return x;
   }
 
   /** Applies `change` to a copy of the rules in force; a refused edit shows the rules in force again. */
@@ -83,8 +76,8 @@ export class RulesEditor {
     const set = (f) => () => this.edit((r) => f(r.rules[i], r.rules));
     light.addEventListener('change', set((r) => { r.light = light.value || null; }));
     floor.addEventListener('change', set((r) => { r.floor = floor.value || null; }));
-    pos.addEventListener('change', set((r) => { r.position = pos.value.trim() === '' ? null : this.number(pos, `rules.rules[${i}].position`); }));
-    reward.addEventListener('change', set((r) => { r.reward = this.number(reward, `rules.rules[${i}].reward`); }));
+    pos.addEventListener('change', set((r) => { r.position = pos.value.trim() === '' ? null : numberField(pos, `rules.rules[${i}].position`); }));
+    reward.addEventListener('change', set((r) => { r.reward = numberField(reward, `rules.rules[${i}].reward`); }));
     completes.addEventListener('change', set((r) => { r.completes = completes.checked; }));
     up.addEventListener('click', set((_, all) => all.splice(i - 1, 0, ...all.splice(i, 1))));
     down.addEventListener('click', set((_, all) => all.splice(i + 1, 0, ...all.splice(i, 1))));

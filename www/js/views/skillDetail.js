@@ -4,7 +4,7 @@
 // primitives, names for sub-skills; walls drawn dark, without a choice). The skill comes from the shared picker
 // (or a click in the structure graph); the first is the panel finder of the
 // world's first light.
-import { el, fmt } from '../dom.js';
+import { el, fmt, intField } from '../dom.js';
 import { fit, drawFloors, drawPath, centre, cellSize, INK } from '../grid.js';
 import { ChoicePicker } from './choicePicker.js';
 import { floorSkill, lightNames, label } from './worldText.js';
@@ -19,7 +19,7 @@ export function firstSkill(choices, world) {
 }
 
 export class SkillDetail {
-  constructor(root, { experiment }) {
+  constructor(root, { experiment, report }) {
     this.exp = experiment;
     this.picker = new ChoicePicker({
       id: 'detail-skill',
@@ -48,7 +48,21 @@ export class SkillDetail {
           el('thead', {}, el('tr', {}, el('th', { text: 'Level Down' }), el('th', { text: 'Command' }), el('th', { text: 'Comments' }))),
           this.table)),
         this.canvas));
-    for (const c of [this.conf, this.start, this.light]) c.addEventListener('change', () => this.render());
+    for (const c of [this.conf, this.light]) c.addEventListener('change', () => this.render());
+    // A start cell outside the grid, or one the trace refuses (a wall, a cell
+    // cut off by walls), is answered on the page and the last traced cell stays.
+    this.start.addEventListener('change', () => report(() => {
+      const w = this.exp.config.world;
+      const good = this.traced ?? w.start;
+      intField(this.start, 'Skill detail, from cell', 0, w.width * w.height - 1, good);
+      try {
+        this.render();
+      } catch (e) {
+        this.start.value = String(good);
+        this.render();
+        throw e;
+      }
+    }));
     this.current = null;
   }
 
@@ -81,6 +95,7 @@ export class SkillDetail {
       this.start.max = w.width * w.height - 1;
       // The world's start: never a wall, never cut off (a wall edit may have covered the cell shown before).
       this.start.value = w.start;
+      this.traced = w.start;
       this.start.title = `The cell the trace starts from (0–${w.width * w.height - 1}; the world's start cell is ${w.start}${w.walls?.length ? '; not a wall, nor cut off by walls' : ''}).`;
       this.lightFor = null;
     }
@@ -103,6 +118,7 @@ export class SkillDetail {
     const conf = Number(this.conf.value);
     const lightIndex = Number(this.light.value);
     const t = exp.trace(this.current, conf, Number(this.start.value), lightIndex);
+    this.traced = t.start;
     this.table.replaceChildren(...t.commands.map((c) => el('tr', {},
       el('td', { text: String(c.depth) }),
       el('td', { class: 'cmd', text: `${'-'.repeat(c.depth)}> ${this.choices[c.choice].name}` }),

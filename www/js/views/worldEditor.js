@@ -14,6 +14,8 @@ const NEXT = { undefined: 'blue', blue: 'green', green: undefined };
 const SWITCHING = [['random', 'random (fair re-draw)'], ['alternate', 'alternate'], ['fixed', 'fixed']];
 const AFTER = [['start', 'back to the start'], ['stay', 'stays where it is'], ['random', 'a random cell']];
 
+const SIZE_NOTE = 'Changing the grid size needs a new run: press the button to start one.';
+
 export class WorldEditor {
   constructor(root, { experiment, report }) {
     this.exp = experiment;
@@ -22,14 +24,14 @@ export class WorldEditor {
     const num = (id, attrs) => el('input', { id, type: 'number', step: 1, class: 'short', ...attrs });
     this.width = num('grid-width', { min: 1, max: limits.max_side, title: `Columns (1–${limits.max_side}).` });
     this.height = num('grid-height', { min: 1, max: limits.max_side, title: `Rows (1–${limits.max_side}).` });
-    this.resize = el('button', { id: 'grid-apply', text: 'New run with this size', title: 'The tables are sized by the grid, so a new size starts a new run (panels and start outside the new grid are dropped).' });
+    this.resize = el('button', { id: 'grid-apply', text: 'New run with this size', title: 'The tables are sized by the grid, so a new size starts a new run. A panel outside the new grid moves to the nearest free cell inside it; the start and rule positions outside it move to the last cell; walls outside it go. The note below says what moved.' });
     this.start = num('start-cell', { min: 0, title: 'The start cell (where the animat is placed after a completion, with "back to the start").' });
     this.lights = el('input', { id: 'lights', type: 'text', title: 'The light sequence, advanced at every completion: blue, green or none, separated by commas.' });
     this.switching = select(SWITCHING, 'random', { id: 'switching', title: 'How the configuration changes at a completion.' });
     this.after = select(AFTER, 'start', { id: 'after-completion', title: 'Where the animat goes after a completion. "Back to the start" makes it search (Tables 1–4).' });
     this.grids = el('div', { class: 'config-grids', id: 'config-grids' });
     const addConf = el('button', { id: 'add-configuration', text: 'Add configuration', title: 'A new, empty panel layout.' });
-    this.sizeNote = el('p', { class: 'hint', id: 'grid-note', text: 'Changing the grid size needs a new run: press the button to start one.' });
+    this.sizeNote = el('p', { class: 'hint', id: 'grid-note', text: SIZE_NOTE });
     this.wallMode = el('input', { id: 'wall-mode', type: 'checkbox', title: 'While on, a click or tap on a cell of any configuration\'s grid adds or removes a wall there (walls block movement and are the same in every configuration); panels are not moved.' });
     this.clearWalls = el('button', { id: 'clear-walls', class: 'small', text: 'Remove all walls', title: 'Take every wall away.' });
     this.wallNote = el('p', { class: 'hint', id: 'walls-note' });
@@ -48,6 +50,7 @@ export class WorldEditor {
     const resized = () => {
       const w = this.exp.config.world;
       const changed = Number(this.width.value) !== w.width || Number(this.height.value) !== w.height;
+      if (changed) this.sizeNote.textContent = SIZE_NOTE;
       this.sizeNote.classList.toggle('invalid', changed);
       this.resize.classList.toggle('primary', changed);
     };
@@ -79,8 +82,13 @@ export class WorldEditor {
     const width = Number(this.width.value);
     const height = Number(this.height.value);
     const w = this.exp.config.world;
-    if (width === w.width && height === w.height) this.exp.restart();
-    else this.exp.edit('world', (x) => { x.width = width; x.height = height; });
+    if (width === w.width && height === w.height) {
+      this.exp.restart();
+      return;
+    }
+    this.exp.edit('world', (x) => { x.width = width; x.height = height; });
+    const moved = this.exp.fitted;
+    this.sizeNote.textContent = `A new ${width} × ${height} run.${moved.length ? ` To fit it, ${moved.join('; ')}.` : ''}`;
   }
 
   /** Re-draws when the world switched configuration by itself (a completion). */
