@@ -4,7 +4,8 @@
 // picked but not loaded survives play and pause; an empty or refused seed
 // keeps the run; a cell outside the grid in the skill detail or bottom-up
 // view is refused by name, not thrown; a smaller grid moves its panels in and
-// says so; the recent path never joins cells that are not neighbours.
+// says so; the recent path never joins cells that are not neighbours; "compare
+// with flat" is in the link.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, text, value } from './helpers.mjs';
@@ -145,4 +146,21 @@ test('the recent path joins only neighbouring cells (no line through walls for t
   assert.deepEqual(segments, { walk: 2, rowEnd: 0, still: 0 }, 'cells 7 and 8 are at the two ends of a row, not neighbours');
   assert.deepEqual(errors, []);
   await page.context().close();
+});
+
+test('"compare with flat" travels in the link beside the experiment, outside the engine\'s part', async () => {
+  const { page, errors, context } = await open(env.browser, env.base);
+  await page.check('#compare-flat');
+  await page.waitForFunction(() => location.hash.includes('&flat=1'));
+  const url = page.url();
+  const engineLink = url.slice(url.indexOf('#') + 1).split('&')[0];
+  assert.equal(engineLink, await page.evaluate(() => window.playground.experiment.link()), 'the engine\'s link is unchanged');
+  const other = await open(env.browser, url);
+  assert.equal(await other.page.evaluate(() => window.playground.experiment.compareFlat), true);
+  assert.match(await text(other.page, '#about-what'), /nested \+ flat/);
+  await page.uncheck('#compare-flat');
+  await page.waitForFunction(() => !location.hash.includes('&flat=1'));
+  assert.deepEqual([...errors, ...other.errors], []);
+  await other.context.close();
+  await context.close();
 });

@@ -27,6 +27,9 @@ export class EnginePanic extends Error {
 /** The parts of the configuration `edit` changes. */
 const SECTIONS = ['rules', 'world', 'learner'];
 
+/** The address's mark that "compare with flat" is on (outside the engine's link). */
+export const FLAT_PARAM = '&flat=1';
+
 export class Experiment extends EventTarget {
   constructor() {
     super();
@@ -169,6 +172,7 @@ export class Experiment extends EventTarget {
     if (!this.handle.isNested()) on = false;
     this.handle.setCompareFlat(on);
     this.compareFlat = on;
+    this.updateHash();
     this.emit('flat');
   }
 
@@ -239,11 +243,20 @@ export class Experiment extends EventTarget {
 
   /** The page's own address (origin and path, wherever it is served) with the experiment in its hash. */
   url() {
-    return location.origin + location.pathname + '#' + this.link() + this.hashSuffix;
+    return location.origin + location.pathname + this.hash();
+  }
+
+  /**
+   * '#' + the engine's link, then the page's own parameters, which the engine
+   * ignores (everything from the first '&'): `&flat=1` while "compare with
+   * flat" is on, and the Seeds panel's `hashSuffix`.
+   */
+  hash() {
+    return '#' + this.link() + (this.compareFlat ? FLAT_PARAM : '') + this.hashSuffix;
   }
 
   updateHash() {
-    const hash = '#' + this.link() + this.hashSuffix;
+    const hash = this.hash();
     if (location.hash !== hash) history.replaceState(null, '', hash);
   }
 

@@ -5,7 +5,7 @@
 import init from '../pkg/nestedq.js';
 import { compileEngine } from './engineModule.js';
 import { $ } from './dom.js';
-import { Experiment, EnginePanic, DEFAULT_PRESET } from './experiment.js';
+import { Experiment, EnginePanic, DEFAULT_PRESET, FLAT_PARAM } from './experiment.js';
 import { Runner } from './loop.js';
 import { Curves } from './curves.js';
 import { tapTips } from './tapTips.js';
@@ -163,6 +163,8 @@ function openFromHash() {
   runner.pause();
   runner.cancel();
   const hash = location.hash;
+  // A link with "compare with flat" on opens with the flat twin beside it.
+  exp.wantFlat = hash.split('&').slice(1).includes(FLAT_PARAM.slice(1));
   if (hash.length > 1) {
     try {
       exp.loadLink(hash);

@@ -9,7 +9,7 @@ export class Share {
     this.field = el('input', { id: 'share-link', type: 'text', readonly: true, title: 'The link to this experiment: its configuration and seed. Opening it starts the same run from step 0.' });
     const copy = el('button', { id: 'copy-link', text: 'Copy link', title: 'Copy the link to the clipboard.' });
     root.append(el('div', { class: 'row' }, copy, this.field),
-      el('p', { class: 'hint', text: 'The link holds the configuration and seed (not what was learned; export a snapshot for that), and, beside them, the engine\'s version. Opening it replays the run exactly with the same engine; a page running another version says so.' }));
+      el('p', { class: 'hint', text: 'The link holds the configuration and seed (not what was learned; export a snapshot for that), and, beside them, the engine\'s version and whether "compare with flat" is on. Opening it replays the run exactly with the same engine; a page running another version says so.' }));
     copy.addEventListener('click', async () => {
       this.update();
       try {
