@@ -5,10 +5,11 @@
 // keeps the run; a cell outside the grid in the skill detail or bottom-up
 // view is refused by name, not thrown; a smaller grid moves its panels in and
 // says so; the recent path never joins cells that are not neighbours; "compare
-// with flat" is in the link.
+// with flat" is in the link; on a touch screen a focused field shows its title
+// (what it is, its range), which no hover tooltip would.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, value } from './helpers.mjs';
+import { start, open, runSteps, steps, text, value, PHONE } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -163,4 +164,20 @@ test('"compare with flat" travels in the link beside the experiment, outside the
   assert.deepEqual([...errors, ...other.errors], []);
   await other.context.close();
   await context.close();
+});
+
+test('on a touch screen a field tapped shows its title, its range with it, until it loses the focus', async () => {
+  const { page, errors } = await open(env.browser, env.base, { device: PHONE });
+  const gamma = page.locator('#learner-gamma');
+  await gamma.scrollIntoViewIfNeeded();
+  await gamma.tap();
+  await page.waitForFunction(() => !document.querySelector('#tap-tip').hidden);
+  assert.equal(await text(page, '#tap-tip'), await gamma.getAttribute('title'));
+  assert.match(await text(page, '#tap-tip'), /Range \[0, 1\)/);
+  const [tip, field] = [await page.locator('#tap-tip').boundingBox(), await gamma.boundingBox()];
+  assert.ok(tip.y + tip.height <= field.y || tip.y >= field.y + field.height, 'the tip does not cover the field');
+  await page.locator('#h-learner').tap();
+  await page.waitForFunction(() => document.querySelector('#tap-tip').hidden);
+  assert.deepEqual(errors, []);
+  await page.context().close();
 });

@@ -24,9 +24,16 @@ export function defaultWorkers(n, cores = navigator.hardwareConcurrency || 2) {
   return Math.max(1, Math.min(n, cores - 1));
 }
 
+/** A time still to go, rounded up: "3 s", "2 min". */
 function seconds(s) {
   if (s === null || !Number.isFinite(s)) return '…';
   return s < 90 ? `${Math.ceil(s)} s` : `${Math.ceil(s / 60)} min`;
+}
+
+/** A time taken, as measured: "2.1 s", "42 s", "3 min 5 s". */
+function took(s) {
+  if (s < 10) return `${s.toFixed(1)} s`;
+  return s < 90 ? `${Math.round(s)} s` : `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`;
 }
 
 export class SeedsPanel {
@@ -183,7 +190,7 @@ export class SeedsPanel {
     const failed = pool.states.filter((s) => s.status === 'failed').length;
     const secs = (performance.now() - pool.started) / 1000;
     this.progress();
-    this.status.textContent = `${pool.states.length - failed} of ${pool.states.length} seeds finished in ${seconds(secs)}${failed ? `; ${failed} failed (see the table)` : ''}.`;
+    this.status.textContent = `${pool.states.length - failed} of ${pool.states.length} seeds finished in ${took(secs)}${failed ? `; ${failed} failed (see the table)` : ''}.`;
     this.renderNow();
   }
 
