@@ -7,7 +7,7 @@
 // the focus. Mouse input is left to the browser's own tooltips.
 import { el } from './dom.js';
 
-/** Installs the tap tips for every SVG chart in the page. */
+/** Installs the tap tips for every SVG chart and every titled form field in the page. */
 export function tapTips() {
   const tip = el('div', { class: 'tap-tip', id: 'tap-tip', role: 'status', hidden: true });
   document.body.append(tip);
