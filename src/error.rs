@@ -34,8 +34,15 @@ pub(crate) fn check_range(field: &str, value: f64, lo: f64, hi: f64) -> Result<(
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
     } else {
-        Err(ConfigError::new(field, format!("must be a number in [{lo}, {hi}], got {value}")))
+        Err(ConfigError::new(field, format!("must be a number in [{lo}, {hi}], got {}", short(value))))
     }
+}
+
+/// `x` as a user typed it: 0.2, 7, −3 as they are, but 1e308 as `1e308`, not
+/// its 309 digits (and 1e-9 as `1e-9`).
+fn short(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-6..1e16).contains(&a) { format!("{x:e}") } else { x.to_string() }
 }
 
 /// Deserialises a `T` from `de`, naming the value at fault by its path under
@@ -142,7 +149,7 @@ pub(crate) fn check_finite(field: &str, values: &[f64]) -> Result<(), ConfigErro
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(i) => {
-            Err(ConfigError::new(format!("{field}[{i}]"), format!("must be a finite number, got {}", values[i])))
+            Err(ConfigError::new(format!("{field}[{i}]"), format!("must be a finite number, got {}", short(values[i]))))
         }
     }
 }
@@ -204,6 +211,15 @@ mod tests {
             refusal(r#"{"max_skill_steps": 5, "light": "red"}"#),
             "learner.light: unknown variant `red`, expected one of `none`, `blue`, `green`"
         );
+    }
+
+    #[test]
+    fn a_number_out_of_range_is_echoed_as_typed_not_as_hundreds_of_digits() {
+        let e = check_range("learner.gamma", 1e308, 0.0, 1.0).unwrap_err();
+        assert_eq!(e.to_string(), "learner.gamma: must be a number in [0, 1], got 1e308");
+        assert_eq!(check_range("g", 7.0, 0.0, 1.0).unwrap_err().message, "must be a number in [0, 1], got 7");
+        assert_eq!(check_range("g", -0.25, 0.0, 1.0).unwrap_err().message, "must be a number in [0, 1], got -0.25");
+        assert_eq!(check_range("g", 1e-9, 0.5, 1.0).unwrap_err().message, "must be a number in [0.5, 1], got 1e-9");
     }
 
     #[test]
