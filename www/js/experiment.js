@@ -120,15 +120,14 @@ export class Experiment extends EventTarget {
    * Edits one `section` of the configuration ('rules' — those in force —,
    * 'world' or 'learner'): `change` gets a copy to modify. Applied live, or
    * as a new run when the grid size or the learner kind changed (a new size
-   * moves the start, rule positions and panels into the grid, `fitToGrid`,
-   * and leaves what it changed, in words, in `fitted`). Throws the engine's
-   * error, leaving the run as it was.
+   * moves the start, rule positions and panels into the grid, `fitToGrid`).
+   * Returns what fitting the grid changed, in words ([] for any other edit).
+   * Throws the engine's error, leaving the run as it was.
    */
   edit(section, change) {
     if (!SECTIONS.includes(section)) throw new Error(`edit: unknown section "${section}" (one of ${SECTIONS.join(', ')})`);
     const part = structuredClone(section === 'rules' ? this.rules : this.config[section]);
     change(part);
-    this.fitted = [];
     const now = this.config[section];
     const resized = section === 'world' && (part.width !== now.width || part.height !== now.height);
     if (resized || (section === 'learner' && part.kind !== now.kind)) {
@@ -136,8 +135,7 @@ export class Experiment extends EventTarget {
       config[section] = part;
       const fitted = resized ? fitToGrid(config, now) : [];
       this.load(config);
-      this.fitted = fitted;
-      return;
+      return fitted;
     }
     const json = JSON.stringify(part);
     if (section === 'rules') this.handle.setRules(json);
@@ -146,6 +144,7 @@ export class Experiment extends EventTarget {
     this.config = JSON.parse(this.handle.configJson());
     this.updateHash();
     this.emit('config');
+    return [];
   }
 
   /** Puts the animat at `cell` under configuration `configuration` and the `lightIndex`-th light. */
@@ -298,7 +297,7 @@ function lastPanic() {
  * what it changed, in words, for the editor to say (a valid size only: else
  * the engine names the field).
  */
-export function fitToGrid(config, old) {
+function fitToGrid(config, old) {
   const w = config.world;
   const cells = w.width * w.height;
   const changes = [];

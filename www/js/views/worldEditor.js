@@ -86,8 +86,7 @@ export class WorldEditor {
       this.exp.restart();
       return;
     }
-    this.exp.edit('world', (x) => { x.width = width; x.height = height; });
-    const moved = this.exp.fitted;
+    const moved = this.exp.edit('world', (x) => { x.width = width; x.height = height; });
     this.sizeNote.textContent = `A new ${width} × ${height} run.${moved.length ? ` To fit it, ${moved.join('; ')}.` : ''}`;
   }
 
