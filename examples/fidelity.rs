@@ -4,7 +4,7 @@
 //!
 //!     cargo run --release --example fidelity -- 20
 use nestedq::config::{BottomUpIn, Config, Discount, ExternalReward};
-use nestedq::experiments::claims;
+use nestedq::shapes;
 use nestedq::world::Placement;
 use nestedq::{presets, summary};
 
@@ -88,13 +88,13 @@ fn main() {
             .iter()
             .filter(|r| r.bottom_up.as_ref().is_some_and(|b| b.blue.argmax == 9 && b.green.argmax == 10))
             .count();
-        let all4 = results.iter().filter(|r| claims::functional_count(r) == 4).count();
-        let func: usize = results.iter().map(claims::functional_count).sum();
-        let exact: usize = results.iter().map(claims::exact_count).sum();
+        let all4 = results.iter().filter(|r| shapes::functional_count(r) == 4).count();
+        let func: usize = results.iter().map(shapes::functional_count).sum();
+        let exact: usize = results.iter().map(shapes::exact_count).sum();
         let mut seqs = std::collections::BTreeMap::<String, usize>::new();
         for r in &results {
             for t in r.traces.iter().flatten() {
-                *seqs.entry(format!("Q{} {}: {}", t.top, t.world, claims::second_level_text(t))).or_default() += 1;
+                *seqs.entry(format!("Q{} {}: {}", t.top, t.world, shapes::second_level_text(t))).or_default() += 1;
             }
         }
         let mut seqs: Vec<_> = seqs.into_iter().collect();

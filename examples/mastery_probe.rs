@@ -1,7 +1,7 @@
 //! Probe for claim 2 (the order of mastery) at a finer time resolution than
 //! the report's: `cargo run --release --example mastery_probe -- SETTING STEPS SEEDS`
-//! (SETTING any of the settings' names, `paper-literal`, `recommended`,
-//! `recommended-v7` … `recommended-v2`; e.g. `recommended 60000 10`).
+//! (SETTING a setting's name, `paper-literal` or `recommended`; e.g.
+//! `recommended 60000 10`).
 //!
 //! For each seed of `eq16` trained STEPS steps it prints two orders:
 //! - `curve`: the claim's own measure ([`mastery_step`](nestedq::experiments::claims::mastery_step), 75 % of the

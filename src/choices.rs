@@ -15,6 +15,14 @@ pub type Choice = usize;
 /// world (the light and floor features come before the cells).
 pub const FIND_BLUE: Choice = PRIMITIVES + 4;
 pub const FIND_GREEN: Choice = PRIMITIVES + 5;
+/// The no-light skill, Q5 in every world.
+pub const NO_LIGHT: Choice = PRIMITIVES;
+/// The position skills the paper names, in its 5 × 3 world only (cells 0,
+/// 4, 9 and 14: Q11, Q15, Q20, Q25).
+pub const POSITION_0: Choice = 11;
+pub const POSITION_4: Choice = 15;
+pub const POSITION_9: Choice = 20;
+pub const POSITION_14: Choice = 25;
 
 pub fn choice_count(layout: Layout) -> usize {
     PRIMITIVES + layout.features()

@@ -4,7 +4,7 @@
 //! of skills it called and whether it reached its feature, counted over
 //! seeds. In the paper's own world (Tables 1–4) each shape also gets the
 //! paper's name ([`PaperShape`]: exact, functional or other, as
-//! [`claims::shape`] defines them). `nestedq reproduce` counts its eq16 seeds
+//! [`shape`] defines them). `nestedq reproduce` counts its eq16 seeds
 //! with [`count`] (through [`crate::experiments::aggregate::shape_counts`]),
 //! and the page's Seeds panel counts its rows with it.
 
@@ -12,9 +12,78 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::experiments::claims;
+use crate::choices::{Choice, FIND_BLUE, FIND_GREEN, POSITION_0, POSITION_14};
 use crate::summary::{RunSummary, TraceSummary};
 use crate::world::WorldConfig;
+
+// ---------------------------------------------------------------------------
+// The paper's shapes (Tables 1–4): in its world only, with its choice numbers.
+
+/// How a trace of Q9/Q10 from cell 10 compares with Tables 1–4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Shape {
+    /// Searched optimally through sub-skills: 2 primitive steps when the
+    /// target is at cell 0, 8 when it is at 14 (0 first, then 14), reaching
+    /// the feature, with call depth ≥ 3.
+    pub functional: bool,
+    /// Functional, and the depth-2 commands are exactly the paper's: Q11
+    /// when the target is at 0, Q11 then Q25 when it is at 14.
+    pub exact: bool,
+}
+
+/// Whether the trace's target panel is at cell 0 (Q10 in World1, Q9 in World2).
+pub fn target_at_zero(t: &TraceSummary) -> bool {
+    matches!((t.top, t.world.as_str()), (FIND_GREEN, "World1") | (FIND_BLUE, "World2"))
+}
+
+/// The primitive steps an optimal search takes from cell 10: 2 to a target
+/// at cell 0, 8 to one at 14 (through 0 first).
+pub fn optimal_steps(t: &TraceSummary) -> u32 {
+    if target_at_zero(t) { 2 } else { 8 }
+}
+
+/// The shape of one trace (Tables 1–4).
+pub fn shape(t: &TraceSummary) -> Shape {
+    let near = target_at_zero(t);
+    let depth = t.commands.iter().map(|c| c.depth).max().unwrap_or(0);
+    let functional = t.reached && t.steps == optimal_steps(t) && depth >= 3;
+    let second: Vec<Choice> = t.commands.iter().filter(|c| c.depth == 2).map(|c| c.choice).collect();
+    let paper: &[Choice] = if near { &[POSITION_0] } else { &[POSITION_0, POSITION_14] };
+    Shape { functional, exact: functional && second == paper }
+}
+
+/// The depth-2 sequence of a trace as text, e.g. "Q11 Q25", for counting
+/// which equivalent hierarchies occur.
+pub fn second_level_text(t: &TraceSummary) -> String {
+    let v: Vec<String> = t.commands.iter().filter(|c| c.depth == 2).map(|c| format!("Q{}", c.choice)).collect();
+    v.join(" ")
+}
+
+/// The four traces of a run (Q9/Q10 × World1/World2), scored.
+pub fn scored(s: &RunSummary) -> Vec<(String, Shape)> {
+    s.traces
+        .iter()
+        .flatten()
+        .filter(|t| (t.top == FIND_BLUE || t.top == FIND_GREEN) && (t.world == "World1" || t.world == "World2"))
+        .map(|t| (format!("Q{} {}", t.top, t.world), shape(t)))
+        .collect()
+}
+
+/// The traces [`scored`] scores per seed: the trace checks count out of this.
+pub const TRACES_PER_SEED: usize = 4;
+
+/// How many of the four traces have the functional shape.
+pub fn functional_count(s: &RunSummary) -> usize {
+    scored(s).iter().filter(|(_, sh)| sh.functional).count()
+}
+
+/// How many of the four traces are exactly the paper's tables.
+pub fn exact_count(s: &RunSummary) -> usize {
+    scored(s).iter().filter(|(_, sh)| sh.exact).count()
+}
+
+// ---------------------------------------------------------------------------
+// Shapes in any world, counted over seeds.
 
 /// The paper's name for a trace's shape (only in the paper's world).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
@@ -69,11 +138,11 @@ pub fn is_paper_world(world: &WorldConfig) -> bool {
 pub fn of_trace(t: &TraceSummary, paper: bool) -> TraceShape {
     TraceShape {
         trace: format!("Q{} {}", t.top, t.world),
-        sequence: claims::second_level_text(t),
+        sequence: second_level_text(t),
         reached: t.reached,
         steps: t.steps,
         paper: paper.then(|| {
-            let sh = claims::shape(t);
+            let sh = shape(t);
             if sh.exact {
                 PaperShape::Exact
             } else if sh.functional {

@@ -401,21 +401,23 @@ pub fn preset_json(name: &str) -> Result<String, JsError> {
     Ok(presets::preset(name).map_err(js_error)?.to_json())
 }
 
-/// The named learner settings, `[{ name, initial_q, crystallise, share,
-/// share_across_completion, eta_q_crystallised, initial_q_position_moves,
-/// bottom_up_weight_crystallised }]`: the fields beyond the paper of the
-/// paper's algorithm ("paper-literal"), of the defaults for larger worlds
-/// ("recommended", version 8's) and of versions 7's to 2's
-/// ("recommended-v7", …, "recommended-v2").
+/// The named learner settings, `[{ name, about, initial_q, crystallise,
+/// share, share_across_completion, eta_q_crystallised,
+/// initial_q_position_moves, bottom_up_weight_crystallised }]`: each row of
+/// [`Setting::ALL`] (the paper's algorithm, "paper-literal"; the defaults for
+/// larger worlds, "recommended") with what it is and the fields beyond the
+/// paper it sets.
 #[wasm_bindgen(js_name = learnerSettings)]
 pub fn learner_settings() -> JsValue {
     #[derive(Serialize)]
     struct Named {
         name: &'static str,
+        about: &'static str,
         #[serde(flatten)]
         fields: SettingFields,
     }
-    let all: Vec<Named> = Setting::ALL.iter().map(|&s| Named { name: s.name(), fields: s.fields() }).collect();
+    let all: Vec<Named> =
+        Setting::ALL.iter().map(|&s| Named { name: s.name(), about: s.about(), fields: s.fields() }).collect();
     to_js(&all)
 }
 

@@ -40,7 +40,7 @@ fn panel_for(s: &Simulation, configuration: usize, light: usize) -> u32 {
 #[test]
 fn shortest_completion_in_the_paper_world_is_the_walk_from_the_start_to_the_panel_of_the_lights_colour() {
     // 5×3, start 10 (top-left); panels at 0 (two steps down) and 14 (four right).
-    let (s, rules) = sim(World::Paper, Setting::PaperLiteral, 1);
+    let (s, rules) = sim(World::Paper, Setting::PAPER_LITERAL, 1);
     for c in 0..2 {
         for l in 0..2 {
             let want = match panel_for(&s, c, l) {
@@ -58,7 +58,7 @@ fn shortest_completion_in_rooms_goes_round_the_wall_through_the_doorway() {
     // 8×8, start 56 (top-left), wall down column 4 with the doorway at 28
     // (column 4, row 3): to 7 (bottom-right) 8 + 6 = 14 steps, to 63
     // (top-right) 8 + 7 = 15; without the wall they would be 14 and 7.
-    let (s, rules) = sim(World::Rooms, Setting::Recommended, 1);
+    let (s, rules) = sim(World::Rooms, Setting::RECOMMENDED, 1);
     for c in 0..2 {
         for l in 0..2 {
             let want = match panel_for(&s, c, l) {
@@ -75,7 +75,7 @@ fn shortest_completion_in_rooms_goes_round_the_wall_through_the_doorway() {
 fn a_greedy_policy_that_always_stays_loops_from_the_first_configuration_and_light() {
     // The top level chooses by B alone (Eq. 8); make Stay (Q4) its best choice
     // everywhere, so the animat never leaves the start cell.
-    let (s, rules) = sim(World::Paper, Setting::PaperLiteral, 1);
+    let (s, rules) = sim(World::Paper, Setting::PAPER_LITERAL, 1);
     let mut doc = serde_json::to_value(&s).unwrap();
     let nc = s.nested().unwrap().model.choices;
     let b = doc.pointer_mut("/learner/Nested/tables/b").expect("the snapshot holds B").as_array_mut().unwrap();
@@ -92,7 +92,7 @@ fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
     let paper = Target::new(World::Paper).unwrap();
     let mut reached = 0;
     for seed in 1..=4 {
-        let o = beyond::run_seed(&paper, Setting::Recommended, seed, schedule, &Ticks(Cell::new(0.0))).unwrap();
+        let o = beyond::run_seed(&paper, Setting::RECOMMENDED, seed, schedule, &Ticks(Cell::new(0.0))).unwrap();
         // One tick-second per training chunk, none for the evaluations.
         assert_eq!(o.seconds_trained, (o.steps_trained / schedule.every) as f64, "seed {seed}");
         match o.reached_at {
@@ -118,7 +118,7 @@ fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
 fn a_trial_is_a_pure_function_of_its_seed() {
     let schedule = Schedule { budget: 100_000, every: 25_000, eval: 1_000 };
     let grid = Target::new(World::Grid6x4).unwrap();
-    let run = || beyond::run_seed(&grid, Setting::Recommended, 3, schedule, &Ticks(Cell::new(0.0))).unwrap();
+    let run = || beyond::run_seed(&grid, Setting::RECOMMENDED, 3, schedule, &Ticks(Cell::new(0.0))).unwrap();
     assert_eq!(run(), run());
 }
 
@@ -145,17 +145,17 @@ fn rows_count_seeds_that_never_reach_as_the_budget_and_speedup_divides_the_media
         loops_in: loops,
     };
     let outcomes = [
-        o(Setting::PaperLiteral, 1, None, 40.0, Some((0, 1))),
-        o(Setting::PaperLiteral, 2, Some(600), 20.0, None),
-        o(Setting::PaperLiteral, 3, None, 40.0, Some((1, 0))),
-        o(Setting::Recommended, 1, Some(100), 2.0, None),
-        o(Setting::Recommended, 2, Some(100), 1.0, None),
-        o(Setting::Recommended, 3, Some(200), 4.0, None),
+        o(Setting::PAPER_LITERAL, 1, None, 40.0, Some((0, 1))),
+        o(Setting::PAPER_LITERAL, 2, Some(600), 20.0, None),
+        o(Setting::PAPER_LITERAL, 3, None, 40.0, Some((1, 0))),
+        o(Setting::RECOMMENDED, 1, Some(100), 2.0, None),
+        o(Setting::RECOMMENDED, 2, Some(100), 1.0, None),
+        o(Setting::RECOMMENDED, 3, Some(200), 4.0, None),
     ];
     let rows = beyond::rows(&outcomes, schedule);
     assert_eq!(rows.len(), 2);
     let (p, r) = (&rows[0], &rows[1]);
-    assert_eq!((p.setting, p.seeds, p.reached, p.loops), (Setting::PaperLiteral, 3, 1, 2));
+    assert_eq!((p.setting, p.seeds, p.reached, p.loops), (Setting::PAPER_LITERAL, 3, 1, 2));
     assert_eq!(p.steps, [800.0, 1_000.0, 1_000.0]);
     assert_eq!(r.steps, [100.0, 100.0, 150.0]);
     assert_eq!(beyond::speedup(&rows, World::Grid8x8), Some((10.0, 20.0)));

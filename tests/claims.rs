@@ -12,6 +12,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use nestedq::config::Setting;
 use nestedq::experiments::claims::{self, CLAIMS, Claim};
 use nestedq::experiments::runs::{Eq18Span, Experiment, Results};
+use nestedq::shapes;
 
 const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
 
@@ -41,7 +42,7 @@ fn run_all(jobs: &[(Experiment, u64)], setting: Setting) -> Results {
 /// scratch) with the paper's algorithm, trained once for all the tests below.
 fn results() -> &'static Results {
     static RESULTS: OnceLock<Results> = OnceLock::new();
-    RESULTS.get_or_init(|| train(Setting::PaperLiteral))
+    RESULTS.get_or_init(|| train(Setting::PAPER_LITERAL))
 }
 
 fn train(setting: Setting) -> Results {
@@ -54,7 +55,7 @@ fn train(setting: Setting) -> Results {
 /// Asserts that `claim` meets its pass rate in `r`, counted over `total`
 /// seeds (or traces), printing the row and the seeds that failed.
 fn assert_claim(claim: &Claim, r: &Results, total: usize) {
-    let row = claim.row(r);
+    let row = claim.row(r, Setting::PAPER_LITERAL);
     let failed: Vec<String> = claim
         .pass
         .per_seed(r)
@@ -109,8 +110,8 @@ fn find_panel_skills_search_through_sub_skills_as_in_tables_1_to_4() {
                 x.seed,
                 t.top,
                 t.world,
-                claims::second_level_text(t),
-                claims::shape(t)
+                shapes::second_level_text(t),
+                shapes::shape(t)
             );
         }
     }
@@ -151,47 +152,38 @@ fn nested_gets_near_the_optimum_and_flat_does_not() {
 #[ignore = "claim 7 (§3.2) does not emerge: 0/20 seeds, see README Fidelity notes"]
 fn routes_to_positions_4_and_14_are_sometimes_built_on_position_9() {
     let jobs: Vec<_> = (1..=20).map(|s| (Experiment::Routes, s)).collect();
-    assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs, Setting::PaperLiteral), 20);
+    assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs, Setting::PAPER_LITERAL), 20);
 }
 
 /// Asserts every claim of the table under `setting` at the paper-literal
-/// rate but those in `printed` (and claim 7, which has its own test), whose
-/// rows are printed, not asserted.
-fn every_claim_but(setting: Setting, printed: &[&Claim]) {
+/// rate but claim 7 (which has its own test) and those about the paper's
+/// algorithm alone ([`Claim::paper_only`]), whose rows are printed with
+/// their reason, not asserted.
+fn every_claim_under(setting: Setting) {
     let r = train(setting);
     for claim in &CLAIMS {
         if claim.check == claims::ROUTES_ON_9.check {
             continue;
         }
-        if printed.iter().any(|p| p.check == claim.check) {
-            let row = claim.row(&r);
+        let row = claim.row(&r, setting);
+        if let Some(why) = row.not_asserted {
             println!(
-                "claim {} (not asserted): {}: {}/{}; {}",
+                "claim {} (not asserted: {why}): {}: {}/{}; {}",
                 row.claim, row.check, row.passed, row.total, row.measured
             );
             continue;
         }
-        let total = claim.row(results()).total;
+        let total = claim.row(results(), Setting::PAPER_LITERAL).total;
         assert_claim(claim, &r, total);
     }
 }
 
-/// Version 2's recommended learner (diameter start values, crystallisation)
-/// on the paper's experiments: every claim holds at the same rate but claim
-/// 2, the order of mastery, which is an effect of the paper's optimistic
-/// start values (with Q starting below the true values the find-panel skills
-/// are mastered as early as the spatial ones: measured 0–3 of 10 seeds,
-/// docs/MEASURED.md).
-#[test]
-fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
-    every_claim_but(Setting::RecommendedV2, &[&claims::SPATIAL_FIRST]);
-}
-
-/// The recommended learner (version 8's: version 2's plus shared experience
-/// that reaches past a completion only the skills it ends, crystallised
-/// skills' η_Q at a tenth and their w_B·B at a quarter, crystallisation judged
-/// over 800 returns, and the position skills' moves starting at 0): the
-/// same. Claim 8's first half, not shown under version 6's defaults (eq18
+/// The recommended learner (diameter start values but the position skills'
+/// moves at 0, crystallisation that settles η_Q and w_B·B, shared experience
+/// that reaches past a completion only the skills it ends) on the paper's
+/// experiments: every claim holds at the paper-literal rate but claim 2, the
+/// order of mastery, a claim about the paper's slow, optimistic learner:
+/// printed with its reason, not asserted. Claim 8's first half, not shown under version 6's defaults (eq18
 /// from scratch learned about as fast as the transfer: 5 of 10 seeds), holds
 /// again: from scratch the position skills first try their moves (measured:
 /// transfer −0.020 ± 0.008, scratch −0.050 ± 0.007 per step over the first
@@ -200,7 +192,8 @@ fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery(
 /// of 10 measured at 256-step resolution (`examples/mastery_probe.rs`).
 #[test]
 fn the_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
-    every_claim_but(Setting::Recommended, &[&claims::SPATIAL_FIRST]);
+    assert!(claims::SPATIAL_FIRST.paper_only.is_some(), "claim 2 is printed under this setting");
+    every_claim_under(Setting::RECOMMENDED);
 }
 
 #[test]

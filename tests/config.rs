@@ -288,9 +288,11 @@ fn a_reward_of_a_million_is_refused_naming_the_rule_reward() {
 fn a_wrong_version_is_refused_naming_version() {
     let mut c = eq16();
     c.version = CONFIG_VERSION + 1;
-    assert_refused(&c, "version", &format!("reads versions 1 to {CONFIG_VERSION}"), true);
+    assert_refused(&c, "version", &format!("reads versions 1 and {CONFIG_VERSION}, got 3"), true);
     c.version = 0;
-    assert_refused(&c, "version", &format!("reads versions 1 to {CONFIG_VERSION}"), true);
+    assert_refused(&c, "version", &format!("reads versions 1 and {CONFIG_VERSION}, got 0"), true);
+    c.version = 9;
+    assert_refused(&c, "version", "(made by a newer playground)", true);
 }
 
 #[test]

@@ -11,7 +11,7 @@ use nestedq::{Simulation, presets};
 fn eq16_then(seed: u64, at: u64, step_reward: f64) -> Simulation {
     let mut c = presets::preset("eq16").unwrap();
     c.seed = seed;
-    c.learner = Setting::Recommended.apply(&c.learner);
+    c.learner = Setting::RECOMMENDED.apply(&c.learner);
     c.phases[0].steps = at;
     let mut dearer = c.phases[0].clone();
     dearer.name = "dearer".into();

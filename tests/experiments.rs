@@ -3,15 +3,17 @@
 //! checks' own, and the table does not depend on the order the records
 //! arrived in.
 
+use nestedq::config::Setting;
 use nestedq::experiments::claims::{self, PRIMITIVES_MINUS_ONE};
 use nestedq::experiments::runs::{Experiment, Results};
+use nestedq::shapes;
 
 const SCALE: f64 = 0.02;
 
 #[test]
 fn claims_table_lists_every_claim_with_the_checks_own_counts() {
     let r = Results::run_serial(&[1, 2], SCALE).unwrap();
-    let rows = claims::rows(&r);
+    let rows = claims::rows(&r, Setting::PAPER_LITERAL);
     let claims: Vec<u8> = rows.iter().map(|x| x.claim).collect();
     for c in 1..=8 {
         assert!(claims.contains(&c), "claim {c} missing from {claims:?}");
@@ -40,9 +42,9 @@ fn claims_table_lists_every_claim_with_the_checks_own_counts() {
     assert_eq!(unmastered > 0, spatial.measured.contains(&said), "and for how many seeds: {}", spatial.measured);
     let traces = by(3);
     assert_eq!(traces[0].total, 8, "four traces per seed");
-    assert_eq!(traces[0].passed, r.eq16.iter().map(|e| claims::functional_count(&e.summary)).sum::<usize>());
-    assert_eq!(traces[2].passed, r.eq16.iter().map(|e| claims::exact_count(&e.summary)).sum::<usize>());
-    assert_eq!(traces[1].passed, r.eq16.iter().filter(|e| claims::functional_count(&e.summary) == 4).count());
+    assert_eq!(traces[0].passed, r.eq16.iter().map(|e| shapes::functional_count(&e.summary)).sum::<usize>());
+    assert_eq!(traces[2].passed, r.eq16.iter().map(|e| shapes::exact_count(&e.summary)).sum::<usize>());
+    assert_eq!(traces[1].passed, r.eq16.iter().filter(|e| shapes::functional_count(&e.summary) == 4).count());
     assert_eq!(by(4)[0].passed, r.eq16.iter().filter(|e| claims::bottom_up_peaks(&e.summary)).count());
     let q5 = by(5)[0];
     assert_eq!(q5.passed, r.eq16.iter().filter(|e| claims::no_light_never_achieved(&e.summary)).count());
@@ -68,12 +70,12 @@ fn claims_table_does_not_depend_on_the_order_records_arrive_in() {
     let mut records = Vec::new();
     for e in Experiment::ALL {
         for &s in &seeds {
-            records.push(e.run(s, SCALE, nestedq::config::Setting::PaperLiteral).unwrap());
+            records.push(e.run(s, SCALE, Setting::PAPER_LITERAL).unwrap());
         }
     }
-    let forward = claims::rows(&Results::collect(records.clone()));
+    let forward = claims::rows(&Results::collect(records.clone()), Setting::PAPER_LITERAL);
     records.reverse();
-    let backward = claims::rows(&Results::collect(records));
+    let backward = claims::rows(&Results::collect(records), Setting::PAPER_LITERAL);
     assert_eq!(forward, backward);
-    assert_eq!(forward, claims::rows(&Results::run_serial(&[1, 2], SCALE).unwrap()));
+    assert_eq!(forward, claims::rows(&Results::run_serial(&[1, 2], SCALE).unwrap(), Setting::PAPER_LITERAL));
 }

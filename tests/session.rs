@@ -2,7 +2,7 @@
 //! recent path, the stack view, snapshots, and the state lookup of the views.
 
 use nestedq::choices::{PRIMITIVES, is_primitive};
-use nestedq::config::{InitialQ, LearnerKind, Setting};
+use nestedq::config::{InitialQ, LearnerConfig, LearnerKind, Setting, Share};
 use nestedq::inspect::state_at;
 use nestedq::session::{PATH_LEN, Session};
 use nestedq::sim::Learner;
@@ -252,7 +252,7 @@ fn every_view_reads_and_serialises() {
 /// `config` as a version-1 document would give it: the paper-literal learner, no walls.
 fn version_1(mut c: Config) -> Config {
     c.version = 1;
-    c.learner = Setting::PaperLiteral.apply(&c.learner);
+    c.learner = Setting::PAPER_LITERAL.apply(&c.learner);
     c
 }
 
@@ -284,11 +284,11 @@ fn the_world_view_lists_the_walls_and_free_cells_leave_them_out() {
 #[test]
 fn the_setting_and_the_initial_value_are_read_from_the_learner() {
     let eq16 = Session::new(&config("eq16", 1)).unwrap();
-    assert_eq!(eq16.setting(), Some(Setting::PaperLiteral));
+    assert_eq!(eq16.setting(), Some(Setting::PAPER_LITERAL));
     assert_eq!(eq16.initial_q(), 0.0);
 
     let mut rooms = Session::new(&config("rooms", 1)).unwrap();
-    assert_eq!(rooms.setting(), Some(Setting::Recommended));
+    assert_eq!(rooms.setting(), Some(Setting::RECOMMENDED));
     let c = rooms.config().clone();
     let q = rooms.initial_q();
     assert_eq!(q, InitialQ::Diameter.value(&c));
@@ -297,7 +297,7 @@ fn the_setting_and_the_initial_value_are_read_from_the_learner() {
     let mut l = c.learner.clone();
     l.kappa = 0.05;
     rooms.set_learner(l.clone()).unwrap();
-    assert_eq!(rooms.setting(), Some(Setting::Recommended));
+    assert_eq!(rooms.setting(), Some(Setting::RECOMMENDED));
     l.crystallise.as_mut().unwrap().window = 20;
     rooms.set_learner(l.clone()).unwrap();
     assert_eq!(rooms.setting(), None, "custom");
@@ -307,51 +307,40 @@ fn the_setting_and_the_initial_value_are_read_from_the_learner() {
 }
 
 #[test]
-fn version_2_learner_fields_make_a_version_1_experiment_version_2() {
+fn fields_beyond_the_paper_make_a_version_1_experiment_version_2() {
     let v1 = version_1(config("eq16", 3));
     let mut s = Session::new(&v1).unwrap();
     s.set_compare_flat(true).unwrap();
     s.run(1_000);
     // The paper's fields keep it version 1.
-    s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
+    s.set_learner(Setting::PAPER_LITERAL.apply(&s.config().learner)).unwrap();
     assert_eq!(s.config().version, 1);
     assert_eq!(*s.config(), v1);
-    s.set_learner(Setting::RecommendedV2.apply(&s.config().learner)).unwrap();
-    assert_eq!(s.config().version, 2);
-    assert_eq!(twin(&s).config().version, 2, "the twin too");
-    assert_eq!(s.setting(), Some(Setting::RecommendedV2));
+    // Each field beyond the paper alone needs version 2: the experiment
+    // (and its twin) becomes version 2, live, and its link carries it.
+    for learner in [
+        LearnerConfig { share: Share::Spatial, ..v1.learner.clone() },
+        LearnerConfig { eta_q_crystallised: 0.1, ..v1.learner.clone() },
+        LearnerConfig { bottom_up_weight_crystallised: 0.25, ..v1.learner.clone() },
+    ] {
+        let mut s = Session::new(&v1).unwrap();
+        s.set_compare_flat(true).unwrap();
+        s.set_learner(learner.clone()).unwrap();
+        assert_eq!((s.config().version, twin(&s).config().version), (2, 2), "{learner:?}");
+        assert_eq!(s.setting(), None, "custom");
+        assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
+    }
+    s.set_learner(Setting::RECOMMENDED.apply(&s.config().learner)).unwrap();
+    assert_eq!((s.config().version, twin(&s).config().version), (2, 2));
+    assert_eq!(s.setting(), Some(Setting::RECOMMENDED));
     assert_eq!(s.steps(), 1_000, "live");
     s.config().validate().unwrap();
     let back = Session::from_link(&s.link()).unwrap();
     assert_eq!(back.config().learner, s.config().learner, "the link carries the new learner");
-    assert_eq!(back.config().version, 2);
-    // Version 4's defaults share completions with the skills they end, a
-    // value version 4 introduced: the experiment becomes version 4.
-    s.set_learner(Setting::RecommendedV4.apply(&s.config().learner)).unwrap();
-    assert_eq!((s.config().version, twin(&s).config().version), (4, 4));
-    assert_eq!(s.setting(), Some(Setting::RecommendedV4));
-    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Version 6's settle a crystallised skill's η_Q, a field version 5
-    // introduced: the experiment becomes version 5.
-    s.set_learner(Setting::RecommendedV6.apply(&s.config().learner)).unwrap();
-    assert_eq!((s.config().version, twin(&s).config().version), (5, 5));
-    assert_eq!(s.setting(), Some(Setting::RecommendedV6));
-    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Version 7's start the position skills' moves at 0, a field version 7
-    // introduced: the experiment becomes version 7.
-    s.set_learner(Setting::RecommendedV7.apply(&s.config().learner)).unwrap();
-    assert_eq!((s.config().version, twin(&s).config().version), (7, 7));
-    assert_eq!(s.setting(), Some(Setting::RecommendedV7));
-    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Version 8's fade a crystallised skill's w_B·B, a field version 8
-    // introduced: the experiment becomes version 8.
-    s.set_learner(Setting::Recommended.apply(&s.config().learner)).unwrap();
-    assert_eq!((s.config().version, twin(&s).config().version), (8, 8));
-    assert_eq!(s.setting(), Some(Setting::Recommended));
-    assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
-    // Back to the paper's fields: still version 8, and still a valid link.
-    s.set_learner(Setting::PaperLiteral.apply(&s.config().learner)).unwrap();
-    assert_eq!(s.config().version, 8);
+    assert_eq!(back.config(), s.config());
+    // Back to the paper's fields: still version 2, and still a valid link.
+    s.set_learner(Setting::PAPER_LITERAL.apply(&s.config().learner)).unwrap();
+    assert_eq!(s.config().version, 2);
     assert_eq!(Session::from_link(&s.link()).unwrap().config(), s.config());
 }
 

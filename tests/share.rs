@@ -427,7 +427,7 @@ fn a_snapshot_with_sharing_on_continues_exactly_and_leaves_the_cache_out() {
     c.learner = LearnerConfig {
         share: Share::All,
         stratify: Some(Stratify::default()),
-        ..Setting::Recommended.apply(&c.learner)
+        ..Setting::RECOMMENDED.apply(&c.learner)
     };
     let mut a = Simulation::new(&c).unwrap();
     a.run(20_000);
@@ -471,13 +471,14 @@ fn a_snapshot_whose_frames_break_what_sharing_tracks_is_refused_naming_the_field
 }
 
 #[test]
-fn sharing_is_a_version_2_option_off_when_absent_and_settable_with_set() {
+fn sharing_is_a_version_2_option_spatial_when_absent_and_settable_with_set() {
     let phases = r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#;
-    // Absent from a version-2 document: off, and a document written with it
-    // off does not name it (documents written before it read the same).
+    // Absent from a version-2 document: the recommended `spatial`; a
+    // document written with it off names it (left out it would be on).
     let c = Config::from_json(&format!(r#"{{"version": 2, {phases}}}"#)).unwrap();
-    assert_eq!(c.learner.share, Share::Off);
-    assert!(!c.to_json().contains("share"));
+    assert_eq!(c.learner.share, Share::Spatial);
+    let off = Config { learner: LearnerConfig { share: Share::Off, ..c.learner.clone() }, ..c };
+    assert!(off.to_json().contains(r#""share": "off""#), "{}", off.to_json());
     for (text, share) in
         [("off", Share::Off), ("primitives", Share::Primitives), ("returns", Share::Returns), ("all", Share::All)]
     {
@@ -491,25 +492,29 @@ fn sharing_is_a_version_2_option_off_when_absent_and_settable_with_set() {
     assert!(e.to_string().contains("learner.share") && e.to_string().contains("version 2"), "{e}");
     // `--set learner.share=all` (sweep) goes through with_setting.
     let base = presets::preset("rooms").unwrap();
-    assert_eq!(base.learner.share, Share::Spatial, "rooms runs version 3's recommended learner");
+    assert_eq!(base.learner.share, Share::Spatial, "rooms runs the recommended learner");
     assert_eq!(base.with_setting("learner.share", r#""all""#).unwrap().learner.share, Share::All);
     assert!(base.with_setting("learner.share", r#""some""#).is_err());
-    // The named settings set it: off for the paper's algorithm and for
-    // version 2's defaults, `spatial` for version 3's; stratification they leave alone.
+    // The named settings set it: off for the paper's algorithm, `spatial`
+    // for the recommended learner; stratification they leave alone.
     let on = LearnerConfig { share: Share::All, stratify: Some(Stratify::default()), ..LearnerConfig::recommended() };
-    assert_eq!(Setting::Recommended.apply(&on).share, Share::Spatial);
-    assert_eq!(Setting::RecommendedV2.apply(&on).share, Share::Off);
-    assert_eq!(Setting::PaperLiteral.apply(&on).share, Share::Off);
-    assert_eq!(Setting::PaperLiteral.apply(&on).stratify, Some(Stratify::default()));
+    assert_eq!(Setting::RECOMMENDED.apply(&on).share, Share::Spatial);
+    assert_eq!(Setting::PAPER_LITERAL.apply(&on).share, Share::Off);
+    assert_eq!(Setting::PAPER_LITERAL.apply(&on).stratify, Some(Stratify::default()));
 }
 
 #[test]
-fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field() {
+fn sharing_across_completions_is_terminal_when_absent_and_its_other_values_are_version_2_fields() {
     let phases = r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#;
-    // Absent: true, as sharing was first built, and a document at true does not name it.
+    // Absent: the recommended "terminal"; true (the paper's, sharing as
+    // first built) is written out, since left out it would read as "terminal".
     let c = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "spatial"}}, {phases}}}"#)).unwrap();
+    assert_eq!(c.learner.share_across_completion, AcrossCompletion::Terminal);
+    let always = format!(r#"{{"version": 2, "learner": {{"share_across_completion": true}}, {phases}}}"#);
+    let c = Config::from_json(&always).unwrap();
     assert_eq!(c.learner.share_across_completion, AcrossCompletion::Always);
-    assert!(!c.to_json().contains("share_across_completion"));
+    assert!(c.to_json().contains(r#""share_across_completion": true"#), "{}", c.to_json());
+    assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "round trip");
     let off =
         format!(r#"{{"version": 2, "learner": {{"share": "spatial", "share_across_completion": false}}, {phases}}}"#);
     let c = Config::from_json(&off).unwrap();
@@ -527,17 +532,16 @@ fn sharing_across_completions_is_on_when_absent_and_its_off_is_a_version_2_field
         |v: &str| base.with_setting("learner.share_across_completion", v).unwrap().learner.share_across_completion;
     assert_eq!(set("false"), AcrossCompletion::Never);
     assert_eq!(set(r#""terminal""#), AcrossCompletion::Terminal);
-    let v2 = LearnerConfig::recommended_v2();
-    let across = |s: Setting| s.apply(&v2).share_across_completion;
-    assert_eq!(across(Setting::Recommended), AcrossCompletion::Terminal, "version 4's share with the skills it ends");
-    assert_eq!(across(Setting::RecommendedV3), AcrossCompletion::Never, "version 3's stop at a completion");
+    let across = |s: Setting| s.apply(&LearnerConfig::paper_literal()).share_across_completion;
     assert_eq!(
-        Setting::RecommendedV2.apply(&LearnerConfig::recommended()).share_across_completion,
-        AcrossCompletion::Always
+        across(Setting::RECOMMENDED),
+        AcrossCompletion::Terminal,
+        "the recommended learner's: the skills it ends"
     );
-    // A version-3 document leaving both out gets them from version 3's defaults.
-    let c = Config::from_json(&format!(r#"{{"version": 3, {phases}}}"#)).unwrap();
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Never));
+    assert_eq!(across(Setting::PAPER_LITERAL), AcrossCompletion::Always);
+    // A version-2 document leaving both out gets them from the recommended learner.
+    let c = Config::from_json(&format!(r#"{{"version": 2, {phases}}}"#)).unwrap();
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Terminal));
 }
 
 #[test]
@@ -580,7 +584,7 @@ fn a_skill_not_mastered_yet_is_open_to_the_top_level_only() {
 #[test]
 fn skills_are_mastered_from_their_own_returns_and_locked_ones_keep_running_from_the_top() {
     let mut c = presets::preset("eq16").unwrap().upgraded();
-    c.learner = LearnerConfig { stratify: Some(Stratify::default()), ..Setting::Recommended.apply(&c.learner) };
+    c.learner = LearnerConfig { stratify: Some(Stratify::default()), ..Setting::RECOMMENDED.apply(&c.learner) };
     let mut sim = Simulation::new(&c).unwrap();
     sim.run(100_000);
     let n = sim.nested().unwrap();

@@ -15,22 +15,11 @@ fn phases() -> &'static str {
     r#""phases": [{"name": "p", "steps": 10, "rules": {"rules": []}}]"#
 }
 
-/// A document of each version in `older` whose learner sets `field` to
-/// `json` is refused, naming the field and the version that holds it.
-fn refused_before(needs: u32, older: std::ops::RangeInclusive<u32>, field: &str, json: &str) {
-    for version in older {
-        let text = format!(r#"{{"version": {version}, "learner": {{"{field}": {json}}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, format!("learner.{field}"), "version {version}: {e:?}");
-        assert!(e.message.contains(&format!("version {needs}")), "version {version}: {e:?}");
-    }
-}
-
 #[test]
 fn a_link_made_before_version_2_replays_bit_for_bit() {
     let c = link::decode(V1_LINK).unwrap();
     assert_eq!(c.version, 1);
-    assert_eq!(c.learner.setting(), Some(Setting::PaperLiteral));
+    assert_eq!(c.learner.setting(), Some(Setting::PAPER_LITERAL));
     let mut sim = Simulation::new(&c).unwrap();
     sim.run(20_000);
     assert_eq!(sim.checksum(), EQ16_SEED7_20K, "got {:#018x}", sim.checksum());
@@ -48,243 +37,156 @@ fn a_snapshot_saved_before_version_2_loads_and_continues_bit_for_bit() {
 }
 
 #[test]
-fn a_version_2_document_that_leaves_a_learner_field_out_gets_version_2s_recommended_value() {
+fn a_version_2_document_that_leaves_a_learner_field_out_gets_the_recommended_value() {
     let c = Config::from_json(&format!(r#"{{"version": 2, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended_v2());
-    assert_eq!(c.learner.share, Share::Off, "version 2's defaults never share");
+    assert_eq!(c.learner, LearnerConfig::recommended());
+    let l = &c.learner;
+    assert_eq!((l.initial_q, l.initial_q_position_moves), (InitialQ::Diameter, Some(InitialQ::Zero)));
+    assert_eq!((l.share, l.share_across_completion), (Share::Spatial, AcrossCompletion::Terminal));
+    assert_eq!((l.eta_q_crystallised, l.bottom_up_weight_crystallised), (0.1, 0.25));
+    let rule = l.crystallise.clone().unwrap();
+    assert_eq!((rule.window, rule.improve, rule.reopen, rule.fade), (800, 1.0, 4.0, 0.85));
+    // Only what is left out: a field given keeps its value, the rest as before.
     let c =
         Config::from_json(&format!(r#"{{"version": 2, "learner": {{"initial_q": "zero"}}, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner.initial_q, InitialQ::Zero);
-    assert_eq!(c.learner.crystallise, LearnerConfig::recommended_v2().crystallise);
+    assert_eq!(c.learner, LearnerConfig { initial_q: InitialQ::Zero, ..LearnerConfig::recommended() });
     let c =
         Config::from_json(&format!(r#"{{"version": 2, "learner": {{"crystallise": null}}, {}}}"#, phases())).unwrap();
     assert_eq!((c.learner.initial_q, c.learner.crystallise), (InitialQ::Diameter, None));
+    let c = Config::from_json(&format!(r#"{{"version": 2, "learner": {{"share": "off"}}, {}}}"#, phases())).unwrap();
+    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Off, AcrossCompletion::Terminal));
+    // A partial crystallisation rule gets the rest from the recommended rule.
+    let text = format!(r#"{{"version": 2, "learner": {{"crystallise": {{"improve": 2}}}}, {}}}"#, phases());
+    let rule = Config::from_json(&text).unwrap().learner.crystallise.unwrap();
+    assert_eq!(rule, Crystallise { improve: 2.0, ..Crystallise::default() });
     // A version-1 document gets the paper's learner.
     let c = Config::from_json(&format!(r#"{{"version": 1, {}}}"#, phases())).unwrap();
     assert_eq!(c.learner, LearnerConfig::paper_literal());
 }
 
 #[test]
-fn a_version_3_document_that_leaves_a_learner_field_out_gets_version_3s_recommended_value() {
-    let c = Config::from_json(&format!(r#"{{"version": 3, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended_v3());
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Never));
-    assert_eq!(c.learner.initial_q, InitialQ::Diameter);
-    assert_eq!(c.learner.crystallise, LearnerConfig::recommended_v2().crystallise);
-    // Only what is left out: a field given keeps its value.
-    let c = Config::from_json(&format!(r#"{{"version": 3, "learner": {{"share": "off"}}, {}}}"#, phases())).unwrap();
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Off, AcrossCompletion::Never));
-}
-
-#[test]
-fn a_version_4_document_that_leaves_a_learner_field_out_gets_version_4s_recommended_value() {
-    let c = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended_v4());
-    assert_eq!((c.learner.share, c.learner.share_across_completion), (Share::Spatial, AcrossCompletion::Terminal));
-    assert_eq!(
-        LearnerConfig { share_across_completion: AcrossCompletion::Never, ..c.learner },
-        LearnerConfig::recommended_v3()
-    );
-    for (json, value) in [
+fn every_version_2_learner_value_reads_back_the_same_and_a_bad_one_is_refused_by_name() {
+    let read = |field: &str, json: &str| {
+        let text = format!(r#"{{"version": 2, "learner": {{"{field}": {json}}}, {}}}"#, phases());
+        let c = Config::from_json(&text);
+        if let Ok(c) = &c {
+            // Written out whole (a paper's value too: left out it would mean
+            // the recommended one), so it reads back the same.
+            assert!(c.to_json().contains(&format!(r#""{field}""#)), "{field} {json}: {}", c.to_json());
+            assert_eq!(&Config::from_json(&c.to_json()).unwrap(), c, "{field} {json} reads back the same");
+        }
+        c
+    };
+    for (json, want) in [
         ("true", AcrossCompletion::Always),
         ("false", AcrossCompletion::Never),
         (r#""terminal""#, AcrossCompletion::Terminal),
     ] {
-        let text = format!(r#"{{"version": 4, "learner": {{"share_across_completion": {json}}}, {}}}"#, phases());
-        let c = Config::from_json(&text).unwrap();
-        assert_eq!(c.learner.share_across_completion, value, "{json}");
-        assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "{json} reads back the same");
+        assert_eq!(read("share_across_completion", json).unwrap().learner.share_across_completion, want, "{json}");
     }
-    // "terminal" is version 4's: an older document naming it is refused, by name.
-    refused_before(4, 2..=3, "share_across_completion", r#""terminal""#);
-    let text = format!(r#"{{"version": 4, "learner": {{"share_across_completion": "sometimes"}}, {}}}"#, phases());
-    let e = Config::from_json(&text).unwrap_err();
-    assert_eq!(e.field, "learner.share_across_completion", "{e:?}");
-    assert!(e.message.contains(r#"true, false or "terminal""#), "{e:?}");
-}
-
-#[test]
-fn a_version_5_document_that_leaves_a_learner_field_out_gets_version_5s_recommended_value() {
-    let c = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended_v5());
-    assert_eq!(c.learner.eta_q_crystallised, 0.1);
-    assert_eq!(LearnerConfig { eta_q_crystallised: 1.0, ..c.learner }, LearnerConfig::recommended_v4());
-    // A value given keeps it, and reads back the same; 1 is written out,
-    // since left out it would mean version 5's 0.1.
     for value in [0.0, 0.25, 1.0] {
-        let text = format!(r#"{{"version": 5, "learner": {{"eta_q_crystallised": {value}}}, {}}}"#, phases());
-        let c = Config::from_json(&text).unwrap();
+        let c = read("eta_q_crystallised", &value.to_string()).unwrap();
         assert_eq!(c.learner.eta_q_crystallised, value);
-        assert!(c.to_json().contains("eta_q_crystallised"), "{value}");
-        assert_eq!(Config::from_json(&c.to_json()).unwrap(), c, "{value} reads back the same");
+        let c = read("bottom_up_weight_crystallised", &value.to_string()).unwrap();
+        assert_eq!(c.learner.bottom_up_weight_crystallised, value);
     }
-    // Outside [0, 1], or not a number: refused, naming the field and the range.
-    for bad in ["1.5", "-0.1", r#""tenth""#] {
-        let text = format!(r#"{{"version": 5, "learner": {{"eta_q_crystallised": {bad}}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.eta_q_crystallised", "{bad}: {e:?}");
+    for (json, want) in
+        [("null", None), (r#""diameter""#, Some(InitialQ::Diameter)), ("-3", Some(InitialQ::Value(-3.0)))]
+    {
+        assert_eq!(read("initial_q_position_moves", json).unwrap().learner.initial_q_position_moves, want, "{json}");
     }
-    let e = Config::from_json(&format!(r#"{{"version": 5, "learner": {{"eta_q_crystallised": 2}}, {}}}"#, phases()))
-        .unwrap_err();
-    assert!(e.message.contains("[0, 1]"), "{e:?}");
-    // A value other than 1 is version 5's: an older document naming it is
-    // refused, by name; 1 (η_Q unchanged) is what every older version runs.
-    for version in [1, 2, 3, 4] {
-        let text = format!(r#"{{"version": {version}, "learner": {{"eta_q_crystallised": 0.1}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.eta_q_crystallised", "version {version}: {e:?}");
-        assert!(e.message.contains("version 5"), "{e:?}");
-        let text = format!(r#"{{"version": {version}, "learner": {{"eta_q_crystallised": 1}}, {}}}"#, phases());
-        assert!(Config::from_json(&text).is_ok(), "version {version} with 1");
+    for (field, bad, mentions) in [
+        ("share_across_completion", r#""sometimes""#, r#"true, false or "terminal""#),
+        ("eta_q_crystallised", "1.5", "[0, 1]"),
+        ("eta_q_crystallised", "-0.1", "[0, 1]"),
+        ("eta_q_crystallised", r#""tenth""#, ""),
+        ("bottom_up_weight_crystallised", "1.5", "[0, 1]"),
+        ("bottom_up_weight_crystallised", r#""half""#, ""),
+        ("initial_q_position_moves", r#""half""#, "diameter"),
+        ("initial_q_position_moves", "1e9", "[-1000000, 1000000]"),
+        ("initial_q_position_moves", "true", ""),
+    ] {
+        let e = read(field, bad).unwrap_err();
+        assert_eq!(e.field, format!("learner.{field}"), "{bad}: {e:?}");
+        assert!(e.message.contains(mentions), "{bad}: {e:?}");
     }
-    // A version-4 document is written without the field, as version 4 wrote it.
-    let v4 = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
-    assert!(!v4.to_json().contains("eta_q_crystallised"), "{}", v4.to_json());
 }
 
 #[test]
-fn a_version_6_document_that_leaves_a_learner_field_out_gets_version_6s_later_crystallisation() {
-    let c = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended_v6());
-    assert_eq!(c.learner.initial_q_position_moves, None, "version 6 starts every Q alike");
-    let rule = c.learner.crystallise.clone().unwrap();
-    assert_eq!((rule.window, rule.fade, rule.improve, rule.reopen), (800, 0.85, 1.0, 4.0));
-    assert_eq!(
-        LearnerConfig { crystallise: Some(Crystallise::default()), ..c.learner.clone() },
-        LearnerConfig::recommended_v5()
-    );
-    // A partial rule gets the rest from its version's rule: version 6's for
-    // a version-6 document, version 2's (as before) for versions 2 to 5.
-    let partial = |version: u32| {
-        let text = format!(r#"{{"version": {version}, "learner": {{"crystallise": {{"improve": 2}}}}, {}}}"#, phases());
-        Config::from_json(&text).unwrap().learner.crystallise.unwrap()
-    };
-    assert_eq!(partial(6), Crystallise { improve: 2.0, ..Crystallise::v6() });
-    for version in 2..=5 {
-        assert_eq!(partial(version), Crystallise { improve: 2.0, ..Crystallise::default() }, "version {version}");
-    }
-    // Version 6 needs no new field: its rule in a version-5 document runs
-    // the same and stays version 5 (a setting chosen there keeps the version).
-    let v5 = Config::from_json(&format!(r#"{{"version": 5, {}}}"#, phases())).unwrap();
-    let moved = v5.clone().under(Setting::RecommendedV6);
-    assert_eq!((moved.version, moved.learner.clone()), (5, LearnerConfig::recommended_v6()));
-    assert_eq!(Config::from_json(&moved.to_json()).unwrap(), moved, "written out and read back");
-    // Every version's rule is written out whole, so it reads back the same
-    // under any version's defaults.
-    assert!(c.to_json().contains(r#""window": 800"#), "{}", c.to_json());
-    assert_eq!(Config::from_json(&c.to_json()).unwrap(), c);
-}
-
-#[test]
-fn a_version_7_document_that_leaves_a_learner_field_out_starts_the_position_skills_moves_at_0() {
-    let c = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended_v7());
-    assert_eq!(c.learner.initial_q_position_moves, Some(InitialQ::Zero));
-    assert_eq!(LearnerConfig { initial_q_position_moves: None, ..c.learner.clone() }, LearnerConfig::recommended_v6());
-    // null is the versions before 7: every Q from initial_q.
-    let text = format!(r#"{{"version": 7, "learner": {{"initial_q_position_moves": null}}, {}}}"#, phases());
-    let same = Config::from_json(&text).unwrap();
-    assert_eq!(same.learner, LearnerConfig::recommended_v6());
-    assert!(same.to_json().contains(r#""initial_q_position_moves": null"#), "{}", same.to_json());
-    assert_eq!(Config::from_json(&same.to_json()).unwrap(), same, "written out and read back");
-    for (json, want) in [(r#""diameter""#, InitialQ::Diameter), ("-3", InitialQ::Value(-3.0))] {
-        let text = format!(r#"{{"version": 7, "learner": {{"initial_q_position_moves": {json}}}, {}}}"#, phases());
-        assert_eq!(Config::from_json(&text).unwrap().learner.initial_q_position_moves, Some(want), "{json}");
-    }
-    for bad in [r#""half""#, "1e9", "true"] {
-        let text = format!(r#"{{"version": 7, "learner": {{"initial_q_position_moves": {bad}}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.initial_q_position_moves", "{bad}: {e:?}");
-    }
-    // A value other than null is version 7's: an older document naming it is
-    // refused by name, and a live edit (or a setting) upgrades the experiment.
-    refused_before(7, 2..=6, "initial_q_position_moves", r#""zero""#);
-    let v6 = Config::from_json(&format!(r#"{{"version": 6, {}}}"#, phases())).unwrap();
-    assert!(!v6.to_json().contains("initial_q_position_moves"), "version 6 writes no new field");
-    let up = v6.clone().under(Setting::RecommendedV7);
-    assert_eq!((up.version, up.learner.clone()), (7, LearnerConfig::recommended_v7()));
-    assert_eq!(v6.under(Setting::RecommendedV6).version, 6);
-}
-
-#[test]
-fn a_version_8_document_that_leaves_a_learner_field_out_fades_a_crystallised_skills_bottom_up_term() {
-    let c = Config::from_json(&format!(r#"{{"version": 8, {}}}"#, phases())).unwrap();
-    assert_eq!(c.learner, LearnerConfig::recommended());
-    assert_eq!(c.learner.bottom_up_weight_crystallised, 0.25);
-    assert_eq!(
-        LearnerConfig { bottom_up_weight_crystallised: 1.0, ..c.learner.clone() },
-        LearnerConfig::recommended_v7()
-    );
-    // 1 is the versions before 8: w_B·B unchanged by crystallisation.
-    let text = format!(r#"{{"version": 8, "learner": {{"bottom_up_weight_crystallised": 1}}, {}}}"#, phases());
-    let same = Config::from_json(&text).unwrap();
-    assert_eq!(same.learner, LearnerConfig::recommended_v7());
-    assert!(same.to_json().contains(r#""bottom_up_weight_crystallised": 1.0"#), "{}", same.to_json());
-    assert_eq!(Config::from_json(&same.to_json()).unwrap(), same, "written out and read back");
-    let half = format!(r#"{{"version": 8, "learner": {{"bottom_up_weight_crystallised": 0.5}}, {}}}"#, phases());
-    assert_eq!(Config::from_json(&half).unwrap().learner.bottom_up_weight_crystallised, 0.5);
-    for bad in ["-0.1", "1.5", r#""half""#] {
-        let text = format!(r#"{{"version": 8, "learner": {{"bottom_up_weight_crystallised": {bad}}}, {}}}"#, phases());
-        let e = Config::from_json(&text).unwrap_err();
-        assert_eq!(e.field, "learner.bottom_up_weight_crystallised", "{bad}: {e:?}");
-    }
-    // A value other than 1 is version 8's: an older document naming it is
-    // refused by name, and a live edit (or a setting) upgrades the experiment.
-    refused_before(8, 2..=7, "bottom_up_weight_crystallised", "0");
-    let v7 = Config::from_json(&format!(r#"{{"version": 7, {}}}"#, phases())).unwrap();
-    assert!(!v7.to_json().contains("bottom_up_weight_crystallised"), "version 7 writes no new field");
-    let up = v7.clone().under(Setting::Recommended);
-    assert_eq!((up.version, up.learner.clone()), (8, LearnerConfig::recommended()));
-    assert_eq!(v7.under(Setting::RecommendedV7).version, 7);
-    let e = Config::from_json(&format!(r#"{{"version": 9, {}}}"#, phases())).unwrap_err();
-    assert_eq!(e.field, "version");
-    assert!(e.message.contains("1 to 8") && e.message.contains("newer"), "{e:?}");
-}
-
-#[test]
-fn a_live_edit_to_the_settling_factor_upgrades_a_version_4_experiment_to_version_5() {
-    let c = Config::from_json(&format!(r#"{{"version": 4, {}}}"#, phases())).unwrap();
-    let settled = LearnerConfig { eta_q_crystallised: 0.1, ..c.learner.clone() };
-    let up = Config { learner: settled, ..c.clone() }.upgraded_if_needed();
-    assert_eq!(up.version, 5);
-    assert!(up.validate().is_ok());
-    assert_eq!(up.learner, LearnerConfig::recommended_v5());
-    assert_eq!(c.upgraded_if_needed().version, 4);
-}
-
-#[test]
-fn a_live_edit_to_terminal_sharing_upgrades_an_older_experiment_to_version_4() {
-    let c = Config::from_json(&format!(r#"{{"version": 3, {}}}"#, phases())).unwrap();
-    let terminal = LearnerConfig { share_across_completion: AcrossCompletion::Terminal, ..c.learner.clone() };
-    let up = Config { learner: terminal, ..c.clone() }.upgraded_if_needed();
-    assert_eq!(up.version, 4);
-    assert!(up.validate().is_ok());
-    // Nothing else about it changes, and an edit that needs no new version keeps the old one.
-    assert_eq!(Config { version: 3, ..up.clone() }.learner, up.learner);
-    assert_eq!(c.clone().upgraded_if_needed().version, 3);
-}
-
-#[test]
-fn a_version_1_document_with_a_version_2_field_is_refused_naming_it() {
+fn a_version_1_document_with_a_field_beyond_the_paper_is_refused_naming_it() {
     for (field, json) in [
         ("learner.initial_q", r#""learner": {"initial_q": -5}"#),
         ("learner.crystallise", r#""learner": {"crystallise": {"window": 50}}"#),
         ("world.walls", r#""world": {"walls": [3]}"#),
+        ("learner.share", r#""learner": {"share": "spatial"}"#),
+        ("learner.stratify", r#""learner": {"stratify": {}}"#),
+        ("learner.share_across_completion", r#""learner": {"share_across_completion": "terminal"}"#),
+        ("learner.share_across_completion", r#""learner": {"share_across_completion": false}"#),
+        ("learner.eta_q_crystallised", r#""learner": {"eta_q_crystallised": 0.1}"#),
+        ("learner.initial_q_position_moves", r#""learner": {"initial_q_position_moves": "zero"}"#),
+        ("learner.bottom_up_weight_crystallised", r#""learner": {"bottom_up_weight_crystallised": 0}"#),
     ] {
         let e = Config::from_json(&format!(r#"{{"version": 1, {json}, {}}}"#, phases())).unwrap_err();
-        assert_eq!(e.field, field, "{e:?}");
-        assert!(e.message.contains("version 2"), "{e:?}");
+        assert_eq!(e.field, field, "{json}: {e:?}");
+        assert!(e.message.contains("version 2"), "{json}: {e:?}");
+    }
+    // The paper's own values are version 1's.
+    for json in [
+        r#""learner": {"eta_q_crystallised": 1, "bottom_up_weight_crystallised": 1}"#,
+        r#""learner": {"share": "off", "initial_q": "zero", "initial_q_position_moves": null}"#,
+    ] {
+        assert!(Config::from_json(&format!(r#"{{"version": 1, {json}, {}}}"#, phases())).is_ok(), "{json}");
     }
     let e = Config::from_json(&format!(r#"{{{}}}"#, phases())).unwrap_err();
     assert_eq!(e.field, "version");
 }
 
 #[test]
-fn a_configuration_is_written_as_version_8_with_every_learner_field_so_it_reads_back_the_same() {
+fn a_development_version_is_refused_naming_it_and_a_later_one_as_newer() {
+    for version in 3..=8 {
+        let e = Config::from_json(&format!(r#"{{"version": {version}, {}}}"#, phases())).unwrap_err();
+        assert_eq!(e.field, "version", "{e:?}");
+        let m = &e.message;
+        assert!(m.contains(&format!("got {version}")) && m.contains("development format"), "{e:?}");
+        assert!(!m.contains("newer"), "version {version} was made by an older build: {e:?}");
+    }
+    let e = Config::from_json(&format!(r#"{{"version": 9, {}}}"#, phases())).unwrap_err();
+    assert_eq!(e.field, "version");
+    assert!(e.message.contains("versions 1 and 2") && e.message.contains("newer"), "{e:?}");
+    let e = Config::from_json(&format!(r#"{{"version": 0, {}}}"#, phases())).unwrap_err();
+    assert!(e.message.contains("got 0") && !e.message.contains("newer"), "{e:?}");
+    // A document built in code is refused alike.
+    let c = Config { version: 5, ..presets::preset("eq16").unwrap() };
+    assert!(c.validate().unwrap_err().message.contains("development format"));
+}
+
+#[test]
+fn a_live_edit_beyond_the_paper_upgrades_a_version_1_experiment_to_version_2() {
+    let v1 = Config { version: 1, ..presets::preset("eq16").unwrap() };
+    assert!(v1.validate().is_ok());
+    for learner in [
+        LearnerConfig { eta_q_crystallised: 0.1, ..v1.learner.clone() },
+        LearnerConfig { share_across_completion: AcrossCompletion::Terminal, ..v1.learner.clone() },
+        LearnerConfig { initial_q_position_moves: Some(InitialQ::Zero), ..v1.learner.clone() },
+    ] {
+        let up = Config { learner: learner.clone(), ..v1.clone() }.upgraded_if_needed();
+        assert_eq!((up.version, &up.learner), (2, &learner));
+        assert!(up.validate().is_ok());
+    }
+    // A setting: the recommended one needs version 2, the paper's keeps version 1.
+    let up = v1.clone().under(Setting::RECOMMENDED);
+    assert_eq!((up.version, up.learner.clone()), (2, LearnerConfig::recommended()));
+    assert_eq!(Config::from_json(&up.to_json()).unwrap(), up, "written out and read back");
+    assert_eq!(v1.clone().under(Setting::PAPER_LITERAL).version, 1);
+    assert_eq!(v1.upgraded_if_needed().version, 1);
+}
+
+#[test]
+fn a_configuration_is_written_as_version_2_with_every_learner_field_so_it_reads_back_the_same() {
     let c = presets::preset("eq16").unwrap();
-    assert_eq!(c.version, CONFIG_VERSION);
+    assert_eq!((c.version, CONFIG_VERSION), (2, 2));
     let text = c.to_json();
-    assert!(text.contains(r#""version": 8"#), "{text}");
+    assert!(text.contains(r#""version": 2"#), "{text}");
     assert!(text.contains(r#""eta_q_crystallised": 1.0"#), "{text}");
     assert!(text.contains(r#""bottom_up_weight_crystallised": 1.0"#), "{text}");
     assert!(text.contains(r#""initial_q_position_moves": null"#), "{text}");
@@ -293,18 +195,18 @@ fn a_configuration_is_written_as_version_8_with_every_learner_field_so_it_reads_
     assert!(text.contains(r#""share": "off""#) && text.contains(r#""share_across_completion": true"#), "{text}");
     assert_eq!(Config::from_json(&text).unwrap(), c);
     assert_eq!(link::decode(&link::encode(&c)).unwrap(), c);
-    // A version-2 configuration is written as version 2, its text unchanged
-    // by version 3 (no new field named), and reads back the same.
-    let v2 = Config { version: 2, learner: LearnerConfig::recommended_v2(), ..c.clone() };
-    let text = v2.to_json();
-    assert!(text.contains(r#""version": 2"#) && !text.contains("share"), "{text}");
-    assert_eq!(Config::from_json(&text).unwrap(), v2);
-    assert_eq!(link::decode(&link::encode(&v2)).unwrap(), v2);
-    // A version-3 configuration names its sharing as version 3 wrote it.
-    let v3 = Config { version: 3, learner: LearnerConfig::recommended_v3(), ..c.clone() };
-    let text = v3.to_json();
-    assert!(text.contains(r#""version": 3"#) && text.contains(r#""share_across_completion": false"#), "{text}");
-    assert_eq!(Config::from_json(&text).unwrap(), v3);
+    // The recommended learner is written out whole too, so it reads back
+    // the same whatever the defaults become.
+    let rec = Config { learner: LearnerConfig::recommended(), ..c.clone() };
+    let text = rec.to_json();
+    assert!(text.contains(r#""window": 800"#) && text.contains(r#""share": "spatial""#), "{text}");
+    assert_eq!(Config::from_json(&text).unwrap(), rec);
+    assert_eq!(link::decode(&link::encode(&rec)).unwrap(), rec);
+    // A version-1 configuration is written as version 1 wrote it.
+    let v1 = Config { version: 1, ..c };
+    let text = v1.to_json();
+    assert!(text.contains(r#""version": 1"#) && !text.contains("share") && !text.contains("walls"), "{text}");
+    assert_eq!(Config::from_json(&text).unwrap(), v1);
 }
 
 #[test]

@@ -155,7 +155,7 @@ fn a_wall_added_live_upgrades_a_version_1_experiment_and_moves_a_walled_in_anima
     sim.set_world(ring()).unwrap();
     assert_eq!(sim.config().version, 2);
     assert_eq!(sim.world().position(), 0, "the animat stood where the wall now is");
-    assert!(sim.config().learner.setting() == Some(nestedq::config::Setting::PaperLiteral));
+    assert!(sim.config().learner.setting() == Some(nestedq::config::Setting::PAPER_LITERAL));
 }
 
 #[test]

@@ -44,29 +44,17 @@ fn the_same_seed_gives_the_native_checksum() {
     assert_eq!(p.steps(), 20_000.0);
     assert_eq!(p.checksum(), format!("{EQ16_SEED7_20K:016x}"));
 
-    // rooms with the phase length the constants were taken at (1 M; 200 k
-    // since version 4): the checksum covers the configuration (version 8).
-    let mut rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
-    rooms["phases"][0]["steps"] = 1_000_000.into();
+    // rooms as the preset writes it (version 2), and without its learner
+    // section (the recommended learner, the same run).
+    let rooms: serde_json::Value = serde_json::from_str(&preset("rooms", 7)).unwrap();
     let mut r = Playground::new(&rooms.to_string()).unwrap();
     r.run(20_000);
-    assert_eq!(r.checksum(), format!("{ROOMS_V8_SEED7_20K:016x}"));
-    // The same world as version-7 to 2 documents without a learner section.
-    for (version, want) in [
-        (7, ROOMS_V7_SEED7_20K),
-        (6, ROOMS_V6_SEED7_20K),
-        (5, ROOMS_V5_SEED7_20K),
-        (4, ROOMS_V4_SEED7_20K),
-        (3, ROOMS_V3_SEED7_20K),
-        (2, ROOMS_SEED7_20K),
-    ] {
-        let mut old = rooms.clone();
-        old["version"] = version.into();
-        old.as_object_mut().unwrap().remove("learner");
-        let mut r = Playground::new(&old.to_string()).unwrap();
-        r.run(20_000);
-        assert_eq!(r.checksum(), format!("{want:016x}"), "version {version}");
-    }
+    assert_eq!(r.checksum(), format!("{ROOMS_SEED7_20K:016x}"));
+    let mut bare = rooms.clone();
+    bare.as_object_mut().unwrap().remove("learner");
+    let mut r = Playground::new(&bare.to_string()).unwrap();
+    r.run(20_000);
+    assert_eq!(r.checksum(), format!("{ROOMS_SEED7_20K:016x}"), "without a learner section");
 
     let mut c: serde_json::Value = serde_json::from_str(&version_1("transfer", 3)).unwrap();
     c["learner"]["kind"] = "flat".into();

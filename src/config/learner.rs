@@ -1,8 +1,8 @@
 //! The learner's parameters (`learner` in a configuration): Greek letters
 //! as in the paper, the variants of docs/DESIGN.md §5, the options beyond the
 //! paper (docs/DESIGN.md §8: start values, crystallisation, shared
-//! experience, stratification) and their named settings with each
-//! configuration version's defaults.
+//! experience, stratification), and the named settings: the paper's
+//! learner and the recommended one, version 2's defaults.
 
 use serde::{Deserialize, Serialize};
 
@@ -93,69 +93,67 @@ pub struct LearnerConfig {
     /// Skills already on the stack may not be chosen (default); `false` allows
     /// self-invocation within the depth cap, as the paper permits.
     pub mask_stack: bool,
-    /// Where every Q^f(x, u) starts (version 2; the paper's is 0).
+    /// Where every Q^f(x, u) starts (the paper's is 0, the recommended
+    /// `"diameter"`).
     #[serde(skip_serializing_if = "InitialQ::is_zero")]
     pub initial_q: InitialQ,
-    /// Crystallisation (paper §4; version 2): a skill's exploration fades
+    /// Crystallisation (paper §4): a skill's exploration fades
     /// while its returns stop improving and re-opens when they drop. `None`
     /// (JSON `null`): never, the paper's algorithm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crystallise: Option<Crystallise>,
-    /// Shared experience between skills (intra-option learning; version 2,
-    /// docs/DESIGN.md §8). Absent means off, the paper's algorithm, so a
-    /// version-2 document written before it runs as it did.
+    /// Shared experience between skills (intra-option learning,
+    /// docs/DESIGN.md §8). Off is the paper's algorithm; the recommended
+    /// learner shares `spatial`.
     #[serde(skip_serializing_if = "Share::is_off")]
     pub share: Share,
-    /// Stratification (paper §4; version 2, docs/DESIGN.md §8): a skill is a
+    /// Stratification (paper §4, docs/DESIGN.md §8): a skill is a
     /// choice for other skills only once it is mastered; the top level may
     /// always choose it. `None` (absent): every skill is open to every skill,
     /// the paper's algorithm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stratify: Option<Stratify>,
     /// Whether shared experience includes a step that completes the task and
-    /// a run during which the task was completed (version 2, docs/DESIGN.md
-    /// §8). Such a step is followed by the completion's jump (the animat put
+    /// a run during which the task was completed (docs/DESIGN.md §8). Such a step is followed by the completion's jump (the animat put
     /// back, the next configuration and light drawn), which depends on the
     /// configuration the state does not show: a skill that looks past the
     /// arrival learns of a short cut that exists in one configuration only.
-    /// `true` (absent): shared like any other step, as the option was first
-    /// built, so every document written before it runs as it did; `false`:
-    /// such experience is only the own of the skills that took it;
-    /// `"terminal"` (version 4): a completing step, or a run that ended on the
+    /// `true`: shared like any other step; `false`: such experience is only
+    /// the own of the skills that took it; `"terminal"` (the recommended
+    /// learner's): a completing step, or a run that ended on the
     /// completion, is shared with the skills whose feature holds on that
     /// arrival, which end there and never look past it.
     #[serde(skip_serializing_if = "AcrossCompletion::is_always")]
     pub share_across_completion: AcrossCompletion,
-    /// The factor on η_Q of a crystallised skill (version 5, docs/DESIGN.md
-    /// §8): skill f's Q updates (Eq. 12) use η_Q·(c + (1 − c)·s_f), s_f its
+    /// The factor on η_Q of a crystallised skill (docs/DESIGN.md §8): skill f's Q updates (Eq. 12) use η_Q·(c + (1 − c)·s_f), s_f its
     /// exploration scale, so a skill that stops exploring also settles its
     /// values (a constant η_Q keeps them chasing the last few returns, which
     /// vary with the configuration the state does not show), and one whose
-    /// exploration re-opens learns at η_Q again. 1 (absent): η_Q unchanged,
-    /// as before version 5. No effect without crystallisation.
+    /// exploration re-opens learns at η_Q again. 1: η_Q unchanged (the
+    /// paper's); the recommended learner's is 0.1. No effect without
+    /// crystallisation.
     #[serde(skip_serializing_if = "is_one")]
     pub eta_q_crystallised: f64,
-    /// Where a position skill's primitive choices start (version 7,
-    /// docs/DESIGN.md §8): Q^f(x, a) for every position skill f and primitive
+    /// Where a position skill's primitive choices start (docs/DESIGN.md §8): Q^f(x, a) for every position skill f and primitive
     /// a, while every other entry starts at `initial_q`. A position skill
     /// shares its primitive experience with the others (`share` `spatial` or
     /// `primitives`/`all`), so one step tried corrects such an entry for all
     /// of them, where an optimistic skill entry costs up to a whole skill run
     /// per chooser (measured in docs/MEASURED.md: more runs pass
     /// at 200 k steps, the first near-optimal policy on 8 × 8 comes later).
-    /// `None` (absent, JSON `null`): at `initial_q` like every other entry, as
-    /// before version 7.
+    /// `None` (JSON `null`): at `initial_q` like every other entry (the
+    /// paper's); the recommended learner's is `"zero"`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub initial_q_position_moves: Option<InitialQ>,
     /// The factor on the bottom-up term of a crystallised skill's choice
-    /// (version 8, docs/DESIGN.md §8): in skill f's choice (Eq. 8) w_B·B^u(x)
+    /// (docs/DESIGN.md §8): in skill f's choice (Eq. 8) w_B·B^u(x)
     /// is weighted by c + (1 − c)·s_f, s_f its exploration scale, so a skill
     /// that has settled chooses by its own values. B is learned only from
     /// runs that end by their own rule, and whether a run is cut off on its
     /// way depends on the configuration the state does not show, so B over-
-    /// rates a choice whose failing runs are cut off (measured in README
-    /// "Learning that scales"); Q, which every run updates, does not. 1
-    /// (absent): w_B unchanged, as before version 8. No effect without
+    /// rates a choice whose failing runs are cut off (measured in
+    /// docs/notebook/); Q, which every run updates, does not. 1: w_B
+    /// unchanged (the paper's); the recommended learner's is 0.25. No effect without
     /// crystallisation, nor at the top level, whose choice is B alone.
     #[serde(skip_serializing_if = "is_one")]
     pub bottom_up_weight_crystallised: f64,
@@ -279,71 +277,59 @@ impl Share {
     }
 }
 
-/// The named settings of the learner fields beyond the paper (initial_q,
-/// crystallise, share, share_across_completion, eta_q_crystallised,
-/// initial_q_position_moves, bottom_up_weight_crystallised): the paper's
-/// algorithm, the recommended defaults for larger worlds (version 8), and
-/// versions 7's, 6's, 5's, 4's, 3's and 2's.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Setting {
-    /// Q starts at 0, exploration never fades: the paper's algorithm.
-    PaperLiteral,
-    /// [`LearnerConfig::recommended`]: diameter start values but the
-    /// position skills' primitive choices at 0, crystallisation, shared
-    /// experience (returns, and steps for the position skills) that reaches
-    /// past a completion only the skills it ends, crystallised skills' η_Q
-    /// at a tenth, and crystallisation judged over 800 returns fading by
-    /// 0.85 ([`Crystallise::v6`]), and a crystallised skill's choice more by
-    /// its own values (w_B·B fading with its exploration to a quarter). The
-    /// defaults of a version-8 document.
-    Recommended,
-    /// [`LearnerConfig::recommended_v7`]: the same with w_B·B unchanged by
-    /// crystallisation. The defaults of a version-7 document.
-    RecommendedV7,
-    /// [`LearnerConfig::recommended_v6`]: the same with every Q, the position
-    /// skills' primitive choices too, at the diameter value. The defaults of
-    /// a version-6 document.
-    RecommendedV6,
-    /// [`LearnerConfig::recommended_v5`]: the same with version 2's
-    /// crystallisation rule (200 returns, fading by 0.7). The defaults of a
-    /// version-5 document.
-    RecommendedV5,
-    /// [`LearnerConfig::recommended_v4`]: the same with η_Q unchanged by
-    /// crystallisation. The defaults of a version-4 document.
-    RecommendedV4,
-    /// [`LearnerConfig::recommended_v3`]: the same, with completing
-    /// experience not shared at all. The defaults of a version-3 document.
-    RecommendedV3,
-    /// [`LearnerConfig::recommended_v2`]: diameter start values,
-    /// crystallisation, no sharing. The defaults of a version-2 document.
-    RecommendedV2,
+/// A named learner: a row of [`Setting::ALL`] — its name on the command
+/// line and in the page, one line on what it is, and the learner fields
+/// beyond the paper it sets ([`SettingFields`]). A new named setting is a new
+/// row; nothing else lists them.
+#[derive(Debug, Clone, Copy)]
+pub struct Setting {
+    name: &'static str,
+    about: &'static str,
+    learner: fn() -> LearnerConfig,
 }
 
+impl PartialEq for Setting {
+    fn eq(&self, other: &Setting) -> bool {
+        self.name == other.name
+    }
+}
+
+impl Eq for Setting {}
+
 impl Setting {
-    pub const ALL: [Setting; 8] = [
-        Setting::PaperLiteral,
-        Setting::Recommended,
-        Setting::RecommendedV7,
-        Setting::RecommendedV6,
-        Setting::RecommendedV5,
-        Setting::RecommendedV4,
-        Setting::RecommendedV3,
-        Setting::RecommendedV2,
-    ];
+    /// [`LearnerConfig::paper_literal`]: the paper's algorithm.
+    pub const PAPER_LITERAL: Setting = Setting {
+        name: "paper-literal",
+        about: "Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: \
+                the algorithm as the paper gives it (every version-1 experiment runs it).",
+        learner: LearnerConfig::paper_literal,
+    };
+    /// [`LearnerConfig::recommended`]: the defaults of a version-2 document.
+    pub const RECOMMENDED: Setting = Setting {
+        name: "recommended",
+        about: "Every Q starts at minus the discounted cost of crossing the world once (initial_q \"diameter\") \
+                but the position skills' moves at 0; a skill's exploration fades once its returns stop improving, \
+                and its learning rate (to a tenth) and the weight of B in its choice (to a quarter) with it \
+                (crystallisation); skills share experience, a step or run that completes the task only with the \
+                skills it ends: the defaults for worlds larger than the paper's (of a version-2 experiment).",
+        learner: LearnerConfig::recommended,
+    };
+    /// Every named setting, in the order the CLI, the page and the report list them.
+    pub const ALL: [Setting; 2] = [Setting::PAPER_LITERAL, Setting::RECOMMENDED];
 
     /// The whole learner of this setting (every other field at its default).
     pub fn learner(self) -> LearnerConfig {
-        match self {
-            Setting::PaperLiteral => LearnerConfig::paper_literal(),
-            Setting::Recommended => LearnerConfig::recommended(),
-            Setting::RecommendedV7 => LearnerConfig::recommended_v7(),
-            Setting::RecommendedV6 => LearnerConfig::recommended_v6(),
-            Setting::RecommendedV5 => LearnerConfig::recommended_v5(),
-            Setting::RecommendedV4 => LearnerConfig::recommended_v4(),
-            Setting::RecommendedV3 => LearnerConfig::recommended_v3(),
-            Setting::RecommendedV2 => LearnerConfig::recommended_v2(),
-        }
+        (self.learner)()
+    }
+
+    /// The name used on the command line, in the page and in reports.
+    pub fn name(self) -> &'static str {
+        self.name
+    }
+
+    /// One line on what this setting is (`--help`, the page's tooltip).
+    pub fn about(self) -> &'static str {
+        self.about
     }
 
     /// The fields this setting sets (what the page lists for it).
@@ -386,21 +372,14 @@ impl Setting {
 
     /// The setting called `name` ([`Setting::name`]), if any.
     pub fn from_name(name: &str) -> Option<Setting> {
-        Setting::ALL.into_iter().find(|s| s.name() == name)
+        Setting::ALL.into_iter().find(|s| s.name == name)
     }
+}
 
-    /// The name used on the command line and in the page.
-    pub fn name(self) -> &'static str {
-        match self {
-            Setting::PaperLiteral => "paper-literal",
-            Setting::Recommended => "recommended",
-            Setting::RecommendedV7 => "recommended-v7",
-            Setting::RecommendedV6 => "recommended-v6",
-            Setting::RecommendedV5 => "recommended-v5",
-            Setting::RecommendedV4 => "recommended-v4",
-            Setting::RecommendedV3 => "recommended-v3",
-            Setting::RecommendedV2 => "recommended-v2",
-        }
+/// Written as its name.
+impl Serialize for Setting {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name)
     }
 }
 
@@ -527,22 +506,14 @@ pub struct Crystallise {
     pub fade: f64,
 }
 
-/// Version 2's rule, the default of versions 2 to 5 (and of a field a
-/// version 2–5 document's `crystallise` object leaves out).
+/// The recommended rule (and, in a version-2 document, the value of a field
+/// its `crystallise` object leaves out): judged over 800 returns, fading by
+/// 0.85, so a skill crystallises after about 15,000 returns without
+/// improvement, by when its choices off the routes it found first have been
+/// tried (docs/notebook/).
 impl Default for Crystallise {
     fn default() -> Self {
-        Crystallise { window: 200, improve: 1.0, reopen: 4.0, fade: 0.7 }
-    }
-}
-
-impl Crystallise {
-    /// Version 6's rule: judged over 800 returns and fading by 0.85, so a
-    /// skill crystallises after about 15,000 returns without improvement
-    /// rather than 1,700 (version 2's), by when its choices off the routes it
-    /// found first have been tried (measured in README "Learning that
-    /// scales").
-    pub fn v6() -> Crystallise {
-        Crystallise { window: 800, fade: 0.85, ..Crystallise::default() }
+        Crystallise { window: 800, improve: 1.0, reopen: 4.0, fade: 0.85 }
     }
 }
 
@@ -582,68 +553,31 @@ impl LearnerConfig {
         LearnerConfig::default()
     }
 
-    /// The version-8 defaults: version 7's, with a crystallised skill's
-    /// w_B·B fading with its exploration to a quarter (measured in README
-    /// "Learning that scales": to nothing, some greedy policies on 8 × 8
-    /// loop).
+    /// The recommended learner, the defaults of a version-2 document
+    /// (docs/DESIGN.md §8; measured in docs/notebook/): Q starts at the
+    /// diameter bound but the position skills' primitive moves at 0;
+    /// crystallisation ([`Crystallise::default`]) that settles a crystallised
+    /// skill's η_Q to a tenth and its w_B·B to a quarter; shared experience
+    /// (returns, and steps for the position skills) that reaches past a
+    /// completion only the skills it ends.
     pub fn recommended() -> LearnerConfig {
-        LearnerConfig { bottom_up_weight_crystallised: 0.25, ..LearnerConfig::recommended_v7() }
-    }
-
-    /// The version-7 defaults: version 6's, with the position skills'
-    /// primitive choices starting at 0.
-    pub fn recommended_v7() -> LearnerConfig {
-        LearnerConfig { initial_q_position_moves: Some(InitialQ::Zero), ..LearnerConfig::recommended_v6() }
-    }
-
-    /// The version-6 defaults: version 5's, with crystallisation judged
-    /// later ([`Crystallise::v6`]).
-    pub fn recommended_v6() -> LearnerConfig {
-        LearnerConfig { crystallise: Some(Crystallise::v6()), ..LearnerConfig::recommended_v5() }
-    }
-
-    /// The version-5 defaults: version 4's, with a crystallised skill's η_Q
-    /// at a tenth.
-    pub fn recommended_v5() -> LearnerConfig {
-        LearnerConfig { eta_q_crystallised: 0.1, ..LearnerConfig::recommended_v4() }
-    }
-
-    /// The version-4 defaults: version 3's, with a completing step or run
-    /// shared with the skills it ends.
-    pub fn recommended_v4() -> LearnerConfig {
-        LearnerConfig { share_across_completion: AcrossCompletion::Terminal, ..LearnerConfig::recommended_v3() }
-    }
-
-    /// The version-3 defaults: version 2's plus shared experience (`spatial`)
-    /// that stops at a completion.
-    pub fn recommended_v3() -> LearnerConfig {
-        LearnerConfig {
-            share: Share::Spatial,
-            share_across_completion: AcrossCompletion::Never,
-            ..LearnerConfig::recommended_v2()
-        }
-    }
-
-    /// The version-2 defaults: the paper's learner with Q starting at the
-    /// diameter bound and crystallisation on.
-    pub fn recommended_v2() -> LearnerConfig {
         LearnerConfig {
             initial_q: InitialQ::Diameter,
+            initial_q_position_moves: Some(InitialQ::Zero),
             crystallise: Some(Crystallise::default()),
+            share: Share::Spatial,
+            share_across_completion: AcrossCompletion::Terminal,
+            eta_q_crystallised: 0.1,
+            bottom_up_weight_crystallised: 0.25,
             ..LearnerConfig::default()
         }
     }
 
-    /// The learner fields a document of `version` gets for those it leaves out.
+    /// The learner fields a document of `version` gets for those it leaves
+    /// out: the paper's for version 1, the recommended learner's for 2.
     pub fn defaults_for(version: u32) -> LearnerConfig {
         match version {
             0 | 1 => LearnerConfig::paper_literal(),
-            2 => LearnerConfig::recommended_v2(),
-            3 => LearnerConfig::recommended_v3(),
-            4 => LearnerConfig::recommended_v4(),
-            5 => LearnerConfig::recommended_v5(),
-            6 => LearnerConfig::recommended_v6(),
-            7 => LearnerConfig::recommended_v7(),
             _ => LearnerConfig::recommended(),
         }
     }

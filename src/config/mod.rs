@@ -13,33 +13,20 @@ use crate::error::{ConfigError, check_count, check_int, deserialize_at, from_jso
 use crate::rules::RuleSet;
 use crate::world::WorldConfig;
 
-/// The configuration format this build writes. It reads every version from
-/// 1: version 1 is the paper-literal learner without walls, exactly as it
-/// ran before version 2; version 2 adds `learner.initial_q`,
-/// `learner.crystallise`, `learner.share`, `learner.stratify`,
-/// `learner.share_across_completion` and `world.walls`, and a version-2
+/// The configuration format this build writes. It reads versions 1 and 2:
+/// version 1 is the paper-literal learner without walls, exactly as it ran
+/// when the format was first written; version 2 adds `world.walls` and the
+/// learner fields beyond the paper (`initial_q`, `initial_q_position_moves`,
+/// `crystallise`, `share`, `share_across_completion`, `stratify`,
+/// `eta_q_crystallised`, `bottom_up_weight_crystallised`), and a version-2
 /// document that leaves a learner field out gets
-/// [`LearnerConfig::recommended_v2`]'s value; version 3 has the same fields,
-/// and a version-3 document that leaves one out gets
-/// [`LearnerConfig::recommended_v3`]'s (shared experience on); version 4
-/// adds the value `"terminal"` of `learner.share_across_completion`, and
-/// a version-4 document that leaves a learner field out gets
-/// [`LearnerConfig::recommended_v4`]'s (completing experience shared with the
-/// skills it ends); version 5 adds `learner.eta_q_crystallised`, and a
-/// version-5 document that leaves a learner field out gets
-/// [`LearnerConfig::recommended_v5`]'s (crystallised skills settle their
-/// values); version 6 has the same fields, and a version-6 document that
-/// leaves one out gets [`LearnerConfig::recommended_v6`]'s (crystallisation
-/// judged later, [`Crystallise::v6`]), a field its `crystallise` object leaves
-/// out included; version 7 adds `learner.initial_q_position_moves`, and a
-/// version-7 document that leaves a learner field out gets
-/// [`LearnerConfig::recommended_v7`]'s (the position skills' primitive
-/// choices start at 0); version 8 adds
-/// `learner.bottom_up_weight_crystallised`, and a version-8 document that
-/// leaves a learner field out gets [`LearnerConfig::recommended`]'s (a
-/// crystallised skill's w_B·B fades to a quarter). Each version's defaults
-/// stay what they were, so every document replays as it did.
-pub const CONFIG_VERSION: u32 = 8;
+/// [`LearnerConfig::recommended`]'s value. The version changes only when a
+/// document a released build wrote would change meaning (docs/DESIGN.md,
+/// "Versions"); versions 3 to 8 were development formats, never released,
+/// and are refused by name.
+pub const CONFIG_VERSION: u32 = 2;
+/// The development formats before the first release, refused by name.
+const UNRELEASED_VERSIONS: std::ops::RangeInclusive<u64> = 3..=8;
 /// The oldest configuration version this build reads.
 pub const OLDEST_CONFIG_VERSION: u32 = 1;
 /// Longest phase accepted (steps).
@@ -86,14 +73,7 @@ impl Config {
 
     pub fn validate(&self) -> Result<(), ConfigError> {
         if !(OLDEST_CONFIG_VERSION..=CONFIG_VERSION).contains(&self.version) {
-            let newer = if self.version > CONFIG_VERSION { " (made by a newer playground)" } else { "" };
-            return Err(ConfigError::new(
-                "version",
-                format!(
-                    "this build reads versions {OLDEST_CONFIG_VERSION} to {CONFIG_VERSION}, got {}{newer}",
-                    self.version
-                ),
-            ));
+            return Err(ConfigError::new("version", version_refusal(u64::from(self.version))));
         }
         if let Some((needs, field, what)) = self.version_needs().find(|&(needs, ..)| self.version < needs) {
             return Err(ConfigError::new(
@@ -125,10 +105,9 @@ impl Config {
     /// Parses and validates a configuration document (a file, a link, the
     /// page's import) of any version this build reads. A document that
     /// leaves a learner field out gets its version's default
-    /// ([`LearnerConfig::defaults_for`]: the paper's for version 1,
-    /// [`LearnerConfig::recommended_v2`]'s for 2, and so on to
-    /// [`LearnerConfig::recommended`]'s for 8), and one that gives an object
-    /// (a `crystallise` rule) without every field gets the rest from its
+    /// ([`LearnerConfig::defaults_for`]: the paper's for version 1, the
+    /// recommended learner's for 2), and one that gives an object (a
+    /// `crystallise` rule) without every field gets the rest from its
     /// version's. Errors name the offending field.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
         let mut tree: serde_json::Value = from_json_at("", text, MAX_CONFIG_BYTES)?;
@@ -143,11 +122,16 @@ impl Config {
             }
             Some(v) => v.as_u64(),
         };
+        // Refused before the defaults are filled in: a version this build
+        // does not read has none.
+        if let Some(v) = version.filter(|v| !(u64::from(OLDEST_CONFIG_VERSION)..=u64::from(CONFIG_VERSION)).contains(v))
+        {
+            return Err(ConfigError::new("version", version_refusal(v)));
+        }
         if let Some(v) = version.filter(|&v| v >= 2)
             && let Some(doc) = tree.as_object_mut()
         {
             let learner = doc.entry("learner").or_insert_with(|| serde_json::json!({}));
-            // A version past this build's is refused by `validate` below.
             let defaults = LearnerConfig::defaults_for(u32::try_from(v).unwrap_or(u32::MAX));
             if let (Some(given), serde_json::Value::Object(defaults)) =
                 (learner.as_object_mut(), serde_json::to_value(defaults).expect("serialises"))
@@ -155,8 +139,7 @@ impl Config {
                 for (k, v) in defaults {
                     match (given.get_mut(&k), v) {
                         // A partial object (a crystallisation rule): the rest
-                        // from this version's (for versions 2–5 the same as
-                        // serde's default).
+                        // from this version's.
                         (Some(serde_json::Value::Object(given)), serde_json::Value::Object(default)) => {
                             for (f, d) in default {
                                 given.entry(f).or_insert(d);
@@ -176,9 +159,8 @@ impl Config {
     }
 
     /// The configuration as a document [`Config::from_json`] reads back to
-    /// the same value: a version-2 or 3 document lists every learner field
-    /// whose absence would mean its version's default instead, even at the
-    /// paper's value.
+    /// the same value: a version-2 document lists every learner field whose
+    /// absence would mean the recommended value instead, even at the paper's.
     pub fn to_document(&self) -> serde_json::Value {
         if self.version >= 2 {
             self.full_tree()
@@ -213,63 +195,45 @@ impl Config {
         Config { version: self.version.max(2), ..self.clone() }
     }
 
-    /// The first field set to something version 1 cannot hold (a start
-    /// value other than zero, crystallisation, walls), if any.
+    /// The first field set to something version 1 cannot hold (walls, or a
+    /// learner field beyond the paper off the paper's value), if any.
     pub fn version_2_field(&self) -> Option<&'static str> {
+        let l = &self.learner;
         [
-            ("learner.initial_q", self.learner.initial_q != InitialQ::Zero),
-            ("learner.crystallise", self.learner.crystallise.is_some()),
+            ("learner.initial_q", l.initial_q != InitialQ::Zero),
+            ("learner.crystallise", l.crystallise.is_some()),
             ("world.walls", !self.world.walls.is_empty()),
-            ("learner.share", self.learner.share != Share::Off),
-            ("learner.stratify", self.learner.stratify.is_some()),
-            ("learner.share_across_completion", self.learner.share_across_completion != AcrossCompletion::Always),
+            ("learner.share", l.share != Share::Off),
+            ("learner.stratify", l.stratify.is_some()),
+            ("learner.share_across_completion", l.share_across_completion != AcrossCompletion::Always),
+            ("learner.eta_q_crystallised", l.eta_q_crystallised != 1.0),
+            ("learner.initial_q_position_moves", l.initial_q_position_moves.is_some()),
+            ("learner.bottom_up_weight_crystallised", l.bottom_up_weight_crystallised != 1.0),
         ]
         .into_iter()
         .find_map(|(field, set)| set.then_some(field))
     }
 
-    /// This configuration, upgraded to the oldest version that can hold it
-    /// if its own cannot (the page's live edits and the CLI's `--setting`: a
-    /// version-1 experiment that gains walls or a version-2 learner field
-    /// becomes version 2, one that shares completions with the skills they
-    /// end version 4, instead of invalid). Lossless: a version means what
-    /// it did in every later one.
+    /// This configuration, upgraded to version 2 if version 1 cannot hold
+    /// it (the page's live edits and the CLI's `--setting`: a version-1
+    /// experiment that gains walls or a learner field beyond the paper
+    /// becomes version 2, instead of invalid). Lossless: every version-1
+    /// field means the same in version 2.
     pub fn upgraded_if_needed(self) -> Config {
         let needs = self.version_needs().map(|(needs, ..)| needs).max().unwrap_or(1);
         Config { version: self.version.max(needs), ..self }
     }
 
-    /// What this configuration asks of its version, oldest first: `(version,
-    /// field, what needs it)` for each set field an older version cannot hold
-    /// — the one source for [`Config::validate`]'s refusal and
+    /// What this configuration asks of its version: `(version, field, what
+    /// needs it)` for a set field an older version cannot hold — the one
+    /// source for [`Config::validate`]'s refusal and
     /// [`Config::upgraded_if_needed`].
     fn version_needs(&self) -> impl Iterator<Item = (u32, &'static str, &'static str)> {
-        let v2 = self.version_2_field().map(|field| (2, field, "needs"));
-        let v4 = (self.learner.share_across_completion == AcrossCompletion::Terminal).then_some((
-            4,
-            "learner.share_across_completion",
-            "\"terminal\" needs",
-        ));
-        let v5 = (self.learner.eta_q_crystallised != 1.0).then_some((
-            5,
-            "learner.eta_q_crystallised",
-            "a value other than 1 needs",
-        ));
-        let v7 = self.learner.initial_q_position_moves.is_some().then_some((
-            7,
-            "learner.initial_q_position_moves",
-            "a value other than null needs",
-        ));
-        let v8 = (self.learner.bottom_up_weight_crystallised != 1.0).then_some((
-            8,
-            "learner.bottom_up_weight_crystallised",
-            "a value other than 1 needs",
-        ));
-        v2.into_iter().chain(v4).chain(v5).chain(v7).chain(v8)
+        self.version_2_field().map(|field| (2, field, "needs")).into_iter()
     }
 
     /// The same experiment with `setting`'s learner fields
-    /// ([`Setting::apply`]), upgraded if they need a later version.
+    /// ([`Setting::apply`]), upgraded if they need version 2.
     pub fn under(self, setting: Setting) -> Config {
         Config { learner: setting.apply(&self.learner), ..self }.upgraded_if_needed()
     }
@@ -328,6 +292,22 @@ fn paper_values() -> [(&'static str, serde_json::Value); 8] {
         ("initial_q_position_moves", serde_json::Value::Null),
         ("bottom_up_weight_crystallised", serde_json::json!(1.0)),
     ]
+}
+
+/// Why `version` is not one this build reads, for the `version` field's error.
+fn version_refusal(version: u64) -> String {
+    let reads = format!("this build reads versions {OLDEST_CONFIG_VERSION} and {CONFIG_VERSION}, got {version}");
+    if UNRELEASED_VERSIONS.contains(&version) {
+        format!(
+            "{reads}: version {version} was a development format, never released; \
+             change it to 2 to read the document with the recommended learner's value for any learner field it \
+             leaves out"
+        )
+    } else if version > CONFIG_VERSION.into() {
+        format!("{reads} (made by a newer playground)")
+    } else {
+        reads
+    }
 }
 
 /// A rule conditioned on a wall's position could never fire.

@@ -6,7 +6,6 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::claims;
 use super::runs::{Eq16Record, RewardCurve};
 use crate::choices::Choice;
 use crate::shapes::{self, PaperShape};
@@ -112,7 +111,7 @@ pub fn shape_counts(eq16: &[Eq16Record]) -> Vec<(String, Vec<ShapeCount>)> {
 
 /// The signature of a run's four traces: their depth-2 sequences.
 fn signature(s: &RunSummary) -> Vec<String> {
-    s.traces.iter().flatten().map(claims::second_level_text).collect()
+    s.traces.iter().flatten().map(shapes::second_level_text).collect()
 }
 
 /// The index in `eq16` of a typical seed: one whose four traces together are

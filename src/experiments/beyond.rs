@@ -141,7 +141,7 @@ pub struct Target {
 
 impl Target {
     pub fn new(world: World) -> Result<Target, ConfigError> {
-        let config = world.config(Setting::PaperLiteral, 1);
+        let config = world.config(Setting::PAPER_LITERAL, 1);
         let rules = &config.phases.last().expect("a configuration has a phase").rules;
         Ok(Target { world, optimum: optimum::optimal_reward_per_step(&config.world, rules)? })
     }
@@ -292,6 +292,6 @@ pub fn rows(outcomes: &[SeedOutcome], schedule: Schedule) -> Vec<Row> {
 /// steps and of the training seconds to threshold.
 pub fn speedup(rows: &[Row], world: World) -> Option<(f64, f64)> {
     let get = |s: Setting| rows.iter().find(|r| r.world == world && r.setting == s);
-    let (p, r) = (get(Setting::PaperLiteral)?, get(Setting::Recommended)?);
+    let (p, r) = (get(Setting::PAPER_LITERAL)?, get(Setting::RECOMMENDED)?);
     Some((p.steps[1] / r.steps[1], p.seconds[1] / r.seconds[1]))
 }

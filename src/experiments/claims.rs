@@ -11,87 +11,19 @@ use serde::Serialize;
 use super::aggregate::spread_text;
 use super::runs::{Eq16Record, FlatRecord, Results, RoutesRecord, ScratchRecord, TransferRecord};
 use crate::choices::{self, Choice, PRIMITIVES};
+use crate::config::Setting;
 use crate::history::Point;
+use crate::shapes::{TRACES_PER_SEED, exact_count, functional_count, optimal_steps};
 use crate::sim::Simulation;
 use crate::stats::Stats;
-use crate::summary::{RunSummary, TraceSummary};
+use crate::summary::RunSummary;
 use crate::world::Light;
 
 // ---------------------------------------------------------------------------
-// The paper's choice numbers.
+// The paper's choice numbers, and reading one run: trace shapes (Tables 1–4,
+// in crate::shapes), mastery (Figs. 5–6), routes (Fig. 9).
 
-pub const NO_LIGHT: Choice = 5;
-pub use crate::choices::{FIND_BLUE, FIND_GREEN};
-pub const POSITION_0: Choice = 11;
-pub const POSITION_4: Choice = 15;
-pub const POSITION_9: Choice = 20;
-pub const POSITION_14: Choice = 25;
-
-// ---------------------------------------------------------------------------
-// Reading one run: trace shapes (Tables 1–4), mastery (Figs. 5–6), routes (Fig. 9).
-
-/// How a trace of Q9/Q10 from cell 10 compares with Tables 1–4.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub struct Shape {
-    /// Searched optimally through sub-skills: 2 primitive steps when the
-    /// target is at cell 0, 8 when it is at 14 (0 first, then 14), reaching
-    /// the feature, with call depth ≥ 3.
-    pub functional: bool,
-    /// Functional, and the depth-2 commands are exactly the paper's: Q11
-    /// when the target is at 0, Q11 then Q25 when it is at 14.
-    pub exact: bool,
-}
-
-/// Whether the trace's target panel is at cell 0 (Q10 in World1, Q9 in World2).
-pub fn target_at_zero(t: &TraceSummary) -> bool {
-    matches!((t.top, t.world.as_str()), (FIND_GREEN, "World1") | (FIND_BLUE, "World2"))
-}
-
-/// The primitive steps an optimal search takes from cell 10: 2 to a target
-/// at cell 0, 8 to one at 14 (through 0 first).
-fn optimal_steps(t: &TraceSummary) -> u32 {
-    if target_at_zero(t) { 2 } else { 8 }
-}
-
-/// The shape of one trace (Tables 1–4).
-pub fn shape(t: &TraceSummary) -> Shape {
-    let near = target_at_zero(t);
-    let depth = t.commands.iter().map(|c| c.depth).max().unwrap_or(0);
-    let functional = t.reached && t.steps == optimal_steps(t) && depth >= 3;
-    let second: Vec<Choice> = t.commands.iter().filter(|c| c.depth == 2).map(|c| c.choice).collect();
-    let paper: &[Choice] = if near { &[POSITION_0] } else { &[POSITION_0, POSITION_14] };
-    Shape { functional, exact: functional && second == paper }
-}
-
-/// The depth-2 sequence of a trace as text, e.g. "Q11 Q25", for counting
-/// which equivalent hierarchies occur.
-pub fn second_level_text(t: &TraceSummary) -> String {
-    let v: Vec<String> = t.commands.iter().filter(|c| c.depth == 2).map(|c| format!("Q{}", c.choice)).collect();
-    v.join(" ")
-}
-
-/// The four traces of a run (Q9/Q10 × World1/World2), scored.
-pub fn shapes(s: &RunSummary) -> Vec<(String, Shape)> {
-    s.traces
-        .iter()
-        .flatten()
-        .filter(|t| (t.top == FIND_BLUE || t.top == FIND_GREEN) && (t.world == "World1" || t.world == "World2"))
-        .map(|t| (format!("Q{} {}", t.top, t.world), shape(t)))
-        .collect()
-}
-
-/// The traces [`shapes`] scores per seed: the trace checks count out of this.
-pub const TRACES_PER_SEED: usize = 4;
-
-/// How many of the four traces have the functional shape.
-pub fn functional_count(s: &RunSummary) -> usize {
-    shapes(s).iter().filter(|(_, sh)| sh.functional).count()
-}
-
-/// How many of the four traces are exactly the paper's tables.
-pub fn exact_count(s: &RunSummary) -> usize {
-    shapes(s).iter().filter(|(_, sh)| sh.exact).count()
-}
+pub use crate::choices::{FIND_BLUE, FIND_GREEN, NO_LIGHT, POSITION_0, POSITION_4, POSITION_9, POSITION_14};
 
 /// When a choice was mastered, from its performance curve (Figs. 5–6): the
 /// first step from which the mean performance over the next `WINDOW` buckets
@@ -296,13 +228,18 @@ pub struct Claim {
     pub pass: Check,
     /// What is measured besides the pass count, as the report prints it.
     pub measured: fn(&Results) -> String,
+    /// Why this is a claim about the paper's algorithm alone, if it is:
+    /// under another learner setting its row is printed with this reason,
+    /// not asserted ([`ClaimRow::not_asserted`]).
+    pub paper_only: Option<&'static str>,
 }
 
 impl Claim {
-    /// This claim as measured in `r`.
-    pub fn row(&self, r: &Results) -> ClaimRow {
+    /// This claim as measured in `r`, trained under `setting`.
+    pub fn row(&self, r: &Results, setting: Setting) -> ClaimRow {
         let (passed, total) = self.pass.count(r);
         ClaimRow {
+            not_asserted: self.paper_only.filter(|_| setting != Setting::PAPER_LITERAL),
             claim: self.number,
             check: self.check.into(),
             paper: self.paper.into(),
@@ -326,6 +263,7 @@ pub const PRIMITIVES_MINUS_ONE: Claim = Claim {
             r.eq16.iter().flat_map(|x| (0..PRIMITIVES).filter_map(|u| x.summary.choices[u].mean_performance)).collect();
         format!("mean performance of Q0–Q4: {}", spread_text(&means, 3))
     },
+    paper_only: None,
 };
 
 /// Claim 2.
@@ -361,6 +299,11 @@ pub const SPATIAL_FIRST: Claim = Claim {
         }
         text
     },
+    paper_only: Some(
+        "a claim about the paper's slow, optimistic learner: under a faster one the position skills reach \
+         their final level inside the first window (1/32 of the run: 32,768 steps at the report's length), \
+         so they have no mastery step to order",
+    ),
 };
 
 /// "functional traces per seed: … of 4", the measure beside both functional checks.
@@ -377,6 +320,7 @@ pub const FUNCTIONAL_TRACES: Claim = Claim {
     need: Need { num: 8, den: 10 },
     pass: Check::Traces(|x| functional_count(&x.summary)),
     measured: functional_per_seed,
+    paper_only: None,
 };
 
 /// Claim 3, per seed.
@@ -387,6 +331,7 @@ pub const ALL_FOUR_FUNCTIONAL: Claim = Claim {
     need: Need { num: 1, den: 2 },
     pass: Check::Eq16(|x| functional_count(&x.summary) == TRACES_PER_SEED),
     measured: functional_per_seed,
+    paper_only: None,
 };
 
 /// Claim 3, the paper's own sub-skills.
@@ -400,6 +345,7 @@ pub const EXACT_TRACES: Claim = Claim {
         let e: Vec<f64> = r.eq16.iter().map(|x| exact_count(&x.summary) as f64).collect();
         format!("exact traces per seed: {} of 4", spread_text(&e, 2))
     },
+    paper_only: None,
 };
 
 /// Claim 4.
@@ -424,6 +370,7 @@ pub const BOTTOM_UP_PEAKS: Claim = Claim {
             spread_text(&b(false, FIND_GREEN), 2)
         )
     },
+    paper_only: None,
 };
 
 /// Claim 5.
@@ -438,6 +385,7 @@ pub const NO_LIGHT_NEVER_ACHIEVED: Claim = Claim {
         let achieved: u64 = r.eq16.iter().map(|x| x.summary.choices[NO_LIGHT].successes).sum();
         format!("Q5 invocations per seed {}; achieved {achieved} times in all", spread_text(&q5, 0))
     },
+    paper_only: None,
 };
 
 /// Claim 6, nested half.
@@ -456,6 +404,7 @@ pub const NEAR_OPTIMUM: Claim = Claim {
             optimum.map_or_else(|| "unknown".into(), |o| format!("{o:.3}"))
         )
     },
+    paper_only: None,
 };
 
 /// Claim 6, flat half.
@@ -469,6 +418,7 @@ pub const FLAT_FAILS: Claim = Claim {
         let flat: Vec<f64> = r.flat.iter().map(|x| x.summary.greedy_reward_per_step).collect();
         format!("flat greedy reward per step {}", spread_text(&flat, 3))
     },
+    paper_only: None,
 };
 
 /// Claim 7: "some seeds", so at least one.
@@ -482,6 +432,7 @@ pub const ROUTES_ON_9: Claim = Claim {
         let on_9 = r.routes.iter().filter(|x| x.built_on_9).count();
         format!("seeds built on Q20: {on_9} of {}", r.routes.len())
     },
+    paper_only: None,
 };
 
 /// Claim 8, first half.
@@ -496,6 +447,7 @@ pub const TRANSFER_FASTER: Claim = Claim {
         let sw: Vec<f64> = r.scratch.iter().map(|x| x.window_reward).collect();
         format!("reward per step in that window: transfer {}, scratch {}", spread_text(&tw, 3), spread_text(&sw, 3))
     },
+    paper_only: None,
 };
 
 /// Claim 8, second half.
@@ -509,6 +461,7 @@ pub const KEEPS_FIND_BLUE: Claim = Claim {
         let kept = r.transfer.iter().filter(|x| x.keeps_find_blue).count();
         format!("seeds keeping Q9: {kept} of {}", r.transfer.len())
     },
+    paper_only: None,
 };
 
 /// Every claim of docs/DESIGN.md §4, in the report's order.
@@ -539,6 +492,9 @@ pub struct ClaimRow {
     pub passed: usize,
     pub total: usize,
     pub needed: usize,
+    /// Why the row is printed, not asserted: a claim about the paper's
+    /// algorithm ([`Claim::paper_only`]) measured under another setting.
+    pub not_asserted: Option<&'static str>,
 }
 
 impl ClaimRow {
@@ -547,10 +503,10 @@ impl ClaimRow {
     }
 }
 
-/// Every claim of [`CLAIMS`] as measured in `r`. Claim 7 is listed whatever
-/// it measures; nothing here is tuned to pass.
-pub fn rows(r: &Results) -> Vec<ClaimRow> {
-    CLAIMS.iter().map(|c| c.row(r)).collect()
+/// Every claim of [`CLAIMS`] as measured in `r`, trained under `setting`.
+/// Claim 7 is listed whatever it measures; nothing here is tuned to pass.
+pub fn rows(r: &Results, setting: Setting) -> Vec<ClaimRow> {
+    CLAIMS.iter().map(|c| c.row(r, setting)).collect()
 }
 
 #[cfg(test)]

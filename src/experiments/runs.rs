@@ -331,7 +331,7 @@ impl Results {
         let mut records = Vec::new();
         for e in Experiment::ALL {
             for &s in seeds {
-                records.push(e.run(s, scale, Setting::PaperLiteral)?);
+                records.push(e.run(s, scale, Setting::PAPER_LITERAL)?);
             }
         }
         Ok(Results::collect(records))
@@ -344,7 +344,7 @@ mod tests {
 
     #[test]
     fn chunked_runs_cover_every_step_once() {
-        let c = Experiment::Eq16.config(1, 0.001, Setting::PaperLiteral);
+        let c = Experiment::Eq16.config(1, 0.001, Setting::PAPER_LITERAL);
         let mut sim = Simulation::new(&c).unwrap();
         let mut curve = Vec::new();
         run_recording(&mut sim, 1_005, 100, &mut curve);
@@ -355,12 +355,12 @@ mod tests {
 
     #[test]
     fn the_window_alone_measures_what_the_whole_phase_does() {
-        let c = Experiment::Transfer.config(3, 0.01, Setting::PaperLiteral);
+        let c = Experiment::Transfer.config(3, 0.01, Setting::PAPER_LITERAL);
         let (w, p) = (run_transfer(&c, Eq18Span::Window).unwrap(), run_transfer(&c, Eq18Span::Phase).unwrap());
         assert_eq!((w.window_reward, w.keeps_find_blue), (p.window_reward, p.keeps_find_blue));
         assert_eq!(w.reward[..], p.reward[..w.reward.len()]);
         assert!(w.reward.len() < p.reward.len());
-        let c = Experiment::Scratch.config(3, 0.01, Setting::PaperLiteral);
+        let c = Experiment::Scratch.config(3, 0.01, Setting::PAPER_LITERAL);
         let (w, p) = (run_scratch(&c, Eq18Span::Window).unwrap(), run_scratch(&c, Eq18Span::Phase).unwrap());
         assert_eq!(w.window_reward, p.window_reward);
     }

@@ -1,13 +1,12 @@
-// The learner's setting (issue 9 item 1, issue 10): the panel says which
-// setting runs — paper-literal (the paper's algorithm), recommended (for
-// larger worlds), recommended-v7, recommended-v6, recommended-v5, recommended-v4, recommended-v3 and recommended-v2
-// (versions 7's to 2's defaults) or custom — and switching it, initial_q, the position skills' start or crystallisation
-// (its settling of η_Q and of w_B included) edits the learner live, the share link following; a version-1 link switched
-// to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 or recommended-v6 version 5
-// (version 6's later crystallisation needs no new field), to recommended-v7 version 7 and to recommended version 8,
-// without an error; a grid larger than the paper's warns under paper-literal; and the
-// crystallised skills the engine reports after training rooms are the ones
-// the panel lists (and the structure graph marks).
+// The learner's setting (issue 9 item 1, issue 10, issue 26): the panel says
+// which setting runs — paper-literal (the paper's algorithm), recommended
+// (for larger worlds: a version-2 experiment's defaults) or custom — and
+// switching it, initial_q, the position skills' start or crystallisation (its
+// settling of η_Q and of w_B included) edits the learner live, the share link
+// following; a version-1 link switched to recommended becomes version 2,
+// without an error; a grid larger than the paper's warns under paper-literal;
+// and the crystallised skills the engine reports after training rooms are the
+// ones the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS, linked } from './helpers.mjs';
@@ -49,24 +48,19 @@ async function enter(page, sel, value) {
 test('the setting selector switches paper-literal ↔ recommended live and the link follows', async () => {
   const { page, errors } = await open(env.browser, env.base);
   const all = await settings(page);
-  const [paper, recommended, v7, v6, v5, v4, v3, v2] = all;
-  assert.deepEqual(all.map((s) => s.name), ['paper-literal', 'recommended', 'recommended-v7', 'recommended-v6', 'recommended-v5', 'recommended-v4', 'recommended-v3', 'recommended-v2']);
-  assert.deepEqual(all.map((s) => s.share), ['off', 'spatial', 'spatial', 'spatial', 'spatial', 'spatial', 'spatial', 'off']);
-  assert.deepEqual(all.map((s) => s.share_across_completion), [true, 'terminal', 'terminal', 'terminal', 'terminal', 'terminal', false, true]);
-  assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1, 0.1, 0.1, 0.1, 1, 1, 1]);
-  assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero', 'zero', null, null, null, null, null]);
-  assert.deepEqual(all.map((s) => s.bottom_up_weight_crystallised), [1, 0.25, 1, 1, 1, 1, 1, 1]);
-  assert.deepEqual([recommended, v7, v6, v5, v4].map((s) => [s.crystallise.window, s.crystallise.fade]), [[800, 0.85], [800, 0.85], [800, 0.85], [200, 0.7], [200, 0.7]]);
-  assert.match(await page.locator('#learner-setting option[value="recommended-v7"]').textContent(), /recommended-v7 \(version 7's defaults\)/);
-  assert.match(await page.locator('#learner-setting option[value="recommended-v6"]').textContent(), /recommended-v6 \(version 6's defaults\)/);
-  assert.match(await page.locator('#learner-setting option[value="recommended-v5"]').textContent(), /recommended-v5 \(version 5's defaults\)/);
-  assert.match(await page.locator('#learner-setting option[value="recommended-v4"]').textContent(), /recommended-v4 \(version 4's defaults\)/);
-  assert.match(await page.locator('#learner-setting option[value="recommended-v3"]').textContent(), /recommended-v3 \(version 3's defaults\)/);
-  assert.match(await page.locator('#learner-setting option[value="recommended-v2"]').textContent(), /recommended-v2 \(version 2's defaults\)/);
+  const [, recommended] = all;
+  assert.deepEqual(all.map((s) => s.name), ['paper-literal', 'recommended']);
+  assert.deepEqual(all.map((s) => s.share), ['off', 'spatial']);
+  assert.deepEqual(all.map((s) => s.share_across_completion), [true, 'terminal']);
+  assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1]);
+  assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero']);
+  assert.deepEqual(all.map((s) => s.bottom_up_weight_crystallised), [1, 0.25]);
+  assert.deepEqual([recommended.crystallise.window, recommended.crystallise.fade], [800, 0.85]);
+  assert.equal(await page.locator('#learner-setting option').count(), 3, 'the two settings and custom');
   assert.equal(await page.locator('#learner-setting').inputValue(), 'paper-literal');
   assert.match(await page.locator('#learner-setting option[value="paper-literal"]').textContent(), /paper-literal \(the paper's algorithm\)/);
   assert.match(await page.locator('#learner-setting option[value="recommended"]').textContent(), /recommended \(for larger worlds\)/);
-  assert.match(await text(page, '#learner-setting-now'), /^Running: paper-literal\./);
+  assert.match(await text(page, '#learner-setting-now'), /^Running: paper-literal\. Every Q starts at 0, .*configuration version 2\)\.$/);
   assert.equal(await page.locator('#learner-scale-hint').isVisible(), false, 'the paper\'s own grid: no hint');
   await runSteps(page, 2000);
 
@@ -79,7 +73,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.equal(await page.locator('#learner-share').inputValue(), 'spatial');
   assert.equal(await page.locator('#learner-share-across-completion').inputValue(), 'terminal');
   assert.equal(await running(page), 'recommended');
-  assert.match(await text(page, '#learner-setting-now'), /^Running: recommended\./);
+  assert.ok((await text(page, '#learner-setting-now')).startsWith(`Running: recommended. ${recommended.about} (configuration version 2)`), 'the engine\'s line on it');
   assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');
   assert.equal(await page.locator('#learner-initial_q_position_moves').inputValue(), 'zero');
   assert.equal(l.initial_q_position_moves, 'zero');
@@ -93,12 +87,12 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}, the position skills' moves at 0\\.00\\.`));
   assert.equal(await steps(page), 2000, 'live: the learner is kept');
 
-  // The position skills' start: "as initial Q" is null (version 6's), a
+  // The position skills' start: "as initial Q" is null (the paper's), a
   // number is live and shown, a bad one refused naming the field.
   await page.selectOption('#learner-initial_q_position_moves', 'same');
   await page.waitForFunction(() => window.playground.experiment.config.learner.initial_q_position_moves === null);
   assert.equal((await linked(page)).learner.initial_q_position_moves, null);
-  assert.equal(await running(page), 'custom', 'version 6\'s start with version 8\'s w_B: no named setting');
+  assert.equal(await running(page), 'custom', 'the paper\'s start with the recommended rest: no named setting');
   assert.match(await text(page, '#learner-initial_q-start'), new RegExp(`every Q starts at ${q.toFixed(2).replace('-', '−')}\\.$`));
   await page.selectOption('#learner-initial_q_position_moves', 'number');
   await page.waitForFunction(() => typeof window.playground.experiment.config.learner.initial_q_position_moves === 'number');
@@ -116,10 +110,11 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.selectOption('#learner-setting', 'recommended');
   await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
 
-  // w_B of a crystallised skill: 1 is version 7's; a value out of [0, 1] is
-  // refused naming the field.
+  // w_B of a crystallised skill: 1 (the paper's) is live and off every
+  // named setting; a value out of [0, 1] is refused naming the field.
   await enter(page, '#learner-bottom_up_weight_crystallised', 1);
-  await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended-v7');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.bottom_up_weight_crystallised === 1);
+  assert.equal(await running(page), 'custom');
   assert.equal((await linked(page)).learner.bottom_up_weight_crystallised, 1);
   await enter(page, '#learner-bottom_up_weight_crystallised', -0.5);
   await page.waitForSelector('#message.error');
@@ -179,7 +174,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.context().close();
 });
 
-test('a version-1 link switched to recommended-v2 becomes version 2, to recommended-v4 version 4, to recommended-v5 and recommended-v6 version 5, to recommended-v7 version 7, to recommended version 8, without an error', async () => {
+test('a version-1 link switched to recommended becomes version 2 without an error, and back to paper-literal stays version 2', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
   await p0.context().close();
@@ -189,19 +184,13 @@ test('a version-1 link switched to recommended-v2 becomes version 2, to recommen
   assert.equal(await running(page), 'paper-literal', 'a version-1 experiment runs the paper\'s algorithm');
   assert.match(await text(page, '#learner-setting-now'), /configuration version 1\)/);
   await runSteps(page, 1000);
-  const c = await switchTo(page, 'recommended-v2', 2);
+  const c = await switchTo(page, 'recommended', 2);
+  const recommended = (await settings(page)).find((s) => s.name === 'recommended');
   assert.equal(c.learner.initial_q, 'diameter');
-  assert.deepEqual(c.learner.crystallise, (await settings(page)).find((s) => s.name === 'recommended-v2').crystallise, "version 2's rule");
-  // Version 4's defaults share a completion with the skills it ends: a value version 4 introduced.
-  assert.equal((await switchTo(page, 'recommended-v4', 4)).learner.share_across_completion, 'terminal');
-  // Version 5's settle a crystallised skill's η_Q: a field version 5 introduced.
-  assert.equal((await switchTo(page, 'recommended-v5', 5)).learner.eta_q_crystallised, 0.1);
-  // Version 6's judge crystallisation later: a rule version 5 can hold, so it stays version 5.
-  assert.equal((await switchTo(page, 'recommended-v6', 5)).learner.crystallise.window, 800);
-  // Version 7's start the position skills' moves at 0: a field version 7 introduced.
-  assert.equal((await switchTo(page, 'recommended-v7', 7)).learner.initial_q_position_moves, 'zero');
-  // Version 8's fade a crystallised skill's w_B: a field version 8 introduced.
-  assert.equal((await switchTo(page, 'recommended', 8)).learner.bottom_up_weight_crystallised, 0.25);
+  assert.deepEqual(c.learner.crystallise, recommended.crystallise);
+  assert.deepEqual([c.learner.share, c.learner.share_across_completion, c.learner.eta_q_crystallised, c.learner.initial_q_position_moves, c.learner.bottom_up_weight_crystallised], ['spatial', 'terminal', 0.1, 'zero', 0.25]);
+  // Back to the paper's fields: a version-2 experiment stays version 2.
+  assert.equal((await switchTo(page, 'paper-literal', 2)).learner.share, 'off');
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
   await page.context().close();
@@ -240,7 +229,7 @@ const crystalState = (page) => page.evaluate(() => {
 test('the crystallised skills and the log after training rooms are the engine\'s', async () => {
   const { page, errors } = await open(env.browser, env.base);
   await loadPreset(page, 'rooms');
-  // The preset's rule (version 8's: windows of 800 returns, fading by 0.85)
+  // The preset's rule (the recommended one: windows of 800 returns, fading by 0.85)
   // crystallises few skills, if any, in 100 k steps: they show the engine's
   // state, whatever it is.
   await runSteps(page, 100_000);

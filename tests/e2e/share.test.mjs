@@ -1,8 +1,8 @@
 // The learner panel's shared-experience select, its "a completion is shared"
 // select and the stratification checkbox (docs/DESIGN.md §8): each edits
 // the running learner live, the share link following; back at their
-// paper values, a version-8 link names share and share_across_completion
-// (left out they would mean version 8's defaults) and leaves stratification out.
+// paper values, a version-2 link names share and share_across_completion
+// (left out they would mean the recommended learner's) and leaves stratification out.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, linked } from './helpers.mjs';
@@ -26,8 +26,8 @@ test('shared experience and stratification are set live and travel in the link',
   // only means something while sharing is on; each value travels in the link.
   assert.equal(await page.locator('#learner-share-across-completion').inputValue(), 'true');
   assert.equal(await page.locator('#learner-share-across-completion').isEnabled(), true);
-  // A version-8 link names it (left out, it would mean version 8's default, "terminal").
-  assert.equal((await linked(page)).version, 8);
+  // A version-2 link names it (left out, it would mean the recommended "terminal").
+  assert.equal((await linked(page)).version, 2);
   assert.equal((await linked(page)).learner.share_across_completion, true);
   for (const [option, value] of [['false', false], ['terminal', 'terminal']]) {
     await page.selectOption('#learner-share-across-completion', option);
@@ -48,7 +48,7 @@ test('shared experience and stratification are set live and travel in the link',
   await page.selectOption('#learner-share', 'off');
   await page.waitForFunction(() => (window.playground.experiment.config.learner.share ?? 'off') === 'off');
   const l = (await linked(page)).learner;
-  // Off: named in a version-8 link (left out, sharing would be on), stratification left out.
+  // Off: named in a version-2 link (left out, sharing would be on), stratification left out.
   assert.equal(l.share, 'off', JSON.stringify(l));
   assert.equal('stratify' in l, false, `stratification off: left out of the link, got ${JSON.stringify(l)}`);
   assert.equal((await learner(page)).stratify ?? null, null);

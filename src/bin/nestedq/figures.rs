@@ -27,6 +27,9 @@ const TEAL: RGBColor = RGBColor(23, 190, 207);
 const PINK: RGBColor = RGBColor(227, 119, 194);
 const BROWN: RGBColor = RGBColor(140, 86, 75);
 const OLIVE: RGBColor = RGBColor(188, 189, 34);
+/// One colour per row of `Setting::ALL`, in its order, and its name for captions.
+const SETTING_COLOURS: [RGBColor; 8] = [ORANGE, BLUE, GREEN, PURPLE, TEAL, PINK, BROWN, OLIVE];
+const SETTING_COLOUR_NAMES: [&str; 8] = ["orange", "blue", "green", "purple", "teal", "pink", "brown", "olive"];
 const FONT: &str = "sans-serif";
 
 type Res<T> = Result<T, String>;
@@ -515,7 +518,7 @@ fn transfer(dir: &Path, r: &Results) -> Res<Figure> {
 
 /// The optimum of `eq18` as a reference line.
 fn eq18_optimum() -> Vec<(String, f64)> {
-    let c = Experiment::Scratch.config(1, 1.0, nestedq::config::Setting::PaperLiteral);
+    let c = Experiment::Scratch.config(1, 1.0, nestedq::config::Setting::PAPER_LITERAL);
     nestedq::optimum::optimal_reward_per_step(&c.world, &c.phases[0].rules)
         .ok()
         .map(|o| (format!("optimum {o:.3}"), o))
@@ -573,15 +576,8 @@ pub fn beyond_steps(
             .label_style((FONT, 13))
             .draw()
             .map_err(err(file))?;
-        let colour = |s: Setting| match s {
-            Setting::PaperLiteral => ORANGE,
-            Setting::Recommended => BLUE,
-            Setting::RecommendedV7 => OLIVE,
-            Setting::RecommendedV6 => BROWN,
-            Setting::RecommendedV5 => PINK,
-            Setting::RecommendedV4 => TEAL,
-            Setting::RecommendedV3 => GREEN,
-            Setting::RecommendedV2 => PURPLE,
+        let colour = |s: Setting| {
+            SETTING_COLOURS[Setting::ALL.iter().position(|&t| t == s).unwrap_or(0) % SETTING_COLOURS.len()]
         };
         for (i, r) in rows.iter().enumerate() {
             let y = (n - 1 - i) as f64;
@@ -612,6 +608,14 @@ pub fn beyond_steps(
     Ok(Figure {
         file: file.into(),
         title: "Steps to a near-optimal greedy policy".into(),
-        caption: "One dot per seed (orange paper-literal, blue recommended, olive recommended-v7, brown recommended-v6, pink recommended-v5, teal recommended-v4, green recommended-v3, purple recommended-v2), the black tick the median; the grey line is the budget.".into(),
+        caption: format!(
+            "One dot per seed ({}), the black tick the median; the grey line is the budget.",
+            Setting::ALL
+                .iter()
+                .zip(SETTING_COLOUR_NAMES)
+                .map(|(s, c)| format!("{c} {}", s.name()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     })
 }

@@ -51,19 +51,11 @@ struct Experiment {
     #[arg(long, value_enum)]
     learner: Option<LearnerArg>,
     /// The learner fields beyond the paper: paper-literal (Q from 0,
-    /// exploration never fades, no sharing; the presets' setting),
+    /// exploration never fades, no sharing; the paper's experiments) or
     /// recommended (diameter start values but the position skills' moves
-    /// from 0, crystallisation that also settles η_Q, shared experience that
-    /// reaches past a completion only the skills it ends, crystallisation
-    /// judged over 800 returns, a crystallised skill's w_B·B fading to a
-    /// quarter: version 8's defaults), recommended-v7 (w_B·B unchanged by
-    /// crystallisation: version 7's), recommended-v6 (every
-    /// Q from the diameter value: version 6's), recommended-v5 (judged over
-    /// 200 returns: version 5's),
-    /// recommended-v4 (η_Q unchanged by crystallisation: version 4's),
-    /// recommended-v3 (completions not shared: version 3's) or
-    /// recommended-v2 (no sharing: version 2's) [default: the
-    /// configuration's].
+    /// from 0, crystallisation that also settles η_Q and w_B·B, shared
+    /// experience that reaches past a completion only the skills it ends:
+    /// version 2's defaults) [default: the configuration's].
     #[arg(long, value_parser = setting_parser())]
     setting: Option<Setting>,
 }
@@ -147,8 +139,8 @@ enum Command {
         #[arg(long, value_parser = setting_parser(), default_value = "paper-literal")]
         setting: Setting,
         /// Instead of the paper's report: steps and training time to a
-        /// near-optimal greedy policy under each setting (paper-literal,
-        /// recommended, recommended-v7 to v2) in the paper's world, 6×4, 8×5, 8×8
+        /// near-optimal greedy policy under each setting (paper-literal and
+        /// recommended) in the paper's world, 6×4, 8×5, 8×8
         /// and rooms (30 M-step budget at scale 1), and claim 7 under each;
         /// writes beyond.md and beyond.json.
         #[arg(long, conflicts_with = "setting")]

@@ -65,7 +65,7 @@ pub fn run(a: Args) -> Result<(), String> {
         b.finish();
     }
     let results = Results::collect(records);
-    let rows = claims::rows(&results);
+    let rows = claims::rows(&results, a.setting);
     let typical = aggregate::typical(&results.eq16);
 
     std::fs::create_dir_all(&a.out).map_err(|e| format!("--out {}: {e}", a.out.display()))?;

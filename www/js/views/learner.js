@@ -1,31 +1,21 @@
 // Learner panel: the parameters of Nested Q-learning and its variants (docs/DESIGN.md §5),
 // applied live; nested ↔ flat is a new run; "compare with
 // flat" runs a flat learner beside the nested one on the same world stream.
-// On top, the setting: paper-literal (the paper's algorithm), recommended
-// (for larger worlds: version 8's defaults), recommended-v7, …, recommended-v2
-// (versions 7's to 2's), the engine's named sets of the fields beyond the paper
-// (initial_q, crystallise, share, share_across_completion, eta_q_crystallised,
-// initial_q_position_moves, bottom_up_weight_crystallised), with the one running shown
-// ("custom" when the fields match none); then those fields themselves, and
-// the skills crystallisation has frozen (./crystal.js). A field an older
-// experiment's version cannot hold upgrades it (the engine does).
+// On top, the setting: the engine's named sets of the fields beyond the paper
+// (paper-literal, the paper's algorithm; recommended, for larger worlds: the
+// defaults of a version-2 experiment), with the one running shown ("custom"
+// when the fields match none); then those fields themselves (initial_q,
+// crystallise, share, share_across_completion, eta_q_crystallised,
+// initial_q_position_moves, bottom_up_weight_crystallised), and the skills
+// crystallisation has frozen (./crystal.js). A field a version-1 experiment
+// cannot hold upgrades it to version 2 (the engine does).
 import { el, select, fmt, numberField } from '../dom.js';
 import { editSection } from './editing.js';
 import { CrystalView } from './crystal.js';
 import { gridName } from './worldText.js';
 
-/** What each named setting is, beside its name. */
-const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds', 'recommended-v7': "version 7's defaults", 'recommended-v6': "version 6's defaults", 'recommended-v5': "version 5's defaults", 'recommended-v4': "version 4's defaults", 'recommended-v3': "version 3's defaults", 'recommended-v2': "version 2's defaults" };
-const SETTING_TITLE = {
-  'paper-literal': 'Every Q starts at 0, exploration never fades, each skill learns from its own decisions only: the algorithm as the paper gives it (every version-1 experiment runs it).',
-  recommended: 'Every Q starts at the discounted cost of crossing the world once (initial_q "diameter") but the position skills\' moves, which start at 0 (optimistic: each is tried, and one step tried teaches every position skill), a skill\'s exploration fades once its returns stop improving (judged over windows of 800 returns, by 0.85 a window) and its learning rate with it, down to a tenth of η_Q, and the weight of B in its choice with it, down to a quarter (crystallisation), and skills share experience (returns, and steps for the position skills), a step or run that completes the task only with the skills it ends: the defaults for worlds larger than the paper\'s (a version-8 experiment that leaves them out).',
-  'recommended-v7': 'The same, with the weight of B in a skill\'s choice unchanged by crystallisation: the defaults of a version-7 experiment that leaves them out.',
-  'recommended-v6': 'Version 7\'s, with the position skills\' moves starting at the diameter value like every other Q: the defaults of a version-6 experiment that leaves them out.',
-  'recommended-v5': 'Version 6\'s, with crystallisation judged sooner (windows of 200 returns, fading by 0.7 a window): the defaults of a version-5 experiment that leaves them out.',
-  'recommended-v4': 'Version 5\'s, with η_Q unchanged by crystallisation: the defaults of a version-4 experiment that leaves them out.',
-  'recommended-v3': 'The same as version 4\'s, with nothing shared that completed the task: the defaults of a version-3 experiment that leaves them out.',
-  'recommended-v2': 'Diameter start values and crystallisation without shared experience: the defaults of a version-2 experiment that leaves them out.',
-};
+/** What each named setting is, beside its name (its tooltip is the engine's `about`). */
+const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: 'for larger worlds' };
 /** share_across_completion's values as the select holds them, and back. */
 const ACROSS = [['true', 'with every skill'], ['terminal', 'with the skills it ends'], ['false', 'with none']];
 const acrossValue = (v) => (v === 'true' ? true : v === 'false' ? false : v);
@@ -66,8 +56,8 @@ const CHOICES = [
 
 /** What a crystallised skill keeps, each weighted by c + (1 − c)·scale (1, absent: unchanged): [field, label, title]. */
 const SETTLED = [
-  ['eta_q_crystallised', 'η_Q when crystallised ×', 'The share of η_Q a crystallised skill learns at (eta_q_crystallised, version 5): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (versions 1–4). Range [0, 1].'],
-  ['bottom_up_weight_crystallised', 'w_B when crystallised ×', 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised, version 8): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (versions 1–7). Range [0, 1].'],
+  ['eta_q_crystallised', 'η_Q when crystallised ×', 'The share of η_Q a crystallised skill learns at (eta_q_crystallised): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (the paper's; recommended 0.1). Range [0, 1].'],
+  ['bottom_up_weight_crystallised', 'w_B when crystallised ×', 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (the paper's; recommended 0.25). Range [0, 1].'],
 ];
 
 export class LearnerPanel {
@@ -79,12 +69,12 @@ export class LearnerPanel {
     this.inputs = {};
     this.settings = experiment.learnerSettings();
     const options = this.settings.map((s) => [s.name, SETTING_LABEL[s.name] ? `${s.name} (${SETTING_LABEL[s.name]})` : s.name]);
-    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (version 8\'s, or an earlier version\'s). Choosing one sets the start values, crystallisation and shared experience below (live; new start values take effect at the next reset).' });
+    this.setting = select([...options, ['custom', 'custom (matches none)']], options[0][0], { id: 'learner-setting', title: 'Which learner runs: the paper\'s algorithm, or the recommended defaults for larger worlds (a version-2 experiment\'s). Choosing one sets the start values, crystallisation and shared experience below (live; new start values take effect at the next reset).' });
     this.setting.querySelector('option[value="custom"]').disabled = true;
     this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
     this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
     this.initial = this.startInput('initial_q', INITIAL, 'Where every Q^f(x, u) starts: 0 (the paper\'s; optimistic, so every untried choice is tried in every state), "diameter" (minus the discounted cost of crossing the world once by its longest shortest path, from C, R_FEAT and the rules), or a number.', () => this.exp.initialQ());
-    this.moves = this.startInput('initial_q_position_moves', MOVES, 'Where a position skill\'s primitive moves start (initial_q_position_moves, version 7): "as initial Q" (null; versions 1–6), or a start value of their own. At 0 they are optimistic: each move is tried in each state until its value falls below the best known, and the position skills share what one step teaches. Measured: more runs near the optimum at 200 k steps, the first near-optimal policy on the largest grids some 100 k steps later.', () => this.exp.initialQPositionMoves());
+    this.moves = this.startInput('initial_q_position_moves', MOVES, 'Where a position skill\'s primitive moves start (initial_q_position_moves): "as initial Q" (null; the paper\'s), or a start value of their own (recommended: 0). At 0 they are optimistic: each move is tried in each state until its value falls below the best known, and the position skills share what one step teaches. Measured: more runs near the optimum at 200 k steps, the first near-optimal policy on the largest grids some 100 k steps later.', () => this.exp.initialQPositionMoves());
     this.initialStart = el('output', { id: 'learner-initial_q-start', title: 'The value the setting resolves to in this world, with these costs and rules.' });
     this.crystallise = el('input', { id: 'learner-crystallise', type: 'checkbox', title: 'Crystallisation (paper §4): a skill\'s exploration fades while its returns stop improving and comes back in full when they drop. Off: exploration never fades (the paper\'s algorithm).' });
     this.crystalInputs = {};
@@ -228,7 +218,7 @@ export class LearnerPanel {
     const name = exp.setting() ?? 'custom';
     this.setting.value = name;
     this.setting.dataset.running = name;
-    const what = name === 'custom' ? 'initial Q, crystallisation and shared experience match no named setting' : SETTING_TITLE[name] ?? '';
+    const what = name === 'custom' ? 'initial Q, crystallisation and shared experience match no named setting' : this.settings.find((s) => s.name === name)?.about ?? '';
     this.settingNow.value = `Running: ${name}. ${what} (configuration version ${config.version}).`;
     this.initial.show(l.initial_q ?? 'zero');
     const moves = l.initial_q_position_moves ?? null;
