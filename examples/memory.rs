@@ -2,8 +2,10 @@
 //! up to 10^8 steps and prints the peak resident memory of the process at
 //! each decade, plus the size of the learner's state, to show that nothing
 //! grows with the number of steps.
-//! `cargo run --release --example memory -- [steps] [preset]`
+//! `cargo run --release --example memory -- [steps] [preset] [setting]`
+//! (the setting, e.g. `recommended`, replaces the preset's learner options).
 
+use nestedq::config::Setting;
 use nestedq::snapshot::Snapshot;
 use nestedq::{Simulation, presets};
 
@@ -19,9 +21,12 @@ fn main() {
     let steps: u64 = args.next().map_or(100_000_000, |s| s.parse().expect("steps: a whole number"));
     let preset = args.next().unwrap_or_else(|| "eq16".into());
     let mut config = presets::preset(&preset).expect("a preset name");
+    if let Some(name) = args.next() {
+        config.learner = Setting::from_name(&name).expect("a setting name").apply(&config.learner);
+    }
     config.seed = 1;
     let mut sim = Simulation::new(&config).expect("a valid preset");
-    println!("preset {preset}, seed 1");
+    println!("preset {preset}, setting {:?}, seed 1", config.learner.setting());
     println!("{:>12}  {:>14}  {:>16}", "steps", "peak RSS (MiB)", "snapshot (bytes)");
     let mut done = 0;
     let mut next = 1_000;
