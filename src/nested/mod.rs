@@ -7,6 +7,7 @@
 
 pub mod crystal;
 mod model;
+mod policy;
 mod runtime;
 mod share;
 mod step;
@@ -22,7 +23,7 @@ use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
 use crate::choices::{Choice, PRIMITIVES};
-use crate::config::{LearnerConfig, Share};
+use crate::config::LearnerConfig;
 use crate::explore::Recency;
 use crate::rules::RuleSet;
 use crate::select;
@@ -58,6 +59,26 @@ impl Tables {
     #[inline]
     pub fn locked(&self) -> u128 {
         self.strata.as_ref().map_or(0, |s| s.locked)
+    }
+
+    /// Skill choice `skill`'s run ended by its own rule (its feature,
+    /// `reached`, or its step cap), returning `r` (Eq. 9) at step `step`:
+    /// crystallisation and stratification judge it (paper §4).
+    #[inline]
+    fn ended(&mut self, m: &Model, skill: Choice, r: f64, reached: bool, step: u64) {
+        let s = skill - PRIMITIVES;
+        if let (Some(c), Some(rule)) = (&mut self.crystal, &m.params.crystallise)
+            && c.record(s, r, step, rule)
+        {
+            self.recency.restart(1 + s);
+        }
+        if let (Some(st), Some(rule)) = (&mut self.strata, &m.params.stratify)
+            && st.record(s, reached, rule)
+            && self.row_best.is_some()
+        {
+            // The standard mask changed: the cached maxima are rebuilt.
+            self.row_best = Some(RowBest::build(m, &self.q, st.locked));
+        }
     }
 }
 
@@ -238,7 +259,7 @@ impl Nested {
 
     /// One primitive step, learning.
     pub fn step(&mut self, world: &mut World, rules: &RuleSet) -> Transition {
-        if self.model.params.share != Share::Off && self.tables.row_best.is_none() {
+        if self.model.policy.share.on && self.tables.row_best.is_none() {
             self.tables.row_best = Some(RowBest::build(&self.model, &self.tables.q, self.tables.locked()));
         }
         let mut access = Learning(&mut self.tables, &mut self.stats);

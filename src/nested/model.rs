@@ -1,9 +1,11 @@
 //! What the world and the learner's parameters fix for a whole run: the
 //! choice count, γ^k, which features hold where, the weight of B in each
-//! choice, and the choices open to a chooser (docs/DESIGN.md §3 rule 4).
+//! choice, the options resolved ([`Policy`]) and the choices open to a
+//! chooser (docs/DESIGN.md §3 rule 4).
 
 use serde::{Deserialize, Serialize};
 
+use super::policy::Policy;
 use crate::choices::{Choice, PRIMITIVES, cell, choice_count, is_primitive};
 use crate::config::{BottomUpIn, LearnerConfig};
 use crate::select::low_bits;
@@ -11,6 +13,7 @@ use crate::world::{Layout, StateId};
 
 /// What the world and the parameters fix for the whole run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "Stored")]
 pub struct Model {
     pub layout: Layout,
     pub choices: usize,
@@ -22,6 +25,40 @@ pub struct Model {
     pub(super) skills_mask: u128,
     /// Per choice: the weight of B^u in a skill's choice (w_B or 0).
     pub(super) bottom_up_weight: Vec<f64>,
+    /// The options resolved for the step (derived: never in a snapshot).
+    #[serde(skip)]
+    pub(super) policy: Policy,
+}
+
+/// A model as a snapshot holds it: every field but the policy, which is
+/// resolved again on load.
+#[derive(Deserialize)]
+struct Stored {
+    layout: Layout,
+    choices: usize,
+    params: LearnerConfig,
+    gamma_pow: Vec<f64>,
+    holding: Vec<u128>,
+    skills_mask: u128,
+    bottom_up_weight: Vec<f64>,
+}
+
+impl From<Stored> for Model {
+    fn from(s: Stored) -> Model {
+        let Stored { layout, choices, params, gamma_pow, holding, skills_mask, bottom_up_weight } = s;
+        let mut m = Model {
+            layout,
+            choices,
+            params,
+            gamma_pow,
+            holding,
+            skills_mask,
+            bottom_up_weight,
+            policy: Policy::default(),
+        };
+        m.policy = Policy::new(&m.params, m.skills_mask, m.spatial_mask());
+        m
+    }
 }
 
 impl Model {
@@ -38,6 +75,7 @@ impl Model {
             holding,
             skills_mask: low_bits(choices) & !low_bits(PRIMITIVES),
             bottom_up_weight: Vec::new(),
+            policy: Policy::default(),
         };
         m.set_params(params);
         m
@@ -58,6 +96,7 @@ impl Model {
                 _ => params.bottom_up_weight,
             })
             .collect();
+        self.policy = Policy::new(params, self.skills_mask, self.spatial_mask());
     }
 
     /// The position skills, one per cell (not a field: the model is part

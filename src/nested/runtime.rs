@@ -77,6 +77,45 @@ impl Runtime {
         }
     }
 
+    /// Pushes an invocation of skill `u` chosen in `x` (docs/DESIGN.md §3
+    /// rule 3). With `note_above` (shared experience), each run below notes
+    /// it was pushed above them.
+    #[inline]
+    pub(super) fn push(&mut self, u: Choice, x: StateId, note_above: bool) {
+        if note_above {
+            for f in &mut self.stack {
+                f.above |= 1 << u;
+            }
+        }
+        self.stack.push(Frame {
+            skill: u,
+            invoked: x,
+            steps: 0,
+            sum: 0.0,
+            disc: 0.0,
+            dec_state: x,
+            dec_choice: u,
+            dec_start: 0,
+            held: 0,
+            above: 0,
+            crossed: false,
+        });
+        self.stack_mask |= 1 << u;
+    }
+
+    /// Pops the innermost invocation, which the cut reached (docs/DESIGN.md
+    /// §3 rule 5). With `mask_stack` a skill is on the stack at most once.
+    #[inline]
+    pub(super) fn pop(&mut self, mask_stack: bool) -> Frame {
+        let f = self.stack.pop().expect("a frame to pop");
+        if mask_stack {
+            self.stack_mask &= !(1 << f.skill);
+        } else {
+            self.stack_mask = self.stack.iter().fold(0, |mk, g| mk | 1 << g.skill);
+        }
+        f
+    }
+
     /// Drops every invocation in progress, uncredited (caps changed live).
     pub fn abandon_stack(&mut self) {
         self.stack.clear();

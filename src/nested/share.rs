@@ -1,8 +1,13 @@
-//! The row maximum that shared experience reads (docs/DESIGN.md §8): for
-//! every skill f and state x, which entry of Q^f(x, ·) is the largest over
-//! the choices f may make there *alone on the stack* (its "standard" mask,
-//! [`Model::alone`]). Eq. 11's max for an off-stack f is then one lookup
-//! instead of a 75-wide scan per skill per step.
+//! Shared experience (docs/DESIGN.md §8, intra-option learning): a choice
+//! that returned to its chooser, a primitive step or a skill's run, updates
+//! the other skills it is valid experience for, with the step's own Eqs. 7
+//! and 10–13 (step.rs) and each skill's own terms.
+//!
+//! The row maximum that shared experience reads: for every skill f and state
+//! x, which entry of Q^f(x, ·) is the largest over the choices f may make
+//! there *alone on the stack* (its "standard" mask, [`Model::alone`]). Eq.
+//! 11's max for an off-stack f is then one lookup instead of a 75-wide scan
+//! per skill per step.
 //!
 //! The cache holds the index the direct scan ([`crate::select::max`]: the
 //! first strictly larger entry, in index order) would find, so the value read
@@ -11,10 +16,155 @@
 //! step with shared experience on, dropped whenever the mask it is for could
 //! change (the caps, the stack masking) or the tables are replaced.
 
-use super::Model;
-use crate::choices::{Choice, PRIMITIVES};
+use super::step::{Next, Returned, feature, learn_q, next_max, totals};
+use super::{Frame, Model, Tables};
+use crate::choices::{Choice, PRIMITIVES, is_primitive};
+use crate::config::AcrossCompletion;
 use crate::select;
-use crate::world::StateId;
+use crate::world::{StateId, Transition};
+
+/// The runs still going have passed the arrival of `tr`: they note the
+/// skills whose feature holds there and, where it limits sharing, a completion.
+#[inline]
+pub(super) fn arrived(m: &Model, stack: &mut [Frame], tr: &Transition) {
+    let s = &m.policy.share;
+    if !s.on {
+        return;
+    }
+    let h = m.holding[tr.arrival as usize];
+    let crossed = tr.completed && s.notes_completions;
+    for f in stack {
+        f.held |= h;
+        f.crossed |= crossed;
+    }
+}
+
+/// The choice `ret` returned to the top of `stack` (whose skills are
+/// `stack_mask`) as experience for the other skills: a primitive step for
+/// the skills primitive steps are shared with, a run that ended by its own
+/// rule for those it is valid for.
+#[inline]
+pub(super) fn returned(
+    m: &Model,
+    t: &mut Tables,
+    stack: &[Frame],
+    stack_mask: u128,
+    ret: &Returned,
+    tr: &Transition,
+    scores: &mut [f64],
+) {
+    let s = &m.policy.share;
+    if is_primitive(ret.choice) {
+        if s.steps != 0 {
+            let with = s.steps & shareable_with(m, ret, tr);
+            if with != 0 {
+                share_primitive(m, t, stack, ret, tr, with, scores);
+            }
+        }
+    } else if s.runs && ret.updates_b {
+        let with = shareable_with(m, ret, tr);
+        if with != 0 {
+            share_return(m, t, stack_mask, with, ret, tr, scores);
+        }
+    }
+}
+
+/// The skills `ret`'s experience may be shared with
+/// (`share_across_completion`, docs/DESIGN.md §8): every skill unless the
+/// task was completed during the run or on its last arrival; then every
+/// skill when `true`, none when `false`, and for `"terminal"`, when the
+/// completion was the last arrival, the skills whose feature holds there
+/// (Eq. 11's max is 0 for them: none looks past the completion's jump).
+#[inline]
+fn shareable_with(m: &Model, ret: &Returned, tr: &Transition) -> u128 {
+    match m.policy.share.across {
+        AcrossCompletion::Always => u128::MAX,
+        _ if !(ret.crossed || tr.completed) => u128::MAX,
+        AcrossCompletion::Terminal if !ret.crossed => m.holding[tr.arrival as usize],
+        _ => 0,
+    }
+}
+
+/// A primitive step (x, a → x′): Q^f(x, a) of every skill f in `with` other
+/// than the one that chose a, whose feature does not hold in x, is updated as
+/// if f had chosen a. Eq. 11's max is over f's available set at x′: for a
+/// skill on the stack, the one it will choose from (its depth and the skills
+/// below it); for one off the stack, the set it would have alone on the
+/// stack (the cached row maximum).
+fn share_primitive(
+    m: &Model,
+    t: &mut Tables,
+    stack: &[Frame],
+    ret: &Returned,
+    tr: &Transition,
+    with: u128,
+    scores: &mut [f64],
+) {
+    let chooser = stack.last().map_or(0, |f| 1u128 << f.skill);
+    let on_stack = stack.iter().fold(0u128, |mk, g| mk | 1 << g.skill);
+    let learners = with & !chooser & !m.holding[ret.invoked as usize];
+    let from = |f: Choice| {
+        if on_stack >> f & 1 == 1
+            && let Some(i) = stack.iter().rposition(|g| g.skill == f)
+        {
+            Next::Stack { depth: i + 1, mask: stack[..=i].iter().fold(0u128, |mk, g| mk | 1 << g.skill) }
+        } else {
+            Next::Alone
+        }
+    };
+    learn_from(m, t, learners, ret, tr, from, scores);
+}
+
+/// A skill c's run that ended by c's own rule (its feature or its step cap),
+/// invoked in x₀: Q^f(x₀, c) of every other skill f in `with` for which the
+/// run is valid experience — f was not on the stack during the run (not
+/// below c, the chooser included, nor pushed above it), f's feature held
+/// neither in x₀ nor at any arrival of the run but the last, and c was
+/// available to f alone in x₀. Eq. 11's max is over f's available set alone
+/// on the stack at x_w.
+fn share_return(
+    m: &Model,
+    t: &mut Tables,
+    below: u128,
+    with: u128,
+    ret: &Returned,
+    tr: &Transition,
+    scores: &mut [f64],
+) {
+    let (c, x0) = (ret.choice, ret.invoked);
+    // c available to a skill alone in x₀ (c ≠ f is excluded below).
+    if m.available_locked(x0, 1, 0, t.locked()) >> c & 1 == 0 {
+        return;
+    }
+    let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;
+    learn_from(m, t, !skip, ret, tr, |_| Next::Alone, scores);
+}
+
+/// Eqs. 7 and 10–13 for every skill f in `learners`, in order: Q^f(x, u)
+/// learns from `ret` (choice u, invoked in x, K steps) as if f had chosen it,
+/// with f's own r_FEAT on arrival and Eq. 11's max where `from` says f
+/// chooses next.
+#[inline]
+fn learn_from(
+    m: &Model,
+    t: &mut Tables,
+    learners: u128,
+    ret: &Returned,
+    tr: &Transition,
+    from: impl Fn(Choice) -> Next,
+    scores: &mut [f64],
+) {
+    let r_ext = m.policy.r_ext(ret.choice, tr.reward); // Eq. 10
+    let mut left = learners & m.skills_mask;
+    while left != 0 {
+        let f = left.trailing_zeros() as Choice;
+        left &= left - 1;
+        let (holds, r_feat) = feature(m, f, tr.arrival); // Eq. 7
+        let next = next_max(m, t, f, holds, tr.next, from(f), scores); // Eq. 11
+        let (total, disc) = totals(m, ret, r_ext, r_feat); // Eq. 10
+        learn_q(m, t, f, ret.invoked, ret.choice, total, disc, ret.steps as usize, next); // Eqs. 11–13
+    }
+}
 
 /// Per (skill, state), the index of the standard-mask maximum of Q^f(x, ·).
 #[derive(Debug, Clone, PartialEq)]

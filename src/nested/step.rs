@@ -2,53 +2,73 @@
 //! each chooser on the stack picks its choice until a primitive is chosen
 //! (Eq. 8), the world's move, the cut of the stack (docs/DESIGN.md §3 rules 5–6), and
 //! the crediting of every decision the step finished, from the innermost
-//! chooser outward (Eqs. 7, 9–15). Every equation of the learner is here.
+//! chooser outward (Eqs. 7, 9–15). Every equation of the learner is here,
+//! each written once; shared experience (share.rs) applies the same Eqs. 7
+//! and 10–13 to the other skills. The options beyond the paper are asked of
+//! the model's resolved [`super::policy::Policy`], not branched on here.
 
-use super::{Access, Frame, Model, Observer, RowBest, Runtime, Tables};
+use super::{Access, Frame, Model, Observer, Runtime, Tables, share};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
-use crate::config::{AcrossCompletion, Discount, ExternalReward, Share};
+use crate::config::Discount;
 use crate::rules::RuleSet;
 use crate::select;
 use crate::world::{Action, StateId, Transition, World};
 
 /// What a finished choice hands back to its chooser.
-struct Returned {
-    choice: Choice,
+pub(super) struct Returned {
+    pub(super) choice: Choice,
     /// K: primitive steps it took.
-    steps: u32,
+    pub(super) steps: u32,
     /// r_LOW (Eq. 9): −C for a primitive, the child's Σ r_TOTAL for a skill.
     sum: f64,
     /// r_LOW discounted inside the call (SMDP).
     disc: f64,
     /// Where it was chosen.
-    invoked: StateId,
+    pub(super) invoked: StateId,
     /// Whether it updates B: a primitive, a skill that reached its feature, or
     /// one aborted by the step cap (not one cut off because an outer skill ended).
-    updates_b: bool,
+    pub(super) updates_b: bool,
     reached: bool,
     /// Shared experience: the skills whose feature held at an arrival of the
     /// run before its last, and the skills pushed above it (zero for a primitive).
-    held: u128,
-    above: u128,
+    pub(super) held: u128,
+    pub(super) above: u128,
     /// Shared experience that stops at a completion: the task was completed
     /// at an arrival of the run before its last.
-    crossed: bool,
+    pub(super) crossed: bool,
 }
 
 impl Returned {
-    /// The skills this choice's experience may be shared with
-    /// (`share_across_completion`, docs/DESIGN.md §8): every skill unless the
-    /// task was completed during the run or on its last arrival; then every
-    /// skill when `true`, none when `false`, and for `"terminal"`, when the
-    /// completion was the last arrival, the skills whose feature holds there
-    /// (Eq. 11's max is 0 for them: none looks past the completion's jump).
-    #[inline]
-    fn shareable_with(&self, m: &Model, tr: &Transition) -> u128 {
-        match m.params.share_across_completion {
-            AcrossCompletion::Always => u128::MAX,
-            _ if !(self.crossed || tr.completed) => u128::MAX,
-            AcrossCompletion::Terminal if !self.crossed => m.holding[tr.arrival as usize],
-            _ => 0,
+    /// Primitive `a` chosen in `x`: one step, r_LOW = −C (Eq. 9).
+    fn primitive(a: Choice, x: StateId, cost: f64) -> Returned {
+        let (sum, disc) = (-cost, -cost); // Eq. 9, primitive: r_LOW = −C
+        Returned {
+            choice: a,
+            steps: 1,
+            sum,
+            disc,
+            invoked: x,
+            updates_b: true,
+            reached: true,
+            held: 0,
+            above: 0,
+            crossed: false,
+        }
+    }
+
+    /// The invocation `f` that just ended: r_LOW is its Σ r_TOTAL (Eq. 9).
+    fn skill(f: &Frame, updates_b: bool, reached: bool) -> Returned {
+        Returned {
+            choice: f.skill,
+            steps: f.steps,
+            sum: f.sum,
+            disc: f.disc,
+            invoked: f.invoked,
+            updates_b,
+            reached,
+            held: f.held,
+            above: f.above,
+            crossed: f.crossed,
         }
     }
 }
@@ -67,8 +87,7 @@ pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, expl
         let q = &t.q[((chooser - 1) * m.layout.states() + x as usize) * nc..][..nc];
         // A crystallising skill chooses more by its own values: 1 (exactly,
         // so w·B is unchanged) when c = 1 or the skill is still exploring.
-        let settle =
-            t.crystal.as_ref().map_or(1.0, |cr| cr.settled(chooser - 1, m.params.bottom_up_weight_crystallised));
+        let settle = m.policy.b_factor(t.crystal.as_ref(), chooser - 1);
         for (((s, &q), &b), &w) in scores.iter_mut().zip(q).zip(b).zip(&m.bottom_up_weight) {
             *s = q + settle * w * b; // Eq. 8
         }
@@ -88,7 +107,7 @@ fn chooser_of(stack: &[Frame]) -> usize {
     stack.last().map_or(0, |f| 1 + f.skill - PRIMITIVES)
 }
 
-/// One primitive step: descend (Eq. 8), move, cut the stack, credit (Eqs. 9–15).
+/// One primitive step: descend (Eq. 8), move, cut the stack, credit (Eqs. 7, 9–15).
 pub(super) fn advance<A: Access, O: Observer>(
     m: &Model,
     acc: &mut A,
@@ -100,8 +119,12 @@ pub(super) fn advance<A: Access, O: Observer>(
     let x = world.state();
     // One buffer of choice scores for the whole step: Eq. 8's arguments in
     // the descent, scratch for Eq. 11's masked max in the crediting.
-    let mut scores = [0.0; select::MAX_CHOICES];
-    let scores = &mut scores[..m.choices];
+    // Aligned to a cache line, so clearing it takes the fewest instructions
+    // wherever it lands on the stack.
+    #[repr(align(64))]
+    struct Scores([f64; select::MAX_CHOICES]);
+    let mut scores = Scores([0.0; select::MAX_CHOICES]);
+    let scores = &mut scores.0[..m.choices];
 
     let primitive = descend(m, acc, rt, x, obs, scores);
     let tr = world.step(Action::from_index(primitive), rules);
@@ -112,16 +135,8 @@ pub(super) fn advance<A: Access, O: Observer>(
     }
     let cut = cut_at(m, &rt.stack, tr.arrival);
     credit(m, acc, rt, x, primitive, &tr, cut, obs, scores);
-    if A::LEARN && m.params.share != Share::Off {
-        // The runs still going have passed this arrival (shared experience).
-        let h = m.holding[tr.arrival as usize];
-        let crossed = tr.completed && m.params.share_across_completion != AcrossCompletion::Always;
-        for f in &mut rt.stack {
-            f.held |= h;
-            f.crossed |= crossed;
-        }
-    }
     if A::LEARN {
+        share::arrived(m, &mut rt.stack, &tr);
         acc.learn().1.tick(tr.reward);
     }
     tr
@@ -164,25 +179,7 @@ fn descend<A: Access, O: Observer>(
         if is_primitive(u) {
             return u;
         }
-        if A::LEARN && m.params.share != Share::Off {
-            for f in &mut rt.stack {
-                f.above |= 1 << u;
-            }
-        }
-        rt.stack.push(Frame {
-            skill: u,
-            invoked: x,
-            steps: 0,
-            sum: 0.0,
-            disc: 0.0,
-            dec_state: x,
-            dec_choice: u,
-            dec_start: 0,
-            held: 0,
-            above: 0,
-            crossed: false,
-        });
-        rt.stack_mask |= 1 << u;
+        rt.push(u, x, A::LEARN && m.policy.share.on);
     }
 }
 
@@ -197,8 +194,9 @@ fn cut_at(m: &Model, stack: &[Frame], arrival: StateId) -> usize {
 /// The crediting: the decision each chooser was waiting on is finished by this
 /// step for the innermost chooser, and for each outer one whose child ended.
 /// From the innermost outward: record the returned choice's performance, update
-/// its B (Eqs. 14–15), update the chooser's Q (Eqs. 7, 10–12), add the step to
-/// the chooser's return (Eq. 9), and pop the chooser if the cut reaches it.
+/// its B (Eqs. 14–15), share it with the other skills (docs/DESIGN.md §8),
+/// update the chooser's Q (Eqs. 7, 10–13), add the step to the chooser's
+/// return (Eq. 9), and pop the chooser if the cut reaches it.
 #[allow(clippy::too_many_arguments)]
 #[inline]
 fn credit<A: Access, O: Observer>(
@@ -213,18 +211,7 @@ fn credit<A: Access, O: Observer>(
     scores: &mut [f64],
 ) {
     let p = &m.params;
-    let mut ret = Returned {
-        choice: primitive,
-        steps: 1,
-        sum: -p.cost, // Eq. 9, primitive: r_LOW = −C
-        disc: -p.cost,
-        invoked: x,
-        updates_b: true,
-        reached: true,
-        held: 0,
-        above: 0,
-        crossed: false,
-    };
+    let mut ret = Returned::primitive(primitive, x, p.cost);
     loop {
         if A::LEARN {
             let (t, stats) = acc.learn();
@@ -235,45 +222,17 @@ fn credit<A: Access, O: Observer>(
                 let b = &mut t.b[ret.invoked as usize * m.choices + ret.choice];
                 *b += p.eta_b * (tr.reward - *b);
             }
-            // Shared experience (docs/DESIGN.md §8): the returned choice as
-            // experience for the skills other than its chooser.
-            let primitive = is_primitive(ret.choice);
-            let with = if p.share == Share::Off { 0 } else { ret.shareable_with(m, tr) };
-            match p.share {
-                _ if with == 0 => {}
-                Share::Primitives | Share::All if primitive => {
-                    share_primitive(m, t, &rt.stack, &ret, tr, m.skills_mask & with, scores)
-                }
-                Share::Spatial if primitive => {
-                    share_primitive(m, t, &rt.stack, &ret, tr, m.spatial_mask() & with, scores)
-                }
-                Share::Returns | Share::Spatial | Share::All if !primitive && ret.updates_b => {
-                    share_return(m, t, rt.stack_mask, with, &ret, tr)
-                }
-                _ => {}
-            }
+            share::returned(m, t, &rt.stack, rt.stack_mask, &ret, tr, scores);
         }
         let level = rt.stack.len();
         let Some(f) = rt.stack.last_mut() else { break };
-        let holds = m.holds(f.skill, tr.arrival);
-        let r_feat = if holds { 0.0 } else { -p.r_feat }; // Eq. 7
-        // r_EXT is counted once, where the primitive was issued (variant: at every level).
-        let r_ext =
-            if is_primitive(ret.choice) || p.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
-        let k = ret.steps as usize;
-        let (total, disc) = totals(m, &ret, r_ext, r_feat);
+        let (holds, r_feat) = feature(m, f.skill, tr.arrival); // Eq. 7
+        let (total, disc) = totals(m, &ret, m.policy.r_ext(ret.choice, tr.reward), r_feat); // Eq. 10
         if A::LEARN {
             let (t, _) = acc.learn();
-            // Eq. 11: the max is over the choices f may make next, and 0 when
-            // f's feature holds on arrival (arrival is terminal for f).
-            let next = if holds {
-                0.0
-            } else {
-                let qi = m.q_index(f.skill, tr.next);
-                let avail = m.available_locked(tr.next, level, rt.stack_mask, t.locked());
-                select::max_with(&t.q[qi..][..m.choices], avail, scores)
-            };
-            learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, k, next);
+            let from = Next::Stack { depth: level, mask: rt.stack_mask };
+            let next = next_max(m, t, f.skill, holds, tr.next, from, scores); // Eq. 11
+            learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, ret.steps as usize, next);
         }
         f.sum += total; // Eq. 9: the skill's r_LOW to its own chooser
         f.disc += m.gamma_pow[f.dec_start as usize] * disc;
@@ -281,55 +240,70 @@ fn credit<A: Access, O: Observer>(
             break;
         }
         // This invocation ends and returns to its chooser.
-        let f = rt.stack.pop().expect("the frame just credited");
-        if p.mask_stack {
-            rt.stack_mask &= !(1 << f.skill);
-        } else {
-            rt.stack_mask = rt.stack.iter().fold(0, |mk, g| mk | 1 << g.skill);
-        }
+        let f = rt.pop(p.mask_stack);
         obs.ended(f.skill, holds);
         // It ended by its own rule (feature or step cap), not cut off because
         // an outer skill ended.
         let own_end = holds || level - 1 == cut;
         if A::LEARN && own_end {
             let (t, stats) = acc.learn();
-            let skill = f.skill - PRIMITIVES;
-            if let (Some(c), Some(rule)) = (&mut t.crystal, &p.crystallise)
-                && c.record(skill, f.sum, stats.steps + 1, rule)
-            {
-                t.recency.restart(1 + skill);
-            }
-            if let (Some(s), Some(rule)) = (&mut t.strata, &p.stratify)
-                && s.record(skill, holds, rule)
-                && t.row_best.is_some()
-            {
-                // The standard mask changed: the cached maxima are rebuilt.
-                t.row_best = Some(RowBest::build(m, &t.q, s.locked));
-            }
+            t.ended(m, f.skill, f.sum, holds, stats.steps + 1);
         }
-        ret = Returned {
-            choice: f.skill,
-            steps: f.steps,
-            sum: f.sum,
-            disc: f.disc,
-            invoked: f.invoked,
-            updates_b: own_end,
-            reached: holds,
-            held: f.held,
-            above: f.above,
-            crossed: f.crossed,
-        };
+        ret = Returned::skill(&f, own_end, holds);
     }
+}
+
+/// Eq. 7 for `skill` on arrival: whether its feature holds, and r_FEAT = 0
+/// if it does, else −R_FEAT.
+#[inline]
+pub(super) fn feature(m: &Model, skill: Choice, arrival: StateId) -> (bool, f64) {
+    let holds = m.holds(skill, arrival);
+    (holds, if holds { 0.0 } else { -m.params.r_feat })
 }
 
 /// Eq. 10's r_TOTAL of a returned choice for a chooser whose own r_EXT and
 /// r_FEAT on arrival are given, and the same discounted inside the call
 /// (SMDP: the chooser's rewards come at step K − 1).
 #[inline]
-fn totals(m: &Model, ret: &Returned, r_ext: f64, r_feat: f64) -> (f64, f64) {
+pub(super) fn totals(m: &Model, ret: &Returned, r_ext: f64, r_feat: f64) -> (f64, f64) {
     let total = r_ext + r_feat + ret.sum; // Eq. 10, r_INT = 0
     let disc = ret.disc + m.gamma_pow[ret.steps as usize - 1] * (r_ext + r_feat);
     (total, disc)
+}
+
+/// Where a skill makes its next choice, the set Eq. 11's max runs over.
+pub(super) enum Next {
+    /// On the stack with `depth` skills on it, those in `mask` (itself
+    /// included): exactly the set it will choose from.
+    Stack { depth: usize, mask: u128 },
+    /// Alone on the stack (a skill off it, shared experience): its cached
+    /// row maximum ([`super::RowBest`]).
+    Alone,
+}
+
+/// Eq. 11's max_u Q^skill(x_w, u) over the choices `skill` may make next
+/// (docs/DESIGN.md §3 rules 4 and 8), 0 when its feature holds on arrival
+/// (`holds`: the arrival is terminal for it).
+#[inline(always)]
+pub(super) fn next_max(
+    m: &Model,
+    t: &Tables,
+    skill: Choice,
+    holds: bool,
+    x_w: StateId,
+    from: Next,
+    scores: &mut [f64],
+) -> f64 {
+    if holds {
+        return 0.0;
+    }
+    match from {
+        Next::Stack { depth, mask } => {
+            let qi = m.q_index(skill, x_w);
+            select::max_with(&t.q[qi..][..m.choices], m.available_locked(x_w, depth, mask, t.locked()), scores)
+        }
+        Next::Alone => t.row_best.as_ref().expect("built when shared experience is on").max(m, skill, x_w),
+    }
 }
 
 /// Eqs. 11–13 for Q^skill(x_v, u), a choice that took `k` steps, returned
@@ -337,7 +311,7 @@ fn totals(m: &Model, ret: &Returned, r_ext: f64, r_feat: f64) -> (f64, f64) {
 /// cached row maxima, if any, up to date.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-fn learn_q(
+pub(super) fn learn_q(
     m: &Model,
     t: &mut Tables,
     skill: Choice,
@@ -349,100 +323,18 @@ fn learn_q(
     next: f64,
 ) {
     let p = &m.params;
-    let (r, g) = match p.discount {
+    let (r, g) = match m.policy.discount {
         Discount::Smdp => (disc, m.gamma_pow[k]),
         Discount::PerDecision => (total, p.gamma),
     };
     // A crystallising skill settles its values (docs/DESIGN.md §8):
     // η_Q·(c + (1 − c)·scale), c = eta_q_crystallised.
-    let eta = t.crystal.as_ref().map_or(p.eta_q, |cr| p.eta_q * cr.settled(skill - PRIMITIVES, p.eta_q_crystallised));
+    let eta = m.policy.eta(p.eta_q, t.crystal.as_ref(), skill - PRIMITIVES);
     let i = m.q_index(skill, x_v) + u;
     let old = t.q[i];
     let e_q = g * next - old + r; // Eq. 11
     t.q[i] = old + eta * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
     if let Some(c) = &mut t.row_best {
         c.wrote(m, &t.q, skill, x_v, u, old);
-    }
-}
-
-/// Eq. 7 for `skill` on arrival: whether its feature holds, and r_FEAT.
-#[inline]
-fn feature(m: &Model, skill: Choice, arrival: StateId) -> (bool, f64) {
-    let holds = m.holds(skill, arrival);
-    (holds, if holds { 0.0 } else { -m.params.r_feat })
-}
-
-/// Shared experience, a primitive step (x, a → x′): Q^f(x, a) of every skill
-/// f in `with` other than the one that chose a, whose feature does not hold in x, is
-/// updated as if f had chosen a — f's own r_FEAT at x′ (Eq. 7), 0 for the max
-/// when f's feature holds at x′, else Eq. 11's max over f's available set at
-/// x′: for a skill on the stack, the one it will choose from (its depth and
-/// the skills below it); for one off the stack, the set it would have alone
-/// on the stack (the cached row maximum).
-fn share_primitive(
-    m: &Model,
-    t: &mut Tables,
-    stack: &[Frame],
-    ret: &Returned,
-    tr: &Transition,
-    with: u128,
-    scores: &mut [f64],
-) {
-    let chooser = stack.last().map_or(0, |f| 1u128 << f.skill);
-    let on_stack = stack.iter().fold(0u128, |mk, g| mk | 1 << g.skill);
-    let x = ret.invoked;
-    let r_ext = tr.reward;
-    let learners = with & !chooser & !m.holding[x as usize];
-    for f in PRIMITIVES..m.choices {
-        if learners >> f & 1 == 0 {
-            continue;
-        }
-        let (holds, r_feat) = feature(m, f, tr.arrival);
-        let next = if holds {
-            0.0
-        } else if on_stack >> f & 1 == 1
-            && let Some(i) = stack.iter().rposition(|g| g.skill == f)
-        {
-            let below = stack[..=i].iter().fold(0u128, |mk, g| mk | 1 << g.skill);
-            let qi = m.q_index(f, tr.next);
-            select::max_with(&t.q[qi..][..m.choices], m.available_locked(tr.next, i + 1, below, t.locked()), scores)
-        } else {
-            t.row_best.as_ref().expect("built when shared experience is on").max(m, f, tr.next)
-        };
-        let (total, disc) = totals(m, ret, r_ext, r_feat);
-        learn_q(m, t, f, x, ret.choice, total, disc, 1, next);
-    }
-}
-
-/// Shared experience, a skill c's run that ended by c's own rule (its
-/// feature or its step cap), invoked in x₀, K steps, returning r_LOW: Q^f(x₀,
-/// c) of every other skill f for which the run is valid experience — f was
-/// not on the stack during the run (not below c, the chooser included, nor
-/// pushed above it), f's feature held neither in x₀ nor at any arrival of the
-/// run but the last, and c was available to f alone in x₀. Eq. 11's max is
-/// over f's available set alone on the stack at x_w, 0 when f's feature
-/// holds on arrival. Only skills in `with` learn.
-fn share_return(m: &Model, t: &mut Tables, below: u128, with: u128, ret: &Returned, tr: &Transition) {
-    let c = ret.choice;
-    let x0 = ret.invoked;
-    // c available to a skill alone in x₀ (c ≠ f is excluded below).
-    if m.available_locked(x0, 1, 0, t.locked()) >> c & 1 == 0 {
-        return;
-    }
-    let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;
-    let r_ext = if m.params.external_reward == ExternalReward::EveryLevel { tr.reward } else { 0.0 };
-    let k = ret.steps as usize;
-    for f in PRIMITIVES..m.choices {
-        if skip >> f & 1 == 1 {
-            continue;
-        }
-        let (holds, r_feat) = feature(m, f, tr.arrival);
-        let next = if holds {
-            0.0
-        } else {
-            t.row_best.as_ref().expect("built when shared experience is on").max(m, f, tr.next)
-        };
-        let (total, disc) = totals(m, ret, r_ext, r_feat);
-        learn_q(m, t, f, x0, c, total, disc, k, next);
     }
 }
