@@ -41,12 +41,11 @@ pub(super) struct Returned {
 impl Returned {
     /// Primitive `a` chosen in `x`: one step, r_LOW = −C (Eq. 9).
     fn primitive(a: Choice, x: StateId, cost: f64) -> Returned {
-        let (sum, disc) = (-cost, -cost); // Eq. 9, primitive: r_LOW = −C
         Returned {
             choice: a,
             steps: 1,
-            sum,
-            disc,
+            sum: -cost, // Eq. 9, primitive: r_LOW = −C
+            disc: -cost,
             invoked: x,
             updates_b: true,
             reached: true,
@@ -232,7 +231,7 @@ fn credit<A: Access, O: Observer>(
             let (t, _) = acc.learn();
             let from = Next::Stack { depth: level, mask: rt.stack_mask };
             let next = next_max(m, t, f.skill, holds, tr.next, from, scores); // Eq. 11
-            learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, ret.steps as usize, next);
+            learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, ret.steps as usize, next); // Eqs. 11–13
         }
         f.sum += total; // Eq. 9: the skill's r_LOW to its own chooser
         f.disc += m.gamma_pow[f.dec_start as usize] * disc;
@@ -247,9 +246,9 @@ fn credit<A: Access, O: Observer>(
         let own_end = holds || level - 1 == cut;
         if A::LEARN && own_end {
             let (t, stats) = acc.learn();
-            t.ended(m, f.skill, f.sum, holds, stats.steps + 1);
+            t.ended(m, f.skill, f.sum, holds, stats.steps + 1); // paper §4
         }
-        ret = Returned::skill(&f, own_end, holds);
+        ret = Returned::skill(&f, own_end, holds); // Eq. 9: its r_LOW is f.sum
     }
 }
 
