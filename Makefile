@@ -113,7 +113,7 @@ test-e2e: wasm site setup-npm setup-browser
 
 # libFuzzer on every parser of outside input (fuzz/): configuration JSON,
 # share links, snapshot files. `make test` runs a short bounded pass;
-# `make fuzz` runs FUZZ_RUNS executions per target (README figures). No
+# `make fuzz` runs FUZZ_RUNS executions per target (docs/guide.md figures). No
 # sanitizer: the engine has no unsafe code, and the stable toolchain has none.
 FUZZ_TARGETS := config link snapshot
 FUZZ_RUNS ?= 1000000
@@ -132,23 +132,23 @@ fuzz: setup-fuzz fuzz-seeds
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
 	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_RUNS) -max_len=131072 || exit 1; done
 
-# Memory of a 10^8-step run, natively and in Chromium (README figures).
+# Memory of a 10^8-step run, natively and in Chromium (docs/guide.md "Speed").
 bench-memory: wasm setup-npm setup-browser
 	$(CARGO) run --release --no-default-features --example memory -- 100000000
 	$(CARGO) run --release --no-default-features --example memory -- 100000000 rooms
 	node bench/memory.mjs 100000000
 
-# Learning speed and frame rate of the page at maximum speed (README figures).
+# Learning speed and frame rate of the page at maximum speed (docs/guide.md "Speed").
 bench-browser: wasm setup-npm setup-browser
 	node bench/browser.mjs
 
 # The engine builds as shipped side by side, make wasm's and make site's
-# (size and steps per second in one Chromium page; README "Publishing").
+# (size and steps per second in one Chromium page; docs/guide.md "Publishing").
 bench-site: wasm site setup-browser
 	node bench/builds.mjs
 
 # The Seeds panel in Chromium: 2 workers against 1, the main view's frame
-# rate while workers run, memory of 8 rooms seeds (README figures).
+# rate while workers run, memory of 8 rooms seeds (docs/guide.md "Speed").
 .PHONY: bench-seeds
 bench-seeds: wasm setup-npm setup-browser
 	node bench/seeds.mjs
@@ -159,7 +159,7 @@ run: setup
 bench: setup
 	$(CARGO) bench --bench steps
 
-# The README's fidelity table: trace shapes over 20 seeds, defaults and variants.
+# The fidelity table of docs/notebook/2026-12-13-fidelity-notes.md: trace shapes over 20 seeds, defaults and variants.
 fidelity: setup
 	$(CARGO) run --release --example fidelity -- 20
 

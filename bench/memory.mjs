@@ -1,4 +1,4 @@
-// Memory of a long run in the browser (README "Limits and guarantees"): runs
+// Memory of a long run in the browser (docs/guide.md "Limits and guarantees"): runs
 // eq16 for 10^8 steps in headless Chromium through the wasm boundary and
 // prints the WebAssembly memory (which only ever grows, so its final size is
 // the peak) and the JS heap at each decade.

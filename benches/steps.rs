@@ -1,7 +1,7 @@
 //! Primitive steps per second: the nested learner and the flat baseline on
 //! `eq16`, each after 200,000 steps of training (so the hierarchy exists),
 //! and a plain hand-written flat Q-learning loop on the same world as the
-//! in-process baseline the README quotes ratios against.
+//! in-process baseline docs/guide.md "Speed" quotes ratios against.
 //!
 //!     cargo bench --bench steps
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};

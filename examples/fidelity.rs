@@ -1,6 +1,6 @@
 //! Measures how often the paper's trace shapes (Tables 1–4) emerge under the
 //! defaults and under each learner variant (docs/DESIGN.md §5), over many seeds. Its output is the
-//! table in the README's "Fidelity notes":
+//! table in docs/notebook/2026-12-13-fidelity-notes.md (summed up in docs/DESIGN.md §5):
 //!
 //!     cargo run --release --example fidelity -- 20
 use nestedq::config::{BottomUpIn, Config, Discount, ExternalReward};

@@ -1,4 +1,4 @@
-//! Memory of a long run (README "Limits and guarantees"): runs a preset for
+//! Memory of a long run (docs/guide.md "Limits and guarantees"): runs a preset for
 //! up to 10^8 steps and prints the peak resident memory of the process at
 //! each decade, plus the size of the learner's state, to show that nothing
 //! grows with the number of steps.

@@ -10,13 +10,13 @@ use crate::world::{Colour, Configuration, Floor, Light, Panel, Placement, WorldC
 pub const PRESETS: [&str; 6] = ["eq16", "eq17", "eq18", "routes", "transfer", "rooms"];
 
 /// Default training steps per phase: enough for the claims each preset backs
-/// (measured over 20 seeds, see README "Fidelity notes").
+/// (measured over 20 seeds, see docs/DESIGN.md §5).
 pub const EQ_STEPS: u64 = 1_000_000;
 pub const ROUTES_STEPS: u64 = 300_000;
 pub const TRANSFER_PHASE_STEPS: u64 = 1_000_000;
 /// `rooms`: as short as the recommended learner allows (version 4's
 /// defaults: 20 of seeds 1–20 within 0.05 of the optimum at 200 k steps; 18
-/// of 20 at 500 k, 1 M and 2 M; docs/MEASURED.md).
+/// of 20 at 500 k, 1 M and 2 M; docs/notebook/).
 pub const ROOMS_STEPS: u64 = 200_000;
 
 /// The `rooms` world: 8 × 8 split by a wall down column 4 with one doorway

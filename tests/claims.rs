@@ -2,8 +2,8 @@
 //! pass rate. Every check and rate is one entry of
 //! `nestedq::experiments::claims::CLAIMS`, the table `nestedq reproduce`
 //! prints, and the seeds are trained once, by the report's own runs, into one
-//! shared set of records. Figures measured over 20 seeds are in the README's
-//! "Fidelity notes"; the rates sit below them with room for the spread, never
+//! shared set of records. Figures measured over 20 seeds are in docs/DESIGN.md §5,
+//! and in docs/notebook/; the rates sit below them with room for the spread, never
 //! at a single lucky seed.
 
 use std::sync::OnceLock;
@@ -145,10 +145,10 @@ fn nested_gets_near_the_optimum_and_flat_does_not() {
 }
 
 /// Claim 7 does not emerge in this engine (0/20 seeds under the defaults and
-/// under every variant tried; README "Fidelity notes" says why). The test
+/// under every variant tried; docs/DESIGN.md §5 says why). The test
 /// stays, unweakened, so the shortfall is visible: `cargo test -- --ignored`.
 #[test]
-#[ignore = "claim 7 (§3.2) does not emerge: 0/20 seeds, see README Fidelity notes"]
+#[ignore = "claim 7 (§3.2) does not emerge: 0/20 seeds, see docs/DESIGN.md §5"]
 fn routes_to_positions_4_and_14_are_sometimes_built_on_position_9() {
     let jobs: Vec<_> = (1..=20).map(|s| (Experiment::Routes, s)).collect();
     assert_claim(&claims::ROUTES_ON_9, &run_all(&jobs, Setting::PaperLiteral), 20);
@@ -181,7 +181,7 @@ fn every_claim_but(setting: Setting, printed: &[&Claim]) {
 /// 2, the order of mastery, which is an effect of the paper's optimistic
 /// start values (with Q starting below the true values the find-panel skills
 /// are mastered as early as the spatial ones: measured 0–3 of 10 seeds,
-/// docs/MEASURED.md).
+/// docs/notebook/).
 #[test]
 fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery() {
     every_claim_but(Setting::RecommendedV2, &[&claims::SPATIAL_FIRST]);
@@ -195,7 +195,7 @@ fn the_version_2_recommended_setting_keeps_every_claim_but_the_order_of_mastery(
 /// from scratch learned about as fast as the transfer: 5 of 10 seeds), holds
 /// again: from scratch the position skills first try their moves (measured:
 /// transfer −0.020 ± 0.008, scratch −0.050 ± 0.007 per step over the first
-/// tenth, 10 of 10 seeds; README "Learning that scales"). Claim 2 is 0 of 10
+/// tenth, 10 of 10 seeds; docs/notebook/). Claim 2 is 0 of 10
 /// here (Q25 is at its final level within the first 32 k-step window) and 6
 /// of 10 measured at 256-step resolution (`examples/mastery_probe.rs`).
 #[test]

@@ -1,7 +1,7 @@
 # Publishes the playground on GitHub Pages at https://<user>.github.io/<repo>/
 # on every push to main: `make site` builds site/ (the engine optimised for
 # size, no test hooks) and the official Pages actions deploy it. Turn it on
-# once under Settings → Pages → Source: GitHub Actions (README). Debian, as
+# once under Settings → Pages → Source: GitHub Actions (docs/guide.md). Debian, as
 # in ci.yml: the Makefile installs binaryen (wasm-opt) with apt-get there.
 name: pages
 on:

@@ -55,7 +55,7 @@ pub enum ExternalReward {
 pub enum BottomUpIn {
     /// Every choice, primitives too (the first reading of the paper, docs/DESIGN.md §5; a variant: a
     /// primitive's B, the reward of one step, lures skills off their routes
-    /// into loops — see README "Fidelity notes").
+    /// into loops — see docs/DESIGN.md §5).
     All,
     /// Skills only (default, measured).
     #[default]
@@ -84,7 +84,7 @@ pub struct LearnerConfig {
     /// Most skills on the call stack at once.
     pub max_depth: u32,
     /// w_B, the weight of B in a skill's choice (Eq. 8 with B included; the
-    /// paper gives no weight; 2 measured best, see README "Fidelity notes").
+    /// paper gives no weight; 2 measured best, see docs/DESIGN.md §5).
     pub bottom_up_weight: f64,
     /// Which choices w_B·B^u is added to inside skills.
     pub bottom_up_in: BottomUpIn,
@@ -141,7 +141,7 @@ pub struct LearnerConfig {
     /// shares its primitive experience with the others (`share` `spatial` or
     /// `primitives`/`all`), so one step tried corrects such an entry for all
     /// of them, where an optimistic skill entry costs up to a whole skill run
-    /// per chooser (measured in docs/MEASURED.md: more runs pass
+    /// per chooser (measured in docs/notebook/: more runs pass
     /// at 200 k steps, the first near-optimal policy on 8 × 8 comes later).
     /// `None` (absent, JSON `null`): at `initial_q` like every other entry, as
     /// before version 7.
@@ -153,8 +153,8 @@ pub struct LearnerConfig {
     /// that has settled chooses by its own values. B is learned only from
     /// runs that end by their own rule, and whether a run is cut off on its
     /// way depends on the configuration the state does not show, so B over-
-    /// rates a choice whose failing runs are cut off (measured in README
-    /// "Learning that scales"); Q, which every run updates, does not. 1
+    /// rates a choice whose failing runs are cut off (measured in docs/notebook/
+    /// 2026-12-20-learning-that-scales-version-8.md); Q, which every run updates, does not. 1
     /// (absent): w_B unchanged, as before version 8. No effect without
     /// crystallisation, nor at the top level, whose choice is B alone.
     #[serde(skip_serializing_if = "is_one")]
@@ -539,7 +539,7 @@ impl Crystallise {
     /// Version 6's rule: judged over 800 returns and fading by 0.85, so a
     /// skill crystallises after about 15,000 returns without improvement
     /// rather than 1,700 (version 2's), by when its choices off the routes it
-    /// found first have been tried (measured in README "Learning that
+    /// found first have been tried (measured in docs/notebook/, "Learning that
     /// scales").
     pub fn v6() -> Crystallise {
         Crystallise { window: 800, fade: 0.85, ..Crystallise::default() }
@@ -583,7 +583,7 @@ impl LearnerConfig {
     }
 
     /// The version-8 defaults: version 7's, with a crystallised skill's
-    /// w_B·B fading with its exploration to a quarter (measured in README
+    /// w_B·B fading with its exploration to a quarter (measured in docs/notebook/,
     /// "Learning that scales": to nothing, some greedy policies on 8 × 8
     /// loop).
     pub fn recommended() -> LearnerConfig {
