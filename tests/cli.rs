@@ -367,17 +367,34 @@ fn sweep_values_may_be_json_with_commas_of_their_own() {
     assert_eq!(lines[1]["settings"]["learner.stratify"], serde_json::Value::Null);
 }
 
-/// The README's first example, `nestedq trace … --seed 1 …`, shows the lines
-/// the binary prints (up to its `...`): a user who types it sees that table.
+/// The examples of a document: every block opened by a line "```" whose next
+/// line is "$ nestedq <args>", with the lines it shows up to its "..." or its
+/// end.
+fn doc_examples(doc: &str) -> Vec<(String, Vec<String>)> {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(doc)).unwrap();
+    text.split("```\n$ nestedq ")
+        .skip(1)
+        .map(|block| {
+            let (command, shown) = block.split_once('\n').unwrap();
+            let shown = shown.lines().take_while(|l| *l != "..." && *l != "```").map(String::from).collect();
+            (command.to_string(), shown)
+        })
+        .collect()
+}
+
+/// Each `$ nestedq …` example of the README and the user guide shows the
+/// lines the binary prints (up to its `...`): a user who types it sees that.
 #[test]
-fn the_readme_trace_example_is_what_the_binary_prints() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let block = readme.split("```\n$ nestedq trace ").nth(1).expect("the README has a trace example");
-    let (command, shown) = block.split_once('\n').unwrap();
-    let shown: Vec<&str> = shown.lines().take_while(|l| *l != "..." && *l != "```").collect();
-    assert!(shown.len() >= 5, "the example shows a table: {shown:?}");
-    let args: Vec<&str> = std::iter::once("trace").chain(command.split_whitespace()).collect();
-    let printed = ok(&args);
-    let printed: Vec<&str> = printed.lines().take(shown.len()).collect();
-    assert_eq!(printed, shown, "README's `nestedq trace {command}` differs from what it prints");
+fn the_documents_examples_are_what_the_binary_prints() {
+    for (doc, at_least) in [("README.md", 1), ("docs/guide.md", 1)] {
+        let examples = doc_examples(doc);
+        assert!(examples.len() >= at_least, "{doc} has {} `$ nestedq` examples", examples.len());
+        for (command, shown) in examples {
+            assert!(shown.len() >= 3, "{doc}: `nestedq {command}` shows its output: {shown:?}");
+            let args: Vec<&str> = command.split_whitespace().collect();
+            let printed = ok(&args);
+            let printed: Vec<&str> = printed.lines().take(shown.len()).collect();
+            assert_eq!(printed, shown, "{doc}: `nestedq {command}` differs from what it prints");
+        }
+    }
 }
