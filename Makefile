@@ -108,8 +108,11 @@ test-wasm: setup-wasm setup-browser
 # The page end to end in headless Chromium (tests/e2e/), screenshots in
 # target/e2e/: www/ through the dev server, and site/ (what is published)
 # through a plain static server under a sub-path (tests/e2e/site.test.mjs).
+# scripts/e2e.mjs starts one Chromium and the two servers for every file and
+# runs E2E_CONCURRENCY files at once (node --test --test-concurrency).
+E2E_CONCURRENCY ?= 3
 test-e2e: wasm site setup-npm setup-browser
-	node --test tests/e2e/
+	node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
 
 # libFuzzer on every parser of outside input (fuzz/): configuration JSON,
 # share links, snapshot files. `make test` runs a short bounded pass;

@@ -2,6 +2,13 @@
 // server on www/, or a plain static server on site/ under a sub-path),
 // Debian's headless Chromium, pages that record console errors and page
 // errors, and screenshots under target/e2e/.
+//
+// Run by scripts/e2e.mjs (`make test-e2e`), every file shares one Chromium
+// and one of each server, which the runner starts once and names in
+// NESTEDQ_E2E_BROWSER (a Playwright browser server's endpoint),
+// NESTEDQ_E2E_BASE (the dev server) and NESTEDQ_E2E_SITE (site/ under its
+// sub-path); a file run on its own (`node --test tests/e2e/x.test.mjs`)
+// starts its own. Either way each test opens its own browser context.
 import { spawn } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -17,34 +24,32 @@ export const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run',
 ];
+const LAUNCH = () => ({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
 
-async function launch() {
+/** The shared browser if the runner started one, else a browser of this file's own. */
+async function browser() {
   mkdirSync(ARTIFACTS, { recursive: true });
-  return chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const shared = process.env.NESTEDQ_E2E_BROWSER;
+  // close() on a connected browser closes this file's contexts and disconnects.
+  return shared ? chromium.connect(shared) : chromium.launch(LAUNCH());
 }
 
-/** Starts the dev server (www/, with its CSP header) and a browser; `close()` stops both. */
-export async function start() {
+/** Starts Chromium as a server that several test files connect to; `close()` stops it. */
+export const browserServer = () => chromium.launchServer(LAUNCH());
+
+/** Starts the dev server (www/, with its CSP header); `base` is its address. */
+export async function devServer() {
   const server = await serve({ port: 0 });
-  const base = `http://127.0.0.1:${server.address().port}/`;
-  const browser = await launch();
-  return {
-    base,
-    browser,
-    async close() {
-      await browser.close();
-      await new Promise((ok) => server.close(ok));
-    },
-  };
+  return { base: `http://127.0.0.1:${server.address().port}/`, close: () => new Promise((ok) => server.close(ok)) };
 }
 
 /**
  * Serves site/ (what `make site` publishes) as a static host would: a copy
  * under the sub-path /`prefix`/ of a temporary folder, served by
  * `python3 -m http.server` (no header of ours: no CSP, no framing
- * protection), and starts a browser. `base` is the page's sub-path address.
+ * protection). `base` is the page's sub-path address.
  */
-export async function startSite({ prefix = 'nestedq' } = {}) {
+export async function siteServer({ prefix = 'nestedq' } = {}) {
   if (!existsSync(join(SITE, 'index.html'))) throw new Error(`${SITE} has no index.html: run make site first`);
   const root = mkdtempSync(join(tmpdir(), 'nestedq-site-'));
   cpSync(SITE, join(root, prefix), { recursive: true });
@@ -59,14 +64,43 @@ export async function startSite({ prefix = 'nestedq' } = {}) {
     server.on('error', (e) => fail(new Error(`python3 -m http.server: ${e.message}`)));
     server.on('exit', (code) => fail(new Error(`python3 -m http.server exited (${code}) before serving: ${out}`)));
   });
-  const browser = await launch();
   return {
     base: `http://127.0.0.1:${port}/${prefix}/`,
-    browser,
     async close() {
-      await browser.close();
       server.kill();
       rmSync(root, { recursive: true, force: true });
+    },
+  };
+}
+
+/** The dev server (www/, with its CSP header) and a browser; `close()` stops what this file started. */
+export async function start() {
+  const server = process.env.NESTEDQ_E2E_BASE ? { base: process.env.NESTEDQ_E2E_BASE, close() {} } : await devServer();
+  const b = await browser();
+  return {
+    base: server.base,
+    browser: b,
+    async close() {
+      await b.close();
+      await server.close();
+    },
+  };
+}
+
+/**
+ * site/ on a plain static server under a sub-path (siteServer) and a
+ * browser; `base` is the page's sub-path address, `close()` stops what this
+ * file started.
+ */
+export async function startSite() {
+  const server = process.env.NESTEDQ_E2E_SITE ? { base: process.env.NESTEDQ_E2E_SITE, close() {} } : await siteServer();
+  const b = await browser();
+  return {
+    base: server.base,
+    browser: b,
+    async close() {
+      await b.close();
+      await server.close();
     },
   };
 }
