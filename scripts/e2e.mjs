@@ -6,10 +6,12 @@
 // still opens its own browser context.
 //   node scripts/e2e.mjs [--concurrency N] [file ...]   (default: every file)
 // E2E_CONCURRENCY sets N too (default 3: most files wait on the page more
-// than they compute, so three fit two cores).
+// than they compute, so three fit two cores). The files in ALONE measure
+// the page's speed, so they run after the others, one at a time, with the
+// machine to themselves as before.
 import { spawn } from 'node:child_process';
-import { existsSync } from 'node:fs';
-import { join } from 'node:path';
+import { existsSync, readdirSync } from 'node:fs';
+import { basename, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { browserServer, devServer, siteServer } from '../tests/e2e/helpers.mjs';
 
@@ -22,7 +24,21 @@ if (!/^[1-9]\d*$/.test(concurrency)) {
   console.error(`--concurrency: must be a positive integer, got ${concurrency}`);
   process.exit(2);
 }
-const files = args.length ? args : ['tests/e2e/'];
+const ALONE = ['controls.test.mjs']; // "max speed runs many steps a second"
+const files = args.length ? args : readdirSync(join(ROOT, 'tests/e2e')).filter((f) => f.endsWith('.test.mjs')).sort().map((f) => `tests/e2e/${f}`);
+const together = files.filter((f) => !ALONE.includes(basename(f)));
+const alone = files.filter((f) => ALONE.includes(basename(f)));
+
+/** node --test over `list`, `n` files at once; its exit code. */
+function run(list, n, env) {
+  const child = spawn(process.execPath, ['--test', `--test-concurrency=${n}`, ...list], { cwd: ROOT, env, stdio: 'inherit' });
+  const forward = (sig) => child.kill(sig);
+  for (const sig of ['SIGINT', 'SIGTERM']) process.on(sig, forward);
+  return new Promise((ok) => child.on('exit', (c, sig) => {
+    for (const s of ['SIGINT', 'SIGTERM']) process.off(s, forward);
+    ok(c ?? (sig ? 1 : 0));
+  }));
+}
 
 const started = [];
 async function stop() {
@@ -42,9 +58,8 @@ try {
     started.push(site);
     env.NESTEDQ_E2E_SITE = site.base;
   }
-  const child = spawn(process.execPath, ['--test', `--test-concurrency=${concurrency}`, ...files], { cwd: ROOT, env, stdio: 'inherit' });
-  for (const sig of ['SIGINT', 'SIGTERM']) process.on(sig, () => child.kill(sig));
-  code = await new Promise((ok) => child.on('exit', (c, sig) => ok(c ?? (sig ? 1 : 0))));
+  code = together.length ? await run(together, concurrency, env) : 0;
+  if (alone.length) code = Math.max(code, await run(alone, 1, env));
 } catch (e) {
   console.error(`scripts/e2e.mjs: ${e.stack ?? e}`);
 } finally {
