@@ -15,6 +15,17 @@ WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/release/nestedq.wasm
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export CHROMEDRIVER ?= /usr/bin/chromedriver
+# make test's native build (test-native; the CLI the browser tests run and the
+# fuzz seeds' writer reuse it): the release profile without its link-time
+# optimisation, which cost most of make test's time on 2 cores (thin LTO of
+# each of some 30 test, bench and example binaries: 20 min of the 35).
+# Same optimisation level and codegen units (so the build scripts and proc
+# macros clippy compiled are reused), same code, same results; the CLI as
+# installed (cargo build --release) and the wasm builds keep the LTO.
+NATIVE_TEST_ENV := CARGO_PROFILE_RELEASE_LTO=false
+# make wasm and make site share the release build of the engine's
+# dependencies; the lock keeps `make -j` from handing one's .wasm to the other.
+WASM_LOCK := flock target/.wasm-build.lock
 
 .PHONY: test lint play wasm site setup-site bench-site run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
 
@@ -50,8 +61,9 @@ setup-browser:
 # The engine compiled to WebAssembly, with its JS glue, in www/pkg/ (with
 # the test hooks: the browser tests force a panic through them).
 wasm: setup-wasm
-	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features --features test-hooks
-	wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)
+	@mkdir -p target
+	$(WASM_LOCK) sh -c '$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features --features test-hooks \
+	  && wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)'
 
 # Debian's binaryen, for wasm-opt (make site).
 setup-site:
@@ -60,18 +72,20 @@ setup-site:
 
 # The published page: a static folder site/ with what the page needs and
 # nothing the tests need (no test hooks, no .d.ts), for any static host, also
-# under a sub-path. The engine is built without the test hooks in its own
-# profile and shrunk by wasm-opt -Oz before wasm-bindgen (binaryen 108
-# mis-writes wasm-bindgen's externref table when run after it).
-SITE_WASM := target/$(WASM_TARGET)/site/nestedq.wasm
+# under a sub-path. The engine is built without the test hooks in the
+# release profile (so only the engine is compiled again after make wasm or
+# test-wasm; the dependencies are theirs), copied out under the lock before
+# make wasm can rebuild it, and shrunk by wasm-opt -Oz before wasm-bindgen
+# (binaryen 108 mis-writes wasm-bindgen's externref table when run after it).
 SITE_BUILD := target/site
 site: setup-wasm setup-npm setup-site
 	@command -v wasm-opt >/dev/null || { echo "make site: wasm-opt (binaryen) not found; make setup-site installs it"; exit 1; }
 	@command -v wasm-bindgen >/dev/null || { echo "make site: wasm-bindgen not found; make setup-wasm installs it"; exit 1; }
 	@test -f www/vendor/uPlot.esm.js || { echo "make site: www/vendor/uPlot.esm.js missing; make setup-npm copies it"; exit 1; }
-	$(CARGO) build --profile site --lib --target $(WASM_TARGET) --no-default-features
 	rm -rf site $(SITE_BUILD) && mkdir -p $(SITE_BUILD)/opt
-	wasm-opt -Oz $(SITE_WASM) -o $(SITE_BUILD)/opt/nestedq.wasm
+	$(WASM_LOCK) sh -c '$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features \
+	  && cp $(WASM_OUT) $(SITE_BUILD)/nestedq.wasm'
+	wasm-opt -Oz $(SITE_BUILD)/nestedq.wasm -o $(SITE_BUILD)/opt/nestedq.wasm
 	wasm-bindgen --target web --no-typescript --out-dir $(SITE_BUILD)/pkg $(SITE_BUILD)/opt/nestedq.wasm
 	mkdir -p site/pkg site/vendor
 	cp -r www/index.html www/style.css www/favicon.svg www/js site/
@@ -87,18 +101,19 @@ test: lint test-native test-wasm test-e2e test-fuzz
 
 # Formatting and clippy (warnings are errors) over everything that compiles:
 # natively with every target, the wasm build (the only one that compiles
-# src/wasm.rs) and the fuzz targets.
+# src/wasm.rs) and the fuzz targets; the docs in clippy's profile, so that
+# they reuse its checked dependencies.
 lint: setup-wasm
 	$(CARGO) fmt --check
 	cd fuzz && $(CARGO) fmt --check
 	$(CARGO) clippy --release --all-targets -- -D warnings
 	$(CARGO) clippy --release --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
 	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
-	RUSTDOCFLAGS='-D warnings' $(CARGO) doc --no-deps --lib
+	RUSTDOCFLAGS='-D warnings' $(CARGO) doc --release --no-deps --lib
 
 test-native: setup
-	$(CARGO) test --release --all-targets
-	$(CARGO) test --release --doc
+	$(NATIVE_TEST_ENV) $(CARGO) test --release --all-targets
+	$(NATIVE_TEST_ENV) $(CARGO) test --release --doc
 
 # The boundary in headless Chromium (tests/wasm.rs), held to native checksums.
 test-wasm: setup-wasm setup-browser
@@ -111,8 +126,13 @@ test-wasm: setup-wasm setup-browser
 # scripts/e2e.mjs starts one Chromium and the two servers for every file and
 # runs E2E_CONCURRENCY files at once (node --test --test-concurrency).
 E2E_CONCURRENCY ?= 3
+# The files that compare with the native CLI run test-native's binary
+# (NESTEDQ_CLI): `cargo run --release` would build the CLI once more, since
+# without the dev-dependencies some dependencies have fewer features (6.5 min
+# of the e2e files' time before). The build is nothing after test-native.
 test-e2e: wasm site setup-npm setup-browser
-	node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
+	$(NATIVE_TEST_ENV) $(CARGO) test --release --all-targets --no-run
+	NESTEDQ_CLI=$(CURDIR)/target/release/nestedq node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
 
 # libFuzzer on every parser of outside input (fuzz/): configuration JSON,
 # share links, snapshot files. `make test` runs a short bounded pass;
@@ -125,9 +145,10 @@ setup-fuzz: setup
 	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked || $(CARGO) install cargo-fuzz
 
 fuzz-seeds: setup
-	$(CARGO) run --release --no-default-features --example fuzz_seeds -- fuzz/seeds
+	$(NATIVE_TEST_ENV) $(CARGO) run --release --example fuzz_seeds -- fuzz/seeds
 
 test-fuzz: setup-fuzz fuzz-seeds
+	cd fuzz && $(CARGO) fuzz build --sanitizer none -O
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
 	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=131072 || exit 1; done
 

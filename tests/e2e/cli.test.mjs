@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { start, open, runSteps, about } from './helpers.mjs';
+import { start, open, runSteps, about, cliCommand } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 let env;
@@ -29,7 +29,7 @@ test('a link gives the same run in the page and in `nestedq run --link`', async 
   await runSteps(page, 30_000);
   const shown = await about(page);
 
-  const out = execFileSync('cargo', ['run', '--release', '--quiet', '--', 'run', '--link', link, '--json'], {
+  const out = execFileSync(...cliCommand('run', '--link', link, '--json'), {
     cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'],
   });
   const cli = JSON.parse(out);

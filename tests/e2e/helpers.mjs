@@ -105,6 +105,15 @@ export async function startSite() {
   };
 }
 
+/**
+ * The native CLI run with `args`, as execFileSync(...cliCommand(...args), options)
+ * takes it: the binary make test built (NESTEDQ_CLI: test-native's build,
+ * which test-e2e reuses) or else `cargo run --release`.
+ */
+export const cliCommand = (...args) => (process.env.NESTEDQ_CLI
+  ? [process.env.NESTEDQ_CLI, args]
+  : ['cargo', ['run', '--release', '--quiet', '--', ...args]]);
+
 /** A phone: 390 × 844 CSS pixels, touch, a mobile viewport (the page's meta viewport applies). */
 export const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 3 };
 

@@ -13,7 +13,7 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { start, open, runSteps, about, shot, text, linkFor, presetConfig } from './helpers.mjs';
+import { start, open, runSteps, about, shot, text, linkFor, presetConfig, cliCommand } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const STEPS = 20_000;
@@ -32,7 +32,7 @@ before(async () => {
 after(async () => { await env.close(); });
 
 function nestedq(...args) {
-  return execFileSync('cargo', ['run', '--release', '--quiet', '--', ...args], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+  return execFileSync(...cliCommand(...args), { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
 }
 
 /** Runs N seeds from the panel and waits for `finished` rows (finished or failed). */

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { readdirSync, statSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { startSite, open, text } from './helpers.mjs';
+import { startSite, open, text, cliCommand } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const SITE = fileURLToPath(new URL('../../site/', import.meta.url));
@@ -23,7 +23,7 @@ test('site/ ships the Seeds panel\'s modules', () => {
 });
 
 test('under a sub-path, the workers run the seeds with the native checksums and the test hook is absent', async () => {
-  const link = execFileSync('cargo', ['run', '--release', '--quiet', '--', 'link', '--preset', 'eq16', '--steps', '10000', '--seed', '21'],
+  const link = execFileSync(...cliCommand('link', '--preset', 'eq16', '--steps', '10000', '--seed', '21'),
     { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
   const { page, errors } = await open(env.browser, `${env.base}?fail-seed=22#${link}&seeds=2`);
   await page.click('#seeds-offer-run');
@@ -32,7 +32,7 @@ test('under a sub-path, the workers run the seeds with the native checksums and 
   const rows = await page.$$eval('#seeds-table [data-checksum]', (trs) => trs.map((tr) => [Number(tr.dataset.seed), tr.dataset.checksum]));
   assert.deepEqual(rows.map(([s]) => s), [21, 22], 'the fail-seed parameter does nothing without the test hooks');
   for (const [seed, checksum] of rows) {
-    const cli = JSON.parse(execFileSync('cargo', ['run', '--release', '--quiet', '--', 'run', '--link', link, '--seed', String(seed), '--json'],
+    const cli = JSON.parse(execFileSync(...cliCommand('run', '--link', link, '--seed', String(seed), '--json'),
       { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }));
     assert.equal(checksum, cli.checksum, `seed ${seed}`);
   }

@@ -7,7 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { start, open, runSteps, about, text, value } from './helpers.mjs';
+import { start, open, runSteps, about, text, value, cliCommand } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 let env;
@@ -23,7 +23,7 @@ test('the page names its engine, as the CLI does, and its links carry the tag', 
   assert.match(v.commit, /^([0-9a-f]{4,40}|unknown)$/);
   assert.equal(v.tag, `${v.crate}+${v.commit}`);
   assert.equal(await text(page, '#engine-version'), `nestedq ${v.crate} (commit ${v.commit})`);
-  const cli = execFileSync('cargo', ['run', '--release', '--quiet', '--', '--version'], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+  const cli = execFileSync(...cliCommand('--version'), { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
   assert.equal(cli.trim(), `nestedq ${v.tag}`, 'the page and the CLI are the same build');
   assert.ok((await value(page, '#share-link')).endsWith(`~${v.tag}`), 'the link ends with the engine tag');
   assert.ok(page.url().endsWith(`~${v.tag}`));
