@@ -29,6 +29,8 @@ test('placing the animat, switching configuration and resetting the world keep t
   await page.locator('#config-grids .config-grid').nth(other).getByText('make current').click();
   await page.waitForFunction((c) => window.playground.experiment.handle.worldView().configuration === c, other);
   await page.waitForFunction((c) => document.querySelectorAll('#config-grids .config-grid')[c].classList.contains('current'), other);
+  // The line follows on the page's next draw, which a loaded machine delays.
+  await page.waitForFunction((t) => document.querySelector('#configuration-text').textContent === t, `configuration: World${other + 1}`).catch(() => {});
   assert.equal(await text(page, '#configuration-text'), `configuration: World${other + 1}`);
   assert.equal((await worldView(page)).position, target, 'the animat stays where it is');
   await page.click('#reset-world');
