@@ -602,7 +602,7 @@ fn every_setting_is_found_by_its_name_and_no_other_word_names_one() {
     for s in Setting::ALL {
         assert_eq!(Setting::from_name(s.name()), Some(s), "{}", s.name());
     }
-    for word in ["", "Recommended", "recommended-v1", "recommended-v9", "paper"] {
+    for word in ["", "Recommended", "recommended_v2", "paper_literal", "paper"] {
         assert_eq!(Setting::from_name(word), None, "{word:?}");
     }
 }

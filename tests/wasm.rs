@@ -192,7 +192,7 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(get(&skills.get(0), "choice").as_f64(), Some(5.0), "the first skill is choice 5");
     assert!(js_sys::Array::is_array(&get(&c, "log")));
 
-    // A version-1 experiment given version 2's recommended fields becomes version 2.
+    // A version-1 experiment given the recommended learner's fields becomes version 2.
     let mut v1 = Playground::new(&version_1("eq16", 1)).unwrap();
     assert_eq!(v1.setting().as_deref(), Some("paper-literal"));
     assert_eq!((v1.initial_q(), v1.initial_q_position_moves()), (0.0, 0.0));
@@ -200,19 +200,8 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(v1.free_cells().length(), 15);
     let settings = js_sys::Array::from(&learner_settings());
     let names: Vec<String> = settings.iter().map(|s| get(&s, "name").as_string().unwrap()).collect();
-    assert_eq!(
-        names,
-        [
-            "paper-literal",
-            "recommended",
-            "recommended-v7",
-            "recommended-v6",
-            "recommended-v5",
-            "recommended-v4",
-            "recommended-v3",
-            "recommended-v2"
-        ]
-    );
+    assert_eq!(names, ["paper-literal", "recommended"]);
+    assert!(get(&settings.get(1), "about").as_string().unwrap().contains("version-2"), "each row says what it is");
     assert_eq!(get(&settings.get(1), "share").as_string().as_deref(), Some("spatial"));
     assert_eq!(get(&settings.get(1), "share_across_completion").as_string().as_deref(), Some("terminal"));
     assert_eq!(get(&settings.get(1), "eta_q_crystallised").as_f64(), Some(0.1));
@@ -220,32 +209,29 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(get(&get(&settings.get(1), "crystallise"), "fade").as_f64(), Some(0.85));
     assert_eq!(get(&settings.get(1), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
     assert_eq!(get(&settings.get(1), "bottom_up_weight_crystallised").as_f64(), Some(0.25));
-    assert_eq!(get(&settings.get(2), "bottom_up_weight_crystallised").as_f64(), Some(1.0), "version 7: unchanged");
-    assert_eq!(get(&settings.get(2), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
-    assert!(get(&settings.get(3), "initial_q_position_moves").is_null(), "version 6: as initial_q");
-    assert_eq!(get(&get(&settings.get(3), "crystallise"), "window").as_f64(), Some(800.0));
-    assert_eq!(get(&settings.get(4), "eta_q_crystallised").as_f64(), Some(0.1));
-    assert_eq!(get(&get(&settings.get(4), "crystallise"), "window").as_f64(), Some(200.0));
-    assert_eq!(get(&settings.get(5), "share_across_completion").as_string().as_deref(), Some("terminal"));
-    assert_eq!(get(&settings.get(5), "eta_q_crystallised").as_f64(), Some(1.0));
-    assert_eq!(get(&settings.get(6), "share").as_string().as_deref(), Some("spatial"));
-    assert_eq!(get(&settings.get(6), "share_across_completion").as_bool(), Some(false));
-    assert_eq!(get(&settings.get(7), "share").as_string().as_deref(), Some("off"));
+    assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
+    assert_eq!(get(&settings.get(0), "share").as_string().as_deref(), Some("off"));
     assert_eq!(get(&settings.get(0), "share_across_completion").as_bool(), Some(true));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
     assert!(get(&settings.get(0), "crystallise").is_null());
-    assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
-    // Version 2's rule (recommended-v2's).
-    let rule = get(&settings.get(7), "crystallise");
-    assert!(get(&rule, "window").as_f64().unwrap() >= 2.0);
+    // The recommended fields, given to the version-1 experiment live.
     let mut learner: serde_json::Value =
         serde_json::from_str::<serde_json::Value>(&v1.config_json()).unwrap()["learner"].clone();
-    learner["initial_q"] = "diameter".into();
-    learner["crystallise"] =
-        serde_json::from_str(&js_sys::JSON::stringify(&rule).unwrap().as_string().unwrap()).unwrap();
+    for field in [
+        "initial_q",
+        "crystallise",
+        "share",
+        "share_across_completion",
+        "eta_q_crystallised",
+        "initial_q_position_moves",
+        "bottom_up_weight_crystallised",
+    ] {
+        learner[field] =
+            serde_json::from_str(&js_sys::JSON::stringify(&get(&settings.get(1), field)).unwrap().as_string().unwrap())
+                .unwrap();
+    }
     v1.set_learner(&learner.to_string()).unwrap();
-    // Diameter and crystallisation without sharing: version 2's defaults.
-    assert_eq!(v1.setting().as_deref(), Some("recommended-v2"));
+    assert_eq!(v1.setting().as_deref(), Some("recommended"));
     let now: serde_json::Value = serde_json::from_str(&v1.config_json()).unwrap();
     assert_eq!(now["version"], 2);
     let back: serde_json::Value = serde_json::from_str(&decode_link(&v1.link()).unwrap()).unwrap();
