@@ -14,9 +14,9 @@ pub const PRESETS: [&str; 6] = ["eq16", "eq17", "eq18", "routes", "transfer", "r
 pub const EQ_STEPS: u64 = 1_000_000;
 pub const ROUTES_STEPS: u64 = 300_000;
 pub const TRANSFER_PHASE_STEPS: u64 = 1_000_000;
-/// `rooms`: as short as the recommended learner allows (version 4's
-/// defaults: 20 of seeds 1–20 within 0.05 of the optimum at 200 k steps; 18
-/// of 20 at 500 k, 1 M and 2 M; docs/notebook/).
+/// `rooms`: as short as the recommended learner allows (seeds 1–20 within
+/// 0.05 of the optimum by 50–100 k steps, median 100 k: docs/report/beyond.md;
+/// the measurements that chose it, on development formats, in docs/notebook/).
 pub const ROOMS_STEPS: u64 = 200_000;
 
 /// The `rooms` world: 8 × 8 split by a wall down column 4 with one doorway

@@ -183,7 +183,7 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert!(free.contains(&56) && free.contains(&28) && !free.contains(&4));
     assert_eq!(p.setting().as_deref(), Some("recommended"));
     assert!(p.initial_q() < -1.0);
-    assert_eq!(p.initial_q_position_moves(), 0.0, "version 7: the position skills' moves from 0");
+    assert_eq!(p.initial_q_position_moves(), 0.0, "recommended: the position skills' moves from 0");
     p.run(1_000);
     let c = p.crystal();
     assert_eq!(get(&c, "threshold").as_f64(), Some(0.05));

@@ -73,9 +73,8 @@ export async function siteServer({ prefix = 'nestedq' } = {}) {
   };
 }
 
-/** The dev server (www/, with its CSP header) and a browser; `close()` stops what this file started. */
-export async function start() {
-  const server = process.env.NESTEDQ_E2E_BASE ? { base: process.env.NESTEDQ_E2E_BASE, close() {} } : await devServer();
+/** `server` and a browser: the environment a test file runs in; `close()` stops what this file started. */
+async function withBrowser(server) {
   const b = await browser();
   return {
     base: server.base,
@@ -87,22 +86,17 @@ export async function start() {
   };
 }
 
+/** The dev server (www/, with its CSP header) and a browser (shared ones when scripts/e2e.mjs runs the files). */
+export async function start() {
+  return withBrowser(process.env.NESTEDQ_E2E_BASE ? { base: process.env.NESTEDQ_E2E_BASE, close() {} } : await devServer());
+}
+
 /**
  * site/ on a plain static server under a sub-path (siteServer) and a
- * browser; `base` is the page's sub-path address, `close()` stops what this
- * file started.
+ * browser; `base` is the page's sub-path address.
  */
 export async function startSite() {
-  const server = process.env.NESTEDQ_E2E_SITE ? { base: process.env.NESTEDQ_E2E_SITE, close() {} } : await siteServer();
-  const b = await browser();
-  return {
-    base: server.base,
-    browser: b,
-    async close() {
-      await b.close();
-      await server.close();
-    },
-  };
+  return withBrowser(process.env.NESTEDQ_E2E_SITE ? { base: process.env.NESTEDQ_E2E_SITE, close() {} } : await siteServer());
 }
 
 /**

@@ -56,8 +56,8 @@ const CHOICES = [
 
 /** What a crystallised skill keeps, each weighted by c + (1 − c)·scale (1, absent: unchanged): [field, label, title]. */
 const SETTLED = [
-  ['eta_q_crystallised', 'η_Q when crystallised ×', 'The share of η_Q a crystallised skill learns at (eta_q_crystallised): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (the paper's; recommended 0.1). Range [0, 1].'],
-  ['bottom_up_weight_crystallised', 'w_B when crystallised ×', 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (the paper's; recommended 0.25). Range [0, 1].'],
+  ['eta_q_crystallised', 'η_Q when crystallised ×', 'The share of η_Q a crystallised skill learns at (eta_q_crystallised): a skill updates its Q at η_Q·(c + (1 − c)·scale), scale its exploration scale, so one that stops exploring also settles its values, and one whose exploration re-opens learns at η_Q again. 1: η_Q unchanged (the paper\'s; recommended 0.1). Range [0, 1].'],
+  ['bottom_up_weight_crystallised', 'w_B when crystallised ×', 'The share of w_B·B a crystallised skill still chooses by (bottom_up_weight_crystallised): in its choice (Eq. 8) the bottom-up term is weighted by c + (1 − c)·scale, so a skill that stops exploring chooses by its own values. B learns only from runs that end by their own rule, so it over-rates a choice whose failing runs are cut off on the way; Q learns from every run. The top level, which chooses by B alone, is not affected. 1: w_B unchanged (the paper\'s; recommended 0.25). Range [0, 1].'],
 ];
 
 export class LearnerPanel {
