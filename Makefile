@@ -110,6 +110,8 @@ lint: setup-wasm
 	$(CARGO) clippy --release --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
 	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
 	RUSTDOCFLAGS='-D warnings' $(CARGO) doc --release --no-deps --lib
+	@# Every JavaScript module parses (a page that does not load fails every e2e test slowly).
+	@for f in $$(git ls-files 'www/js/*.js' 'scripts/*.mjs' 'tests/e2e/*.mjs' 'bench/*.mjs'); do node --check "$$f" || exit 1; done
 
 test-native: setup
 	$(NATIVE_TEST_ENV) $(CARGO) test --release --all-targets

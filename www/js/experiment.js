@@ -271,7 +271,7 @@ export class Experiment extends EventTarget {
   presetConfig(name) { return JSON.parse(this.engine(() => nq.presetJson(name))); }
   /** A seed from the browser's entropy. */
   freshSeed() { return this.engine(() => nq.freshSeed()); }
-  /** The named learner settings: [{ name, ...fields }], every learner field each one sets (Setting::fields). */
+  /** The named learner settings: [{ name, about, ...fields }], every learner field each one sets (Setting::fields). */
   learnerSettings() { return this.engine(() => nq.learnerSettings()); }
   /** The engine's bounds (max_side, max_seed, …). */
   limits() { return this.engine(() => nq.limits()); }

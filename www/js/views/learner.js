@@ -144,8 +144,8 @@ export class LearnerPanel {
     this.setting.addEventListener('change', () => this.edit((l) => {
       const s = this.settings.find((x) => x.name === this.setting.value);
       if (!s) throw new Error(`learner setting: unknown "${this.setting.value}" (one of ${this.settings.map((x) => x.name).join(', ')})`);
-      // Every field the engine lists for the setting (learnerSettings), its name aside.
-      const { name: _, ...fields } = structuredClone(s);
+      // Every field the engine lists for the setting (learnerSettings), its name and description aside.
+      const { name: _, about: __, ...fields } = structuredClone(s);
       Object.assign(l, fields);
     }));
     this.crystallise.addEventListener('change', () => this.edit((l) => {
