@@ -126,8 +126,9 @@ test-wasm: setup-wasm setup-browser
 # target/e2e/: www/ through the dev server, and site/ (what is published)
 # through a plain static server under a sub-path (tests/e2e/site.test.mjs).
 # scripts/e2e.mjs starts one Chromium and the two servers for every file and
-# runs E2E_CONCURRENCY files at once (node --test --test-concurrency).
-E2E_CONCURRENCY ?= 3
+# runs E2E_CONCURRENCY files at once (node --test --test-concurrency; 2:
+# at 3, a 100 k-step run of rooms timed out once on a clean clone).
+E2E_CONCURRENCY ?= 2
 # The files that compare with the native CLI run test-native's binary
 # (NESTEDQ_CLI): `cargo run --release` would build the CLI once more, since
 # without the dev-dependencies some dependencies have fewer features (6.5 min

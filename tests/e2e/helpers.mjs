@@ -132,12 +132,17 @@ export async function steps(page) {
   return Number((await page.locator('#stat-steps').evaluate((e) => e.value)).replace(/\D/g, ''));
 }
 
-/** Runs exactly `n` steps through the page's "Run" control and waits for them. */
+/**
+ * Runs exactly `n` steps through the page's "Run" control and waits for them:
+ * 30 s, and 1 s more per 5,000 steps (a long run on a loaded machine, with
+ * other test files sharing the browser, is slow, not wrong).
+ */
 export async function runSteps(page, n) {
   const before = await page.evaluate(() => window.playground.experiment.handle.steps());
   await page.fill('#run-n', String(n));
   await page.click('#run-n-button');
-  await page.waitForFunction((t) => window.playground.experiment.handle.steps() === t && !window.playground.runner.busy, before + n);
+  const timeout = 30_000 + Math.ceil(n / 5);
+  await page.waitForFunction((t) => window.playground.experiment.handle.steps() === t && !window.playground.runner.busy, before + n, { timeout });
   await page.waitForFunction(() => !document.querySelector('#about-checksum').textContent.startsWith('('));
 }
 
