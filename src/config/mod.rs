@@ -75,10 +75,12 @@ impl Config {
         if !(OLDEST_CONFIG_VERSION..=CONFIG_VERSION).contains(&self.version) {
             return Err(ConfigError::new("version", version_refusal(u64::from(self.version))));
         }
-        if let Some((needs, field, what)) = self.version_needs().find(|&(needs, ..)| self.version < needs) {
+        if self.version < 2
+            && let Some(field) = self.version_2_field()
+        {
             return Err(ConfigError::new(
                 field,
-                format!("{what} configuration version {needs} (this one is version {})", self.version),
+                format!("needs configuration version 2 (this one is version {})", self.version),
             ));
         }
         if let Some(p) = &self.preset
@@ -220,16 +222,8 @@ impl Config {
     /// becomes version 2, instead of invalid). Lossless: every version-1
     /// field means the same in version 2.
     pub fn upgraded_if_needed(self) -> Config {
-        let needs = self.version_needs().map(|(needs, ..)| needs).max().unwrap_or(1);
+        let needs = if self.version_2_field().is_some() { 2 } else { 1 };
         Config { version: self.version.max(needs), ..self }
-    }
-
-    /// What this configuration asks of its version: `(version, field, what
-    /// needs it)` for a set field an older version cannot hold — the one
-    /// source for [`Config::validate`]'s refusal and
-    /// [`Config::upgraded_if_needed`].
-    fn version_needs(&self) -> impl Iterator<Item = (u32, &'static str, &'static str)> {
-        self.version_2_field().map(|field| (2, field, "needs")).into_iter()
     }
 
     /// The same experiment with `setting`'s learner fields
