@@ -5,7 +5,7 @@
 use nestedq::config::{Config, LearnerConfig, LearnerKind};
 use nestedq::{Simulation, presets};
 
-include!("common/checksums.rs");
+use crate::checksums::*;
 
 /// The preset as a version-1 document (the paper-literal learner), read back
 /// the way a version-1 file or link is.

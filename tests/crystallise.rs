@@ -55,8 +55,7 @@ fn the_paper_literal_setting_has_no_crystallisation_state() {
     assert!(sim.nested().unwrap().tables.crystal.is_none());
 }
 
-#[path = "common/row_world.rs"]
-mod row_world;
+use crate::row_world;
 
 /// Q^"position 2"(0, Right) after one step 0 → 1 on the row of three cells
 /// (r_EXT +0.5 in cell 1; η_Q = γ = 0.5, C = R_FEAT = 1, κ = 0, w_B = 0, the

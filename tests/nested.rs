@@ -17,9 +17,8 @@
 //! chooser's feature holds, a max over the available choices only, and r_EVT
 //! as the reinforcement of the arrival step.
 
-#[path = "common/row_world.rs"]
-mod row_world;
-use row_world::{RIGHT, STAY, UP, assert_changes, go};
+use crate::row_world;
+use crate::row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, description, skill_choice};
 use nestedq::config::{Discount, LearnerConfig};

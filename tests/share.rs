@@ -10,9 +10,8 @@
 //! the 3 cells; "no light" and "white floor" hold everywhere, so they never
 //! run and nothing is shared with them.
 
-#[path = "common/row_world.rs"]
-mod row_world;
-use row_world::{RIGHT, STAY, UP, assert_changes, go};
+use crate::row_world;
+use crate::row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
 use nestedq::config::{AcrossCompletion, Config, LearnerConfig, Setting, Share, Stratify};

@@ -6,7 +6,7 @@ use nestedq::config::{AcrossCompletion, CONFIG_VERSION, Config, Crystallise, Ini
 use nestedq::snapshot::Snapshot;
 use nestedq::{Simulation, link, presets};
 
-include!("common/checksums.rs");
+use crate::checksums::*;
 
 const V1_LINK: &str = include_str!("fixtures/v1/eq16-seed7.link");
 const V1_SNAPSHOT: &str = include_str!("fixtures/v1/corridor-500-steps.snapshot.json");
