@@ -17,15 +17,18 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 export CHROMEDRIVER ?= /usr/bin/chromedriver
 # make test's native build (test-native; the CLI the browser tests run and the
 # fuzz seeds' writer reuse it): the release profile without its link-time
-# optimisation, which cost most of make test's time on 2 cores (thin LTO of
-# each of some 30 test, bench and example binaries: 20 min of the 35).
-# Same optimisation level and codegen units (so the build scripts and proc
-# macros clippy compiled are reused), same code, same results; the CLI as
-# installed (cargo build --release) and the wasm builds keep the LTO.
-NATIVE_TEST_ENV := CARGO_PROFILE_RELEASE_LTO=false
-# make wasm and make site share the release build of the engine's
-# dependencies; the lock keeps `make -j` from handing one's .wasm to the other.
-WASM_LOCK := flock target/.wasm-build.lock
+# optimisation and with 16 codegen units, so that both cores compile the
+# engine's biggest crates (one unit each was most of the build on 2 cores;
+# thin LTO of each of some 30 binaries was 20 min of the 35, before). Same
+# optimisation level, same code, same results; the CLI as installed (cargo
+# build --release) and the wasm builds keep one unit and the LTO.
+NATIVE_TEST_ENV := CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
+# What make test builds natively: everything but the examples (developers'
+# tools, which clippy --all-targets checks); the benchmark runs once as a test.
+NATIVE_TEST_TARGETS := --lib --bins --tests --benches
+# make site builds its engine in a target directory of its own, so that it
+# and make wasm (the same crate with other features) can compile at once.
+SITE_TARGET_DIR := target/site-cargo
 
 .PHONY: test lint play wasm site setup-site bench-site run bench fidelity setup setup-wasm setup-npm setup-browser test-native test-wasm test-e2e bench-browser setup-fuzz fuzz-seeds test-fuzz fuzz bench-memory
 
@@ -62,8 +65,8 @@ setup-browser:
 # the test hooks: the browser tests force a panic through them).
 wasm: setup-wasm
 	@mkdir -p target
-	$(WASM_LOCK) sh -c '$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features --features test-hooks \
-	  && wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)'
+	$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features --features test-hooks
+	wasm-bindgen --target web --out-dir www/pkg $(WASM_OUT)
 
 # Debian's binaryen, for wasm-opt (make site).
 setup-site:
@@ -73,18 +76,17 @@ setup-site:
 # The published page: a static folder site/ with what the page needs and
 # nothing the tests need (no test hooks, no .d.ts), for any static host, also
 # under a sub-path. The engine is built without the test hooks in the
-# release profile (so only the engine is compiled again after make wasm or
-# test-wasm; the dependencies are theirs), copied out under the lock before
-# make wasm can rebuild it, and shrunk by wasm-opt -Oz before wasm-bindgen
-# (binaryen 108 mis-writes wasm-bindgen's externref table when run after it).
+# release profile, in its own target directory (make wasm can build at the
+# same time), and shrunk by wasm-opt -Oz before wasm-bindgen (binaryen 108
+# mis-writes wasm-bindgen's externref table when run after it).
 SITE_BUILD := target/site
 site: setup-wasm setup-npm setup-site
 	@command -v wasm-opt >/dev/null || { echo "make site: wasm-opt (binaryen) not found; make setup-site installs it"; exit 1; }
 	@command -v wasm-bindgen >/dev/null || { echo "make site: wasm-bindgen not found; make setup-wasm installs it"; exit 1; }
 	@test -f www/vendor/uPlot.esm.js || { echo "make site: www/vendor/uPlot.esm.js missing; make setup-npm copies it"; exit 1; }
 	rm -rf site $(SITE_BUILD) && mkdir -p $(SITE_BUILD)/opt
-	$(WASM_LOCK) sh -c '$(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features \
-	  && cp $(WASM_OUT) $(SITE_BUILD)/nestedq.wasm'
+	CARGO_TARGET_DIR=$(SITE_TARGET_DIR) $(CARGO) build --release --lib --target $(WASM_TARGET) --no-default-features
+	cp $(SITE_TARGET_DIR)/$(WASM_TARGET)/release/nestedq.wasm $(SITE_BUILD)/nestedq.wasm
 	wasm-opt -Oz $(SITE_BUILD)/nestedq.wasm -o $(SITE_BUILD)/opt/nestedq.wasm
 	wasm-bindgen --target web --no-typescript --out-dir $(SITE_BUILD)/pkg $(SITE_BUILD)/opt/nestedq.wasm
 	mkdir -p site/pkg site/vendor
@@ -99,22 +101,28 @@ play: wasm setup-npm
 
 test: lint test-native test-wasm test-e2e test-fuzz
 
-# Formatting and clippy (warnings are errors) over everything that compiles:
-# natively with every target, the wasm build (the only one that compiles
-# src/wasm.rs) and the fuzz targets; the docs in clippy's profile, so that
-# they reuse its checked dependencies.
+# Formatting, every JavaScript module parsing, and clippy (warnings are
+# errors) over everything that compiles: natively with every target, the
+# wasm build (the only one that compiles src/wasm.rs) and the fuzz targets;
+# the docs in clippy's profile, so that they reuse its checked dependencies.
+# The fuzz targets (a workspace of their own) are checked while the rest is.
 lint: setup-wasm
 	$(CARGO) fmt --check
 	cd fuzz && $(CARGO) fmt --check
+	@# A page that does not load fails every e2e test slowly.
+	node --experimental-vm-modules --no-warnings scripts/check-js.mjs $$(git ls-files 'www/js/*.js' 'scripts/*.mjs' 'tests/e2e/*.mjs' 'bench/*.mjs')
+	$(MAKE) --no-print-directory -j2 --output-sync=target lint-engine lint-fuzz
+
+.PHONY: lint-engine lint-fuzz
+lint-engine:
 	$(CARGO) clippy --release --all-targets -- -D warnings
 	$(CARGO) clippy --release --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
-	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
 	RUSTDOCFLAGS='-D warnings' $(CARGO) doc --release --no-deps --lib
-	@# Every JavaScript module parses (a page that does not load fails every e2e test slowly).
-	@for f in $$(git ls-files 'www/js/*.js' 'scripts/*.mjs' 'tests/e2e/*.mjs' 'bench/*.mjs'); do node --check "$$f" || exit 1; done
+lint-fuzz:
+	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
 
 test-native: setup
-	$(NATIVE_TEST_ENV) $(CARGO) test --release --all-targets
+	$(NATIVE_TEST_ENV) $(CARGO) test --release $(NATIVE_TEST_TARGETS)
 	$(NATIVE_TEST_ENV) $(CARGO) test --release --doc
 
 # The boundary in headless Chromium (tests/wasm.rs), held to native checksums.
@@ -128,13 +136,15 @@ test-wasm: setup-wasm setup-browser
 # scripts/e2e.mjs starts one Chromium and the two servers for every file and
 # runs E2E_CONCURRENCY files at once (node --test --test-concurrency; 2:
 # at 3, a 100 k-step run of rooms timed out once on a clean clone).
-E2E_CONCURRENCY ?= 2
+E2E_CONCURRENCY ?= 1
 # The files that compare with the native CLI run test-native's binary
 # (NESTEDQ_CLI): `cargo run --release` would build the CLI once more, since
 # without the dev-dependencies some dependencies have fewer features (6.5 min
 # of the e2e files' time before). The build is nothing after test-native.
-test-e2e: wasm site setup-npm setup-browser
-	$(NATIVE_TEST_ENV) $(CARGO) test --release --all-targets --no-run
+# make wasm and make site (one core each: one codegen unit) build together.
+test-e2e: setup-wasm setup-npm setup-site setup-browser
+	$(MAKE) --no-print-directory -j2 --output-sync=target wasm site
+	$(NATIVE_TEST_ENV) $(CARGO) test --release $(NATIVE_TEST_TARGETS) --no-run
 	NESTEDQ_CLI=$(CURDIR)/target/release/nestedq node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
 
 # libFuzzer on every parser of outside input (fuzz/): configuration JSON,
@@ -144,6 +154,9 @@ test-e2e: wasm site setup-npm setup-browser
 FUZZ_TARGETS := config link snapshot
 FUZZ_RUNS ?= 1000000
 FUZZ_SMOKE_RUNS ?= 20000
+# The smoke pass builds with 16 codegen units (cargo fuzz's default is one):
+# 78 s instead of 98 on 2 cores, for runs somewhat slower than make fuzz's.
+FUZZ_SMOKE_FLAGS := --sanitizer none -O --codegen-units 16
 setup-fuzz: setup
 	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked || $(CARGO) install cargo-fuzz
 
@@ -151,9 +164,9 @@ fuzz-seeds: setup
 	$(NATIVE_TEST_ENV) $(CARGO) run --release --example fuzz_seeds -- fuzz/seeds
 
 test-fuzz: setup-fuzz fuzz-seeds
-	cd fuzz && $(CARGO) fuzz build --sanitizer none -O
+	cd fuzz && $(CARGO) fuzz build $(FUZZ_SMOKE_FLAGS)
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
-	  $(CARGO) fuzz run --sanitizer none -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=131072 || exit 1; done
+	  $(CARGO) fuzz run $(FUZZ_SMOKE_FLAGS) $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=131072 || exit 1; done
 
 fuzz: setup-fuzz fuzz-seeds
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
