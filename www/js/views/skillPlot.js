@@ -33,20 +33,42 @@ export class SkillPlot {
     const x = Array.from({ length: buckets }, (_, i) => (i + 0.5) * w);
     const ys = ids.map((u) => Array.from(perf.subarray(u * buckets, (u + 1) * buckets), (v) => (Number.isFinite(v) ? v : null)));
     const data = [x, ...ys];
-    const key = `${n}:${ids.join(',')}`;
-    if (!this.plot.plot || this.key !== key) {
-      this.key = key;
-      this.plot.create({
-        scales: { x: { time: false } },
-        axes: axes('steps', 'performance'),
-        series: [{ label: 'steps' }, ...ids.map((u, k) => ({
-          label: label(choices[u]),
-          stroke: SERIES_COLOURS[k % SERIES_COLOURS.length],
-          width: 2,
-          spanGaps: true,
-          value: (_, v) => v?.toFixed(2) ?? '–',
-        }))],
-      }, data);
-    } else this.plot.plot.setData(data);
+    const plot = this.plot.plot;
+    if (plot && this.n === n && extends_(ids, this.ids)) {
+      // Picks added after the plotted ones (or the last ones dropped) change
+      // the plot series by series; anything else draws it anew, so a colour
+      // always follows its series' place. Ticking boxes one by one at 8 × 8
+      // rebuilt a plot of up to 75 series per tick.
+      for (let k = this.ids.length; k < ids.length; k++) plot.addSeries(this.series(choices, ids[k], k));
+      for (let k = this.ids.length; k > ids.length; k--) plot.delSeries(k);
+      this.ids = ids.slice();
+      plot.setData(data);
+      return;
+    }
+    this.n = n;
+    this.ids = ids.slice();
+    this.plot.create({
+      scales: { x: { time: false } },
+      axes: axes('steps', 'performance'),
+      series: [{ label: 'steps' }, ...ids.map((u, k) => this.series(choices, u, k))],
+    }, data);
   }
+
+  /** The options of the `k`-th plotted series, choice `u`. */
+  series(choices, u, k) {
+    return {
+      label: label(choices[u]),
+      stroke: SERIES_COLOURS[k % SERIES_COLOURS.length],
+      width: 2,
+      spanGaps: true,
+      value: (_, v) => v?.toFixed(2) ?? '–',
+    };
+  }
+}
+
+/** Whether one of `a` and `b` starts with the other. */
+function extends_(a, b) {
+  const k = Math.min(a.length, b.length);
+  for (let i = 0; i < k; i++) if (a[i] !== b[i]) return false;
+  return true;
 }
