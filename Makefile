@@ -20,9 +20,12 @@ export CHROMEDRIVER ?= /usr/bin/chromedriver
 # optimisation and with 16 codegen units, so that both cores compile the
 # engine's biggest crates (one unit each was most of the build on 2 cores;
 # thin LTO of each of some 30 binaries was 20 min of the 35, before). Same
-# optimisation level, same code, same results; the CLI as installed (cargo
-# build --release) and the wasm builds keep one unit and the LTO.
-NATIVE_TEST_ENV := CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
+# optimisation level for the engine, same code, same results; the CLI as
+# installed (cargo build --release) and the wasm builds keep one unit and
+# the LTO. The dependencies only the tests and the benchmark's harness use
+# are optimised less (opt-level 1: 48 s of compiling instead of 78).
+NATIVE_TEST_CARGO := CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 $(CARGO) \
+  $(foreach p,criterion proptest regex-syntax regex-automata zerocopy,--config profile.release.package.$(p).opt-level=1)
 # What make test builds natively: everything but the examples (developers'
 # tools, which clippy --all-targets checks); the benchmark runs once as a test.
 NATIVE_TEST_TARGETS := --lib --bins --tests --benches
@@ -122,8 +125,8 @@ lint-fuzz:
 	cd fuzz && $(CARGO) clippy --release --all-targets -- -D warnings
 
 test-native: setup
-	$(NATIVE_TEST_ENV) $(CARGO) test --release $(NATIVE_TEST_TARGETS)
-	$(NATIVE_TEST_ENV) $(CARGO) test --release --doc
+	$(NATIVE_TEST_CARGO) test --release $(NATIVE_TEST_TARGETS)
+	$(NATIVE_TEST_CARGO) test --release --doc
 
 # The boundary in headless Chromium (tests/wasm.rs), held to native checksums.
 test-wasm: setup-wasm setup-browser
@@ -144,7 +147,7 @@ E2E_CONCURRENCY ?= 1
 # make wasm and make site (one core each: one codegen unit) build together.
 test-e2e: setup-wasm setup-npm setup-site setup-browser
 	$(MAKE) --no-print-directory -j2 --output-sync=target wasm site
-	$(NATIVE_TEST_ENV) $(CARGO) test --release $(NATIVE_TEST_TARGETS) --no-run
+	$(NATIVE_TEST_CARGO) test --release $(NATIVE_TEST_TARGETS) --no-run
 	NESTEDQ_CLI=$(CURDIR)/target/release/nestedq node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
 
 # libFuzzer on every parser of outside input (fuzz/): configuration JSON,
@@ -161,7 +164,7 @@ setup-fuzz: setup
 	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked || $(CARGO) install cargo-fuzz
 
 fuzz-seeds: setup
-	$(NATIVE_TEST_ENV) $(CARGO) run --release --example fuzz_seeds -- fuzz/seeds
+	$(NATIVE_TEST_CARGO) run --release --example fuzz_seeds -- fuzz/seeds
 
 test-fuzz: setup-fuzz fuzz-seeds
 	cd fuzz && $(CARGO) fuzz build $(FUZZ_SMOKE_FLAGS)
