@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { start, open, runSteps, about, cliCommand } from './helpers.mjs';
+import { start, open, runSteps, about, cliCommand, closePage } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 let env;
@@ -23,7 +23,7 @@ test('a link gives the same run in the page and in `nestedq run --link`', async 
     c.phases[1].steps = 15_000;
     return m.encodeLink(JSON.stringify(c));
   });
-  await p0.context().close();
+  await closePage(p0);
 
   const { page, errors } = await open(env.browser, `${env.base}#${link}`);
   await runSteps(page, 30_000);
@@ -36,5 +36,5 @@ test('a link gives the same run in the page and in `nestedq run --link`', async 
   assert.equal(cli.steps, 30_000);
   assert.equal(shown.checksum, cli.checksum, 'same checksum natively and in the page');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

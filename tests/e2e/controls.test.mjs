@@ -2,7 +2,7 @@
 // keyboard shortcuts and "run N steps" drive the learner.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, steps, runSteps, shot, text } from './helpers.mjs';
+import { start, open, steps, runSteps, shot, text, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -16,7 +16,7 @@ test('the page loads the default eq16 experiment without console errors', async 
   assert.equal(await page.locator('#message').isVisible(), false);
   await shot(page, 'load');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('play runs steps, pause stops them, step takes exactly one', async () => {
@@ -35,7 +35,7 @@ test('play runs steps, pause stops them, step takes exactly one', async () => {
   await page.waitForFunction((n) => document.querySelector('#stat-steps').value.replace(/\D/g, '') === String(n), paused + 1);
   assert.ok((await page.locator('#stack li').count()) >= 1, 'the call stack shows at least the last primitive');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('space toggles play and → steps once; run N takes exactly N steps', async () => {
@@ -60,7 +60,7 @@ test('space toggles play and → steps once; run N takes exactly N steps', async
   // The hierarchy of Fig. 8a is visible in the call stack after training.
   await shot(page, 'after-training');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('reset learner goes back to step 0; a new seed starts a new run', async () => {
@@ -74,5 +74,5 @@ test('reset learner goes back to step 0; a new seed starts a new run', async () 
   await page.click('#new-seed');
   await page.waitForFunction(() => !document.querySelector('#about-what').textContent.includes('seed 42'));
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

@@ -3,7 +3,7 @@
 // its field; learner changes apply live.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, shot, text } from './helpers.mjs';
+import { start, open, runSteps, steps, shot, text, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -46,7 +46,7 @@ test('editing a rule applies live and keeps the step count', async () => {
   assert.match(await text(page, '#message-text'), /^rules\.rules\[0\]\.position/);
   assert.equal(await pos.inputValue(), '');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('panels move by click and drag, also between configurations', async () => {
@@ -97,7 +97,7 @@ test('panels move by click and drag, also between configurations', async () => {
   assert.deepEqual([w2.lights, w2.after_completion, w2.switching], [['green', 'blue', 'none'], 'stay', 'alternate']);
   await shot(page, 'world-editor');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a new grid size starts a new run; learner edits apply live', async () => {
@@ -123,5 +123,5 @@ test('a new grid size starts a new run; learner edits apply live', async () => {
   await page.waitForFunction(() => !window.playground.experiment.handle.isNested());
   assert.match(await text(page, '#about-what'), /flat/);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

@@ -9,7 +9,7 @@
 // (what it is, its range), which no hover tooltip would.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, value, PHONE } from './helpers.mjs';
+import { start, open, runSteps, steps, text, value, PHONE, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -40,7 +40,7 @@ test('an error from an edit far down the page is in view, and the next good edit
   await enter(page, '#learner-kappa', '0.05');
   assert.equal(await shownMessage(page), null, 'a later edit that succeeds clears the error');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a good link opened after a bad one clears the bad link\'s message', async () => {
@@ -54,7 +54,7 @@ test('a good link opened after a bad one clears the bad link\'s message', async 
   await page.waitForFunction(() => window.playground.experiment.config.seed === 7);
   assert.equal(await shownMessage(page), null);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a preset picked but not yet loaded stays picked through play and pause', async () => {
@@ -68,7 +68,7 @@ test('a preset picked but not yet loaded stays picked through play and pause', a
   await page.waitForFunction(() => window.playground.experiment.config.preset === 'rooms');
   assert.equal(await value(page, '#preset'), 'rooms');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('an empty or refused seed keeps the run and shows its seed again', async () => {
@@ -85,7 +85,7 @@ test('an empty or refused seed keeps the run and shows its seed again', async ()
   await page.waitForFunction(() => window.playground.experiment.config.seed === 4);
   assert.equal(await shownMessage(page), null);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a cell outside the grid in the skill detail or the bottom-up view is refused by name', async () => {
@@ -105,7 +105,7 @@ test('a cell outside the grid in the skill detail or the bottom-up view is refus
   assert.match((await shownMessage(page)).text, /^Bottom-up, cell: must be an integer in \[0, 14\], got -1/);
   assert.notEqual(await value(page, '#bu-cell'), '-1');
   assert.deepEqual(errors, [], 'nothing is thrown past the page');
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a smaller grid moves the panels outside it to free cells inside and says so', async () => {
@@ -128,7 +128,7 @@ test('a smaller grid moves the panels outside it to free cells inside and says s
   const optimum = Number((await text(page, '#stat-optimum')).replace('−', '-'));
   assert.ok(optimum > -1, `optimum ${optimum}`);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('the recent path joins only neighbouring cells (no line through walls for the jump to the start)', async () => {
@@ -146,11 +146,11 @@ test('the recent path joins only neighbouring cells (no line through walls for t
   });
   assert.deepEqual(segments, { walk: 2, rowEnd: 0, still: 0 }, 'cells 7 and 8 are at the two ends of a row, not neighbours');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('"compare with flat" travels in the link beside the experiment, outside the engine\'s part', async () => {
-  const { page, errors, context } = await open(env.browser, env.base);
+  const { page, errors, close } = await open(env.browser, env.base);
   await page.check('#compare-flat');
   await page.waitForFunction(() => location.hash.includes('&flat=1'));
   const url = page.url();
@@ -162,8 +162,8 @@ test('"compare with flat" travels in the link beside the experiment, outside the
   await page.uncheck('#compare-flat');
   await page.waitForFunction(() => !location.hash.includes('&flat=1'));
   assert.deepEqual([...errors, ...other.errors], []);
-  await other.context.close();
-  await context.close();
+  await other.close();
+  await close();
 });
 
 test('on a touch screen a field tapped shows its title, its range with it, until it loses the focus', async () => {
@@ -179,5 +179,5 @@ test('on a touch screen a field tapped shows its title, its range with it, until
   await page.locator('#h-learner').tap();
   await page.waitForFunction(() => document.querySelector('#tap-tip').hidden);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

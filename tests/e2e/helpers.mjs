@@ -111,17 +111,45 @@ export const cliCommand = (...args) => (process.env.NESTEDQ_CLI
 /** A phone: 390 × 844 CSS pixels, touch, a mobile viewport (the page's meta viewport applies). */
 export const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 3 };
 
-/** A fresh page (own context, desktop unless `device` says otherwise) at `url`, ready once the engine has loaded. */
-export async function open(browser, url, { permissions = [], device = { viewport: { width: 1400, height: 1000 } } } = {}) {
-  const context = await browser.newContext({ ...device, acceptDownloads: true });
-  if (permissions.length) await context.grantPermissions(permissions, { origin: new URL(url).origin });
+const DESKTOP = { viewport: { width: 1400, height: 1000 } };
+/** Per browser, the desktop context its plain pages share (one file's tests). */
+const desktops = new WeakMap();
+/** The contexts open() made for one page (a device or permissions of its own). */
+const own = new WeakSet();
+
+/**
+ * A fresh page at `url`, ready once the engine has loaded. A desktop page
+ * without permissions opens in the context this file's other such pages
+ * share, so that it finds the page's modules and the engine already
+ * compiled (a new context for every page cost 0.56 CPU-s more per page);
+ * the page stores nothing, so pages see nothing of each other. A `device`
+ * or `permissions` get a context of their own. `close()` (or
+ * closePage(page)) closes what open() made: the page, or its own context.
+ */
+export async function open(browser, url, { permissions = [], device } = {}) {
+  let context;
+  if (device || permissions.length) {
+    context = await browser.newContext({ ...(device ?? DESKTOP), acceptDownloads: true });
+    own.add(context);
+    if (permissions.length) await context.grantPermissions(permissions, { origin: new URL(url).origin });
+  } else {
+    if (!desktops.has(browser)) desktops.set(browser, browser.newContext({ ...DESKTOP, acceptDownloads: true }));
+    context = await desktops.get(browser);
+  }
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   await page.goto(url);
   await page.waitForSelector('body[data-ready="1"]');
-  return { page, errors, context };
+  return { page, errors, context, close: () => closePage(page) };
+}
+
+/** Closes what open() made for `page`: its own context, or the page alone. */
+export async function closePage(page) {
+  const context = page.context();
+  if (own.has(context)) await context.close();
+  else await page.close();
 }
 
 export const text = (page, sel) => page.locator(sel).textContent();

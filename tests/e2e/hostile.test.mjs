@@ -3,7 +3,7 @@
 // meta policy plus framing protection.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open } from './helpers.mjs';
+import { start, open, closePage } from './helpers.mjs';
 import { namesAreText, badHashesAreText, metaPolicyHolds } from './hostileCases.mjs';
 
 let env;
@@ -24,5 +24,5 @@ test('the page is served with a CSP that forbids inline script and eval', async 
   // hosts, which send no header); the header adds only frame-ancestors.
   const policy = await metaPolicyHolds(page);
   assert.equal(csp, `${policy}; frame-ancestors 'none'`);
-  await page.context().close();
+  await closePage(page);
 });

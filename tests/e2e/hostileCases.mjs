@@ -5,7 +5,7 @@
 // was wrong as plain text, run nothing it was handed, and still play; its
 // meta CSP refuses inline script.
 import assert from 'node:assert/strict';
-import { open, runSteps, shot, text } from './helpers.mjs';
+import { open, runSteps, shot, text, closePage } from './helpers.mjs';
 
 const PAYLOAD = '<img src=x onerror="window.__pwned=1"><script>window.__pwned=2</script>';
 
@@ -41,7 +41,7 @@ async function nothingRan(page) {
 async function links(env) {
   const { page } = await open(env.browser, env.base);
   const made = await makeLinks(page);
-  await page.context().close();
+  await closePage(page);
   return made;
 }
 
@@ -57,7 +57,7 @@ export async function namesAreText(env, tag = '') {
   assert.deepEqual(await nothingRan(page), { pwned: undefined, injected: 0 });
   await shot(page, `${tag}hostile-names`);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 }
 
 /** Hostile text echoed by an error, garbage and a 1 MB hash: a message, nothing runs, the page still plays. */
@@ -82,7 +82,7 @@ export async function badHashesAreText(env, tag = '') {
     await runSteps(page, 1000);
     assert.deepEqual(await nothingRan(page), { pwned: undefined, injected: 0 }, name);
     assert.deepEqual(errors, [], name);
-    await page.context().close();
+    await closePage(page);
   }
 }
 

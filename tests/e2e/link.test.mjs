@@ -2,7 +2,7 @@
 // step; a bad link says what is wrong and falls back to eq16, which plays.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, about, shot, text, value, steps } from './helpers.mjs';
+import { start, open, runSteps, about, shot, text, value, steps, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -31,8 +31,8 @@ test('a copied link opens the same experiment and gives the same run', async () 
   await shot(fresh.page, 'link-reopened');
   assert.deepEqual(errors, []);
   assert.deepEqual(fresh.errors, []);
-  await page.context().close();
-  await fresh.context.close();
+  await closePage(page);
+  await fresh.close();
 });
 
 test('the copy button falls back to selecting the link without clipboard access', async () => {
@@ -44,7 +44,7 @@ test('the copy button falls back to selecting the link without clipboard access'
   const selected = await page.evaluate(() => { const f = document.querySelector('#share-link'); return f.value.slice(f.selectionStart, f.selectionEnd); });
   assert.equal(selected, page.url());
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 const BAD = {
@@ -58,7 +58,7 @@ const BAD = {
 test('bad links say what is wrong, fall back to eq16 and still play', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const good = new URL(p0.url()).hash;
-  await p0.context().close();
+  await closePage(p0);
   BAD.truncated = [good.slice(0, Math.floor(good.length / 2)), /^This link could not be opened: link: /];
   for (const [name, [hash, pattern]] of Object.entries(BAD)) {
     const { page, errors } = await open(env.browser, env.base + hash);
@@ -73,6 +73,6 @@ test('bad links say what is wrong, fall back to eq16 and still play', async () =
     await runSteps(page, 1000);
     assert.equal(await steps(page), 1001, `${name}: the page still plays`);
     assert.deepEqual(errors, [], name);
-    await page.context().close();
+    await closePage(page);
   }
 });

@@ -4,7 +4,7 @@
 // `make wasm` builds and `make site` does not (site.test.mjs checks that).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, shot, text } from './helpers.mjs';
+import { start, open, shot, text, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -58,5 +58,5 @@ test('a panic while playing reaches the page as its message, the loop stops and 
   await page.click('#step');
   assert.equal(await page.evaluate(() => window.playground.experiment.handle.steps()), 1, 'and it plays');
   assert.equal(errors.length, 1, 'no error after the reload');
-  await page.context().close();
+  await closePage(page);
 });

@@ -25,7 +25,7 @@ function cellPoint(box, cell, width = 5, height = 3) {
 }
 
 test('at 390 × 844 nothing scrolls sideways, and play, step, editors and views work by touch', async () => {
-  const { page, errors, context } = await open(env.browser, env.base, { device: PHONE });
+  const { page, errors, context, close } = await open(env.browser, env.base, { device: PHONE });
   const fits = () => page.evaluate(() => ({ width: innerWidth, scroll: document.scrollingElement.scrollWidth }));
   // A phone browser widens the layout to the widest content, so the screen
   // width itself must hold: the layout stays 390 px and nothing scrolls.
@@ -98,5 +98,5 @@ test('at 390 × 844 nothing scrolls sideways, and play, step, editors and views 
   assert.deepEqual(await fits(), { width: 390, scroll: 390 }, 'no horizontal overflow after training and editing');
   await shot(page, 'phone');
   assert.deepEqual(errors, []);
-  await context.close();
+  await close();
 });

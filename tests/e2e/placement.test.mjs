@@ -5,7 +5,7 @@
 // back keeping what was learned, the grid button at the same size restarts.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, value } from './helpers.mjs';
+import { start, open, runSteps, steps, text, value, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -42,5 +42,5 @@ test('placing the animat, switching configuration and resetting the world keep t
   assert.equal(page.url(), link, 'the same size is the same experiment from step 0');
   assert.equal(await value(page, '#grid-width'), '5');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

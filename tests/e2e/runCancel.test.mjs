@@ -4,7 +4,7 @@
 // new grid size or learner kind drops a pending run.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, about, steps, text, presetConfig, linkFor, worldOf } from './helpers.mjs';
+import { start, open, runSteps, about, steps, text, presetConfig, linkFor, worldOf, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -15,7 +15,7 @@ const handleSteps = (page) => page.evaluate(() => window.playground.experiment.h
 test('a long Run shows its progress and time left; Cancel keeps the steps done', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await linkFor(p0, worldOf(await presetConfig(p0, 'eq16'), 8, 8));
-  await p0.context().close();
+  await closePage(p0);
 
   const { page, errors } = await open(env.browser, env.base + hash);
   assert.ok(await page.locator('#run-progress-row').isHidden(), 'no progress while idle');
@@ -48,8 +48,8 @@ test('a long Run shows its progress and time left; Cancel keeps the steps done',
   assert.equal(await steps(page), kept + 1000);
   assert.deepEqual(errors, []);
   assert.deepEqual(fresh.errors, []);
-  await page.context().close();
-  await fresh.context.close();
+  await closePage(page);
+  await fresh.close();
 });
 
 test('a new grid size or learner kind drops a pending Run', async () => {
@@ -75,5 +75,5 @@ test('a new grid size or learner kind drops a pending Run', async () => {
   assert.equal(await handleSteps(page), 0);
   assert.equal(await text(page, '#run-n-button'), 'Run');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

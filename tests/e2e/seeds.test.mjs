@@ -13,7 +13,7 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { start, open, runSteps, about, shot, text, linkFor, presetConfig, cliCommand } from './helpers.mjs';
+import { start, open, runSteps, about, shot, text, linkFor, presetConfig, cliCommand, closePage } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const STEPS = 20_000;
@@ -22,12 +22,12 @@ let env;
 let link; // eq16, STEPS steps, seed 11
 before(async () => {
   env = await start();
-  const { page, context } = await open(env.browser, env.base);
+  const { page, close } = await open(env.browser, env.base);
   const c = await presetConfig(page, 'eq16');
   c.seed = 11;
   c.phases[0].steps = STEPS;
   link = (await linkFor(page, c)).slice(1);
-  await context.close();
+  await close();
 });
 after(async () => { await env.close(); });
 
@@ -97,7 +97,7 @@ test('N seeds from the experiment\'s seed: every checksum is the CLI\'s, the JSO
     rmSync(dir, { recursive: true, force: true });
   }
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a row opens its seed in the main view, whose run ends on the row\'s checksum; an edit marks the results stale', async () => {
@@ -127,11 +127,11 @@ test('a row opens its seed in the main view, whose run ends on the row\'s checks
   assert.equal((await rows(page)).length, 0, 'the new run starts from no rows');
   await page.click('#seeds-cancel');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('Cancel terminates the workers: the finished rows stay, nothing more arrives', async () => {
-  const { page, errors, context } = await open(env.browser, env.base); // eq16, 1 M steps a seed
+  const { page, errors, close } = await open(env.browser, env.base); // eq16, 1 M steps a seed
   await page.fill('#seeds-n', '4');
   await page.fill('#seeds-workers', '2');
   await page.click('#seeds-run');
@@ -155,7 +155,7 @@ test('Cancel terminates the workers: the finished rows stay, nothing more arrive
   const statuses = await page.$$eval('#seeds-list li', (lis) => lis.map((li) => li.dataset.status));
   assert.deepEqual([...statuses].sort(), [...Array(finished).fill('done'), ...Array(4 - finished).fill('cancelled')].sort());
   assert.deepEqual(errors, []);
-  await context.close();
+  await close();
 });
 
 test('a failing worker shows its message in its row and the other seeds finish', async () => {
@@ -171,14 +171,14 @@ test('a failing worker shows its message in its row and the other seeds finish',
   await shot(page, 'seeds-failed');
   // The worker's panic hook reports it on the console; nothing else does.
   assert.ok(errors.length > 0 && errors.every((e) => /^console: nestedq engine panicked at [\s\S]*test hook: seed 12/.test(e)), errors.join('\n'));
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a link with &seeds=N offers to run N seeds; N stays out of the experiment and its checksum', async () => {
   const plain = await open(env.browser, `${env.base}#${link}`);
   await runSteps(plain.page, 2000);
   const want = await about(plain.page);
-  await plain.context.close();
+  await plain.close();
 
   const { page, errors } = await open(env.browser, `${env.base}#${link}&seeds=3`);
   assert.equal(await page.inputValue('#seeds-n'), '3');
@@ -192,14 +192,14 @@ test('a link with &seeds=N offers to run N seeds; N stays out of the experiment 
   await page.waitForFunction(() => document.querySelectorAll('#seeds-table [data-checksum]').length === 3, null, { timeout: 120_000 });
   assert.ok(await page.locator('#seeds-offer').isHidden());
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 
   const bad = await open(env.browser, `${env.base}#${link}&seeds=99`);
   assert.match(await text(bad.page, '#seeds-error'), /seeds: must be an integer in \[1, 64\], got "99"/);
   assert.match(await text(bad.page, '#about-what'), /^eq16 · nested · seed 11/, 'the experiment opened');
   assert.ok(!bad.page.url().includes('&seeds='), 'a bad N is dropped from the address');
   assert.deepEqual(bad.errors, []);
-  await bad.context.close();
+  await bad.close();
 });
 
 test('bad input is refused naming the range: N outside 1–64, a last seed past 2^53 − 1, too many steps', async () => {
@@ -230,12 +230,12 @@ test('bad input is refused naming the range: N outside 1–64, a last seed past 
   assert.match(await text(long.page, '#seeds-error'), /^phases: 2 seeds × 1000000000000 steps .* more than the page runs \(2000000000 in all\).*nestedq sweep --link … --first-seed 1 --seeds 2/);
   assert.deepEqual(errors, []);
   assert.deepEqual(long.errors, []);
-  await page.context().close();
-  await long.context.close();
+  await closePage(page);
+  await long.close();
 });
 
 test('a flat learner\'s seeds: rows and reward bands, and the skill views say there is no skill', async () => {
-  const { page, errors, context } = await open(env.browser, env.base);
+  const { page, errors, close } = await open(env.browser, env.base);
   const c = await presetConfig(page, 'eq16');
   c.learner.kind = 'flat';
   c.phases[0].steps = 5_000;
@@ -247,7 +247,7 @@ test('a flat learner\'s seeds: rows and reward bands, and the skill views say th
   assert.match(await text(page, '#seeds-shapes-view'), /no skills to trace/);
   assert.match(await text(page, '#seeds-reward-note'), /over 2 seeds/);
   assert.deepEqual(errors, []);
-  await context.close();
+  await close();
 });
 
 test('only the worker imports the engine under seeds/, and nothing there touches the page\'s handle', () => {

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { readdirSync, statSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { startSite, open, text, cliCommand } from './helpers.mjs';
+import { startSite, open, text, cliCommand, closePage } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const SITE = fileURLToPath(new URL('../../site/', import.meta.url));
@@ -37,5 +37,5 @@ test('under a sub-path, the workers run the seeds with the native checksums and 
     assert.equal(checksum, cli.checksum, `seed ${seed}`);
   }
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

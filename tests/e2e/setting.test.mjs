@@ -9,7 +9,7 @@
 // ones the panel lists (and the structure graph marks).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS, linked } from './helpers.mjs';
+import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS, linked, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -171,13 +171,13 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.deepEqual((await linked(page)).learner.crystallise, recommended.crystallise);
   assert.equal(await steps(page), 2000);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a version-1 link switched to recommended becomes version 2 without an error, and back to paper-literal stays version 2', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'routes');
-  await p0.context().close();
+  await closePage(p0);
 
   const { page, errors } = await open(env.browser, env.base + hash);
   assert.equal((await linked(page)).version, 1);
@@ -193,7 +193,7 @@ test('a version-1 link switched to recommended becomes version 2 without an erro
   assert.equal((await switchTo(page, 'paper-literal', 2)).learner.share, 'off');
   assert.equal(await steps(page), 1000);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('on a grid larger than the paper\'s, paper-literal says it needs many millions of steps', async () => {
@@ -208,7 +208,7 @@ test('on a grid larger than the paper\'s, paper-literal says it needs many milli
   await page.selectOption('#learner-setting', 'recommended');
   await page.waitForFunction(() => document.querySelector('#learner-scale-hint').hidden);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 /** The crystallised skills the engine reports, and those the panel lists and the structure graph marks. */
@@ -265,5 +265,5 @@ test('the crystallised skills and the log after training rooms are the engine\'s
   await page.locator('#learner-panel').screenshot({ path: `${ARTIFACTS}learner-crystallised.png` });
   await shot(page, 'rooms-crystallised');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { startSite, open, runSteps, about, shot, text, value } from './helpers.mjs';
+import { startSite, open, runSteps, about, shot, text, value, closePage } from './helpers.mjs';
 import { namesAreText, badHashesAreText, metaPolicyHolds } from './hostileCases.mjs';
 
 const SITE = fileURLToPath(new URL('../../site/', import.meta.url));
@@ -47,7 +47,7 @@ test('under a sub-path on a plain static server, the page loads and plays withou
   assert.equal(await page.evaluate(() => typeof window.playground.experiment.handle.forcePanic), 'undefined', 'no test hooks in the engine');
   await shot(page, 'site-load');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('the share link is the sub-path page address and replays the same run, with the native checksum', async () => {
@@ -66,8 +66,8 @@ test('the share link is the sub-path page address and replays the same run, with
   assert.deepEqual(await about(fresh.page), here, 'same steps, reward sum and checksum in a fresh page');
   assert.deepEqual(errors, []);
   assert.deepEqual(fresh.errors, []);
-  await page.context().close();
-  await fresh.context.close();
+  await closePage(page);
+  await fresh.close();
 });
 
 test('hostile links: HTML and script in names are shown as text and never run', () => namesAreText(env, 'site-'));
@@ -79,5 +79,5 @@ test('with no header, the meta CSP refuses an inline script', async () => {
   await metaPolicyHolds(page);
   // The refusal is reported on the console; nothing else is.
   assert.ok(errors.every((e) => /Content Security Policy/.test(e)), errors.join('\n'));
-  await page.context().close();
+  await closePage(page);
 });

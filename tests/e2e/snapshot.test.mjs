@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
-import { start, open, runSteps, about, shot, text, ARTIFACTS } from './helpers.mjs';
+import { start, open, runSteps, about, shot, text, ARTIFACTS, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -43,6 +43,6 @@ test('a snapshot exported from one page continues exactly in another', async () 
   await shot(other.page, 'snapshot-imported');
   assert.deepEqual(errors, []);
   assert.deepEqual(other.errors, []);
-  await page.context().close();
-  await other.context.close();
+  await closePage(page);
+  await other.close();
 });

@@ -7,7 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { start, open, runSteps, about, text, value, cliCommand } from './helpers.mjs';
+import { start, open, runSteps, about, text, value, cliCommand, closePage } from './helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 let env;
@@ -28,7 +28,7 @@ test('the page names its engine, as the CLI does, and its links carry the tag', 
   assert.ok((await value(page, '#share-link')).endsWith(`~${v.tag}`), 'the link ends with the engine tag');
   assert.ok(page.url().endsWith(`~${v.tag}`));
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a link from another engine says so; an untagged one opens as before', async () => {
@@ -59,6 +59,6 @@ test('a link from another engine says so; an untagged one opens as before', asyn
   const bad = await open(env.browser, `${body}~<b>x</b>`);
   assert.match(await text(bad.page, '#message-text'), /^This link could not be opened: link: has a malformed engine tag/);
   for (const o of [other, old, bad]) assert.deepEqual(o.errors, []);
-  for (const o of [other, old, bad]) await o.context.close();
-  await p0.context().close();
+  for (const o of [other, old, bad]) await o.close();
+  await closePage(p0);
 });

@@ -3,7 +3,7 @@
 // the heatmap answers hovering, Fig. 7's bottom-up peak shows at the start.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, shot, text } from './helpers.mjs';
+import { start, open, runSteps, shot, text, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -32,5 +32,5 @@ test('after training, the hierarchy, traces, heatmap and B show what the paper s
   assert.match(await text(page, '#about-what'), /nested \+ flat/);
   await shot(page, 'views-after-training');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

@@ -6,7 +6,7 @@
 // wall cannot put the animat there.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, steps, text, shot, versionOneLinkFor, linked } from './helpers.mjs';
+import { start, open, runSteps, steps, text, shot, versionOneLinkFor, linked, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -67,7 +67,7 @@ test('the rooms walls are drawn in the world view, the editor and the policy map
   assert.deepEqual(route.filter((c) => ROOMS_WALLS.includes(c)), []);
   await shot(page, 'rooms-walls');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('wall mode toggles a wall live and the link carries it; a wall on the start is refused naming world.walls', async () => {
@@ -97,13 +97,13 @@ test('wall mode toggles a wall live and the link carries it; a wall on the start
   assert.deepEqual((await linked(page)).world.walls, [], 'the refused wall is not in force');
   assert.equal(await page.locator('#config-grids canvas[data-configuration="0"]').getAttribute('data-walls'), '', 'the editor shows the walls in force');
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });
 
 test('a wall added to a version-1 experiment makes it version 2; a click on a wall does not move the animat', async () => {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await versionOneLinkFor(p0, 'eq16');
-  await p0.context().close();
+  await closePage(p0);
 
   const { page, errors } = await open(env.browser, env.base + hash);
   assert.equal((await linked(page)).version, 1);
@@ -138,5 +138,5 @@ test('a wall added to a version-1 experiment makes it version 2; a click on a wa
   await page.mouse.click(px, py);
   await page.waitForFunction((t) => window.playground.experiment.worldView().position === t, target);
   assert.deepEqual(errors, []);
-  await page.context().close();
+  await closePage(page);
 });

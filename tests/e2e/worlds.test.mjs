@@ -8,7 +8,7 @@
 // policy map has the grid's shape. Screenshots of every view at 8 × 8.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, runSteps, shot, text, presetConfig, linkFor, worldOf, ARTIFACTS } from './helpers.mjs';
+import { start, open, runSteps, shot, text, presetConfig, linkFor, worldOf, ARTIFACTS, closePage } from './helpers.mjs';
 
 let env;
 let eq16;
@@ -16,7 +16,7 @@ before(async () => {
   env = await start();
   const { page } = await open(env.browser, env.base);
   eq16 = await presetConfig(page, 'eq16');
-  await page.context().close();
+  await closePage(page);
 });
 after(async () => { await env.close(); });
 
@@ -79,7 +79,7 @@ function wrongWords(words, width, height, n) {
 async function openWorld(width, height, preset) {
   const { page: p0 } = await open(env.browser, env.base);
   const hash = await linkFor(p0, preset ? await presetConfig(p0, preset) : worldOf(eq16, width, height));
-  await p0.context().close();
+  await closePage(p0);
   const opened = await open(env.browser, env.base + hash);
   const view = await opened.page.evaluate(() => window.playground.experiment.handle.worldView());
   assert.deepEqual([view.width, view.height], [width, height], 'the link opens its world');
@@ -178,6 +178,6 @@ for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms']])
     assert.deepEqual(wrongWords(words, width, height, n), [], 'no text names another grid, or a choice or cell this one lacks');
 
     assert.deepEqual(errors, []);
-    await page.context().close();
+    await closePage(page);
   });
 }
