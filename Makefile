@@ -102,7 +102,16 @@ site: setup-wasm setup-npm setup-site
 play: wasm setup-npm
 	node scripts/serve.mjs --port $(PORT)
 
-test: lint test-native test-wasm test-e2e test-fuzz
+# The steps in order, except that make site (one core: one codegen unit,
+# in a target directory of its own) builds beside the wasm tests and then
+# make wasm, which share the other target directory.
+test: lint test-native
+	$(MAKE) --no-print-directory -j2 --output-sync=target site test-wasm-then-wasm
+	$(MAKE) --no-print-directory e2e-files test-fuzz
+
+.PHONY: test-wasm-then-wasm e2e-files
+test-wasm-then-wasm: test-wasm
+	$(MAKE) --no-print-directory wasm
 
 # Formatting, every JavaScript module parsing, and clippy (warnings are
 # errors) over everything that compiles: natively with every target, the
@@ -137,16 +146,21 @@ test-wasm: setup-wasm setup-browser
 # target/e2e/: www/ through the dev server, and site/ (what is published)
 # through a plain static server under a sub-path (tests/e2e/site.test.mjs).
 # scripts/e2e.mjs starts one Chromium and the two servers for every file and
-# runs E2E_CONCURRENCY files at once (node --test --test-concurrency; 2:
-# at 3, a 100 k-step run of rooms timed out once on a clean clone).
+# runs E2E_CONCURRENCY files at once (node --test --test-concurrency). One:
+# a file keeps about 1.7 of the 2 cores busy (Chromium renders in software),
+# so two at a time only contend (427-529 s and 980 CPU-s for the files,
+# against 253 s one at a time; docs/notebook/2026-12-21-make-test-12-minutes.md).
 E2E_CONCURRENCY ?= 1
 # The files that compare with the native CLI run test-native's binary
 # (NESTEDQ_CLI): `cargo run --release` would build the CLI once more, since
 # without the dev-dependencies some dependencies have fewer features (6.5 min
 # of the e2e files' time before). The build is nothing after test-native.
-# make wasm and make site (one core each: one codegen unit) build together.
+# make wasm and make site (one core each: one codegen unit) build together;
+# make test builds them itself (see test:) and runs e2e-files.
 test-e2e: setup-wasm setup-npm setup-site setup-browser
 	$(MAKE) --no-print-directory -j2 --output-sync=target wasm site
+	$(MAKE) --no-print-directory e2e-files
+e2e-files: setup-npm setup-browser
 	$(NATIVE_TEST_CARGO) test --release $(NATIVE_TEST_TARGETS) --no-run
 	NESTEDQ_CLI=$(CURDIR)/target/release/nestedq node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
 
@@ -157,8 +171,10 @@ test-e2e: setup-wasm setup-npm setup-site setup-browser
 FUZZ_TARGETS := config link snapshot
 FUZZ_RUNS ?= 1000000
 FUZZ_SMOKE_RUNS ?= 20000
-# The smoke pass builds with 16 codegen units (cargo fuzz's default is one):
-# 78 s instead of 98 on 2 cores, for runs somewhat slower than make fuzz's.
+# The smoke pass builds at opt-level 1 with 16 codegen units (cargo fuzz's
+# release has opt-level 3 and one unit): 39 s instead of 98 on 2 cores, for
+# runs slower than make fuzz's (20,000 a target still take seconds).
+FUZZ_SMOKE := CARGO_PROFILE_RELEASE_OPT_LEVEL=1 $(CARGO) fuzz
 FUZZ_SMOKE_FLAGS := --sanitizer none -O --codegen-units 16
 setup-fuzz: setup
 	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked || $(CARGO) install cargo-fuzz
@@ -167,9 +183,9 @@ fuzz-seeds: setup
 	$(NATIVE_TEST_CARGO) run --release --example fuzz_seeds -- fuzz/seeds
 
 test-fuzz: setup-fuzz fuzz-seeds
-	cd fuzz && $(CARGO) fuzz build $(FUZZ_SMOKE_FLAGS)
+	cd fuzz && $(FUZZ_SMOKE) build $(FUZZ_SMOKE_FLAGS)
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
-	  $(CARGO) fuzz run $(FUZZ_SMOKE_FLAGS) $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=131072 || exit 1; done
+	  $(FUZZ_SMOKE) run $(FUZZ_SMOKE_FLAGS) $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_SMOKE_RUNS) -max_len=131072 || exit 1; done
 
 fuzz: setup-fuzz fuzz-seeds
 	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \

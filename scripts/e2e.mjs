@@ -1,14 +1,14 @@
 // Runs the browser tests (tests/e2e/, `make test-e2e`) with one Chromium,
 // one dev server (www/) and one static server (site/ under a sub-path) for
-// every file, instead of a browser and a server per file, and several files
-// at once. The endpoints reach the files through NESTEDQ_E2E_BROWSER,
+// every file, instead of a browser and a server per file, and N files at
+// once. The endpoints reach the files through NESTEDQ_E2E_BROWSER,
 // NESTEDQ_E2E_BASE and NESTEDQ_E2E_SITE (tests/e2e/helpers.mjs); each test
 // still opens its own browser context.
 //   node scripts/e2e.mjs [--concurrency N] [file ...]   (default: every file)
-// E2E_CONCURRENCY sets N too (default 3: most files wait on the page more
-// than they compute, so three fit two cores). The files in ALONE measure
-// the page's speed, so they run after the others, one at a time, with the
-// machine to themselves as before.
+// E2E_CONCURRENCY sets N too (default 1: a file keeps about 1.7 of two
+// cores busy, so files at once only contend; the Makefile has the figures).
+// The files in ALONE measure the page's speed, so they run after the
+// others, one at a time, with the machine to themselves.
 import { spawn } from 'node:child_process';
 import { existsSync, readdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
@@ -17,7 +17,7 @@ import { browserServer, devServer, siteServer } from '../tests/e2e/helpers.mjs';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const args = process.argv.slice(2);
-let concurrency = process.env.E2E_CONCURRENCY ?? '3';
+let concurrency = process.env.E2E_CONCURRENCY ?? '1';
 const i = args.indexOf('--concurrency');
 if (i >= 0) [, concurrency] = args.splice(i, 2);
 if (!/^[1-9]\d*$/.test(concurrency)) {
