@@ -102,16 +102,7 @@ site: setup-wasm setup-npm setup-site
 play: wasm setup-npm
 	node scripts/serve.mjs --port $(PORT)
 
-# The steps in order, except that make site (one core: one codegen unit,
-# in a target directory of its own) builds beside the wasm tests and then
-# make wasm, which share the other target directory.
-test: lint test-native
-	$(MAKE) --no-print-directory -j2 --output-sync=target site test-wasm-then-wasm
-	$(MAKE) --no-print-directory e2e-files test-fuzz
-
-.PHONY: test-wasm-then-wasm e2e-files
-test-wasm-then-wasm: test-wasm
-	$(MAKE) --no-print-directory wasm
+test: lint test-native test-wasm test-e2e test-fuzz
 
 # Formatting, every JavaScript module parsing, and clippy (warnings are
 # errors) over everything that compiles: natively with every target, the
@@ -155,12 +146,9 @@ E2E_CONCURRENCY ?= 1
 # (NESTEDQ_CLI): `cargo run --release` would build the CLI once more, since
 # without the dev-dependencies some dependencies have fewer features (6.5 min
 # of the e2e files' time before). The build is nothing after test-native.
-# make wasm and make site (one core each: one codegen unit) build together;
-# make test builds them itself (see test:) and runs e2e-files.
+# make wasm and make site (one core each: one codegen unit) build together.
 test-e2e: setup-wasm setup-npm setup-site setup-browser
 	$(MAKE) --no-print-directory -j2 --output-sync=target wasm site
-	$(MAKE) --no-print-directory e2e-files
-e2e-files: setup-npm setup-browser
 	$(NATIVE_TEST_CARGO) test --release $(NATIVE_TEST_TARGETS) --no-run
 	NESTEDQ_CLI=$(CURDIR)/target/release/nestedq node scripts/e2e.mjs --concurrency $(E2E_CONCURRENCY)
 

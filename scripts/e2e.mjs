@@ -3,7 +3,7 @@
 // every file, instead of a browser and a server per file, and N files at
 // once. The endpoints reach the files through NESTEDQ_E2E_BROWSER,
 // NESTEDQ_E2E_BASE and NESTEDQ_E2E_SITE (tests/e2e/helpers.mjs); each test
-// still opens its own browser context.
+// opens its own pages.
 //   node scripts/e2e.mjs [--concurrency N] [file ...]   (default: every file)
 // E2E_CONCURRENCY sets N too (default 1: a file keeps about 1.7 of two
 // cores busy, so files at once only contend; the Makefile has the figures).

@@ -8,7 +8,8 @@
 // NESTEDQ_E2E_BROWSER (a Playwright browser server's endpoint),
 // NESTEDQ_E2E_BASE (the dev server) and NESTEDQ_E2E_SITE (site/ under its
 // sub-path); a file run on its own (`node --test tests/e2e/x.test.mjs`)
-// starts its own. Either way each test opens its own browser context.
+// starts its own. Either way each test opens its own pages (open(): the
+// plain desktop pages of one file share a context).
 import { spawn } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
