@@ -160,8 +160,9 @@ FUZZ_TARGETS := config link snapshot
 FUZZ_RUNS ?= 1000000
 FUZZ_SMOKE_RUNS ?= 20000
 # The smoke pass builds at opt-level 1 with 16 codegen units (cargo fuzz's
-# release has opt-level 3 and one unit): 39 s instead of 98 on 2 cores, for
-# runs slower than make fuzz's (20,000 a target still take seconds).
+# release has opt-level 3 and one unit): 39 s alone and 45-60 s in clean
+# make test runs, against 98 s before, on 2 cores; its runs are slower than
+# make fuzz's (20,000 a target still take seconds).
 FUZZ_SMOKE := CARGO_PROFILE_RELEASE_OPT_LEVEL=1 $(CARGO) fuzz
 FUZZ_SMOKE_FLAGS := --sanitizer none -O --codegen-units 16
 setup-fuzz: setup

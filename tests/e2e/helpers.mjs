@@ -126,6 +126,8 @@ const own = new WeakSet();
  * the page stores nothing, so pages see nothing of each other. A `device`
  * or `permissions` get a context of their own. `close()` (or
  * closePage(page)) closes what open() made: the page, or its own context.
+ * `context` is the page's context, shared unless a device or permissions
+ * were asked for: close the page, never a shared context.
  */
 export async function open(browser, url, { permissions = [], device } = {}) {
   let context;
