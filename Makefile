@@ -129,9 +129,12 @@ test-native: setup
 	$(NATIVE_TEST_CARGO) test --release --doc
 
 # The boundary in headless Chromium (tests/wasm.rs), held to native checksums.
+# With make wasm's features, so that make wasm after it only runs wasm-bindgen
+# (the engine is compiled once; serde_json's "alloc" in Cargo.toml makes the
+# features of the test build's engine match).
 test-wasm: setup-wasm setup-browser
 	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
-	  $(CARGO) test --release --target $(WASM_TARGET) --no-default-features --test wasm
+	  $(CARGO) test --release --target $(WASM_TARGET) --no-default-features --features test-hooks --test wasm
 
 # The page end to end in headless Chromium (tests/e2e/), screenshots in
 # target/e2e/: www/ through the dev server, and site/ (what is published)
