@@ -35,6 +35,28 @@ use crate::error::ConfigError;
 use crate::rules::RuleSet;
 use crate::world::{Action, Floor, Placement, Sensors, Switching, World, WorldConfig};
 
+/// How far below the optimum a greedy reward per step may be and still be
+/// near-optimal ([`near_optimal`]), where that is the stricter test.
+pub const NEAR_WITHIN: f64 = 0.05;
+/// The share of the way from −1 (never completing under eq16-like rules)
+/// to the optimum that a near-optimal policy covers, where that is stricter.
+pub const NEAR_SHARE: f64 = 0.8;
+
+/// The least greedy reward per step that counts as near-optimal beside
+/// `optimum`: `optimum − 0.05`, or 80 % of the way from −1 to the optimum
+/// where that is higher. In a large world the optimum lies near −1 (−0.81
+/// in `four-rooms`), where a fixed 0.05 would pass a policy that completes
+/// the task a third less often than it could.
+pub fn near_optimal_threshold(optimum: f64) -> f64 {
+    (optimum - NEAR_WITHIN).max(-1.0 + NEAR_SHARE * (optimum + 1.0))
+}
+
+/// Whether a greedy reward per step is near-optimal: the one definition
+/// `reproduce --beyond`, the claims and the page's Seeds panel use.
+pub fn near_optimal(greedy: f64, optimum: f64) -> bool {
+    greedy >= near_optimal_threshold(optimum)
+}
+
 /// Most reachable belief states solved (about 210 bytes each while solving).
 pub const MAX_BELIEF_STATES: usize = 1_000_000;
 /// Most sweeps of value iteration before giving up.

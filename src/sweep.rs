@@ -351,12 +351,20 @@ pub const SEED_GREEDY_STEPS: u64 = 1_000;
 pub const SEED_PERFORMANCE_POINTS: usize = 64;
 
 /// The greedy policy's reward per step at one point of a run, beside the
-/// optimum of the rules then in force (`None`: too large to solve).
+/// optimum of the rules then in force (`None`: too large to solve) and
+/// whether it is near it ([`crate::optimum::near_optimal`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct GreedyPoint {
     pub step: u64,
     pub greedy: f64,
     pub optimum: Option<f64>,
+    pub near: Option<bool>,
+}
+
+impl GreedyPoint {
+    pub fn new(step: u64, greedy: f64, optimum: Option<f64>) -> GreedyPoint {
+        GreedyPoint { step, greedy, optimum, near: optimum.map(|o| crate::optimum::near_optimal(greedy, o)) }
+    }
 }
 
 /// Every choice's mean performance over time (Figs. 5–6), at most
@@ -475,7 +483,7 @@ impl SeedRun {
         if now > 0 && now < self.total && on_greedy && self.greedy.last().is_none_or(|g| g.step < now) {
             let greedy = self.sim.greedy_reward_per_step(SEED_GREEDY_STEPS);
             let optimum = self.optimum();
-            self.greedy.push(GreedyPoint { step: now, greedy, optimum });
+            self.greedy.push(GreedyPoint::new(now, greedy, optimum));
         }
     }
 
@@ -507,11 +515,7 @@ impl SeedRun {
     pub fn row(&self) -> Option<SeedRow> {
         let s = self.summary()?;
         let mut greedy = self.greedy.clone();
-        greedy.push(GreedyPoint {
-            step: self.total,
-            greedy: s.greedy_reward_per_step,
-            optimum: s.optimum_reward_per_step,
-        });
+        greedy.push(GreedyPoint::new(self.total, s.greedy_reward_per_step, s.optimum_reward_per_step));
         Some(SeedRow {
             seed: self.spec.seed,
             line: serde_json::to_string(&line(&self.spec, self.of, &s)).expect("values serialise"),

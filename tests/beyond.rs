@@ -7,6 +7,7 @@ use std::cell::Cell;
 use nestedq::Simulation;
 use nestedq::config::Setting;
 use nestedq::experiments::beyond::{self, Clock, Schedule, SeedOutcome, Target, World};
+use nestedq::optimum;
 
 /// A clock that advances one second each time it is read: a training chunk
 /// (read before and after) then lasts exactly one second.
@@ -101,7 +102,7 @@ fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
                 assert_eq!(at % schedule.every, 0, "judged only at evaluations");
                 assert_eq!(o.steps_trained, at + schedule.every, "stopped at the second pass");
                 assert_eq!(o.seconds_to_threshold, (at / schedule.every) as f64);
-                assert!(o.final_greedy >= o.optimum - beyond::TOLERANCE, "seed {seed}: {}", o.final_greedy);
+                assert!(optimum::near_optimal(o.final_greedy, o.optimum), "seed {seed}: {}", o.final_greedy);
             }
             None => {
                 assert_eq!(o.steps_trained, schedule.budget);
@@ -167,4 +168,18 @@ fn the_full_schedule_is_the_issues_and_scaling_keeps_every_count_positive() {
     assert_eq!(Schedule::FULL, Schedule { budget: 30_000_000, every: 50_000, eval: 10_000 });
     assert_eq!(Schedule::scaled(0.02), Schedule { budget: 600_000, every: 1_000, eval: 200 });
     assert_eq!(Schedule::scaled(1e-9), Schedule { budget: 1, every: 1, eval: 1 });
+}
+
+#[test]
+fn near_optimal_is_within_0_05_of_the_optimum_or_80_percent_of_the_way_from_minus_1_where_stricter() {
+    // eq16's optimum −0.2: 0.05 is stricter (−0.25 against −0.36).
+    assert_eq!(optimum::near_optimal_threshold(-0.2), -0.25);
+    assert!(optimum::near_optimal(-0.25, -0.2) && !optimum::near_optimal(-0.2501, -0.2));
+    // four-rooms' optimum −0.81: 80 % of the way, −1 + 0.8 · 0.19 = −0.848, is stricter than −0.86.
+    assert!((optimum::near_optimal_threshold(-0.81) - -0.848).abs() < 1e-12);
+    assert!(!optimum::near_optimal(-0.85, -0.81) && optimum::near_optimal(-0.847, -0.81));
+    // The two tests agree where 0.05 is a fifth of the way: optimum −0.75.
+    assert!((optimum::near_optimal_threshold(-0.75) - -0.8).abs() < 1e-12);
+    // A positive optimum: 0.05 below it.
+    assert_eq!(optimum::near_optimal_threshold(1.0), 0.95);
 }

@@ -5,8 +5,8 @@
 //!
 //! One seed is a [`run_seed`] (its [`SeedOutcome`]): train [`Schedule::every`] steps, evaluate the
 //! greedy policy for [`Schedule::eval`] steps on a copy of the world, and
-//! stop after two consecutive evaluations within [`TOLERANCE`] of the
-//! optimum or at [`Schedule::budget`]. The steps to threshold are those at
+//! stop after two consecutive evaluations near the optimum
+//! ([`optimum::near_optimal`]) or at [`Schedule::budget`]. The steps to threshold are those at
 //! the first of the two passes; a seed that never gets there counts as the
 //! budget.
 
@@ -20,8 +20,6 @@ use crate::rules::RuleSet;
 use crate::sim::Simulation;
 use crate::world::Sensors;
 
-/// Greedy reward per step this close to the optimum counts as reached.
-pub const TOLERANCE: f64 = 0.05;
 /// A rollout that takes more than this many times the shortest path to
 /// completion loops.
 pub const LOOP_FACTOR: u64 = 10;
@@ -169,7 +167,7 @@ pub fn run_seed(
         sim.run(n);
         trained += clock.seconds() - t0;
         final_greedy = sim.greedy_reward_per_step(schedule.eval);
-        if final_greedy >= optimum - TOLERANCE {
+        if optimum::near_optimal(final_greedy, optimum) {
             match streak {
                 Some(first) => {
                     reached = Some(first);

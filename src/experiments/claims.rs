@@ -129,16 +129,14 @@ pub fn no_light_never_achieved(s: &RunSummary) -> bool {
     s.choices[NO_LIGHT].successes == 0 && s.choices[NO_LIGHT].invocations > 0
 }
 
-/// How far below the optimum the greedy reward may be and still count as
-/// "close" (claim 6): −0.25 for `eq16`, whose optimum is −0.200.
-pub const NEAR_OPTIMUM_WITHIN: f64 = 0.05;
 /// The greedy reward below which the flat baseline "does not get there".
 pub const FLAT_FAILS_BELOW: f64 = -0.8;
 
-/// Claim 6, nested half: greedy reward per step within [`NEAR_OPTIMUM_WITHIN`]
-/// of the optimum (−0.2 for `eq16`, taken as that when the optimum is not known).
+/// Claim 6, nested half: the greedy reward per step is near the optimum
+/// ([`crate::optimum::near_optimal`]: within 0.05 of −0.2 for `eq16`, −0.2
+/// taken when the optimum is not known).
 pub fn near_optimum(s: &RunSummary) -> bool {
-    s.greedy_reward_per_step >= s.optimum_reward_per_step.unwrap_or(-0.2) - NEAR_OPTIMUM_WITHIN
+    crate::optimum::near_optimal(s.greedy_reward_per_step, s.optimum_reward_per_step.unwrap_or(-0.2))
 }
 
 /// Claim 6, flat half: the flat learner's greedy reward stays below

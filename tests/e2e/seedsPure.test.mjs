@@ -22,13 +22,13 @@ test('a band is pointwise over curves that share their x values', () => {
   assert.deepEqual(band([]), { x: [], q1: [], median: [], q3: [] });
 });
 
-test('the near-optimum share counts seeds within `within` of the optimum in force, null where none is known', () => {
+test('the near-optimum share counts the seeds the engine judged near, null where no optimum is known', () => {
   const rows = [
-    { greedy: [{ step: 5, greedy: -0.3, optimum: -0.2 }, { step: 10, greedy: -0.22, optimum: -0.2 }] },
-    { greedy: [{ step: 5, greedy: -0.24, optimum: -0.2 }, { step: 10, greedy: -0.19, optimum: -0.2 }] },
+    { greedy: [{ step: 5, greedy: -0.3, optimum: -0.2, near: false }, { step: 10, greedy: -0.22, optimum: -0.2, near: true }] },
+    { greedy: [{ step: 5, greedy: -0.24, optimum: -0.2, near: true }, { step: 10, greedy: -0.19, optimum: -0.2, near: true }] },
   ];
-  assert.deepEqual(nearOptimum(rows, 0.05), { x: [5, 10], share: [0.5, 1] });
-  assert.deepEqual(nearOptimum([{ greedy: [{ step: 5, greedy: -1, optimum: null }] }], 0.05).share, [null]);
+  assert.deepEqual(nearOptimum(rows), { x: [5, 10], share: [0.5, 1] });
+  assert.deepEqual(nearOptimum([{ greedy: [{ step: 5, greedy: -1, optimum: null, near: null }] }]).share, [null]);
 });
 
 test('CSV quotes what it must and lists every trace; JSON lines are the engine\'s lines by index', () => {

@@ -554,7 +554,7 @@ pub fn beyond_steps(
     let n = rows.len();
     render(dir, file, (900, 90 + 34 * n as u32), |root| {
         let mut chart = ChartBuilder::on(root)
-            .caption("Training steps until the greedy policy is within 0.05 of the optimum", (FONT, 18))
+            .caption("Training steps until the greedy policy is near the optimum", (FONT, 18))
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(250)

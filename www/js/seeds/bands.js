@@ -36,19 +36,19 @@ export function band(curves) {
 }
 
 /**
- * The share (0…1) of seeds whose greedy reward per step is within `within`
- * of the optimum at each greedy point: { x, share }, share null at a point
- * where no seed knows its optimum.
+ * The share (0…1) of seeds whose greedy policy is near the optimum at each
+ * greedy point (`near`, the engine's optimum::near_optimal): { x, share },
+ * share null at a point where no seed knows its optimum.
  */
-export function nearOptimum(rows, within) {
+export function nearOptimum(rows) {
   const len = Math.max(0, ...rows.map((r) => r.greedy.length));
   const x = [];
   const share = [];
   for (let i = 0; i < len; i++) {
     const pts = rows.map((r) => r.greedy[i]).filter((p) => p);
     x.push(pts[0]?.step ?? null);
-    const known = pts.filter((p) => p.optimum !== null && p.optimum !== undefined);
-    share.push(known.length ? known.filter((p) => p.greedy >= p.optimum - within).length / known.length : null);
+    const known = pts.filter((p) => typeof p.near === 'boolean');
+    share.push(known.length ? known.filter((p) => p.near).length / known.length : null);
   }
   return { x, share };
 }
