@@ -14,11 +14,12 @@ const COUNT_LIMIT: f64 = 9_007_199_254_740_992.0;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Recency {
     choices: usize,
+    /// Rows per chooser: one per state that has one (the tables' rows).
     states: usize,
-    /// n^f(x), `[chooser][state]`. Counts are kept as f64 (exact up to 2^53)
+    /// n^f(x), `[chooser][row]`. Counts are kept as f64 (exact up to 2^53)
     /// so the bonus loop is a subtraction and a √ per lane, which vectorises.
     visits: Vec<f64>,
-    /// n_last^f(x, u), `[chooser][state][choice]`.
+    /// n_last^f(x, u), `[chooser][row][choice]`.
     last: Vec<f64>,
 }
 
@@ -81,6 +82,23 @@ impl Recency {
             let n = self.visits[cs];
             self.last[cs * self.choices..][..self.choices].fill(n);
         }
+    }
+
+    /// The counts for new rows: row r of the result is row `from[r]` of
+    /// these, or fresh (no choice made yet) where that is `None`.
+    pub fn remapped(&self, from: &[Option<usize>]) -> Recency {
+        let (nc, choosers) = (self.choices, self.visits.len() / self.states.max(1));
+        let mut r = Recency::new(choosers, from.len(), nc);
+        for c in 0..choosers {
+            for (new, old) in from.iter().enumerate() {
+                if let Some(old) = *old {
+                    let (n, o) = (c * from.len() + new, c * self.states + old);
+                    r.visits[n] = self.visits[o];
+                    r.last[n * nc..][..nc].copy_from_slice(&self.last[o * nc..][..nc]);
+                }
+            }
+        }
+        r
     }
 
     /// How many choices `chooser` has made in `x`.

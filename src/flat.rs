@@ -10,8 +10,9 @@ use serde::{Deserialize, Serialize};
 use crate::choices::PRIMITIVES;
 use crate::config::LearnerConfig;
 use crate::explore::Recency;
+use crate::mask::Mask;
 use crate::rules::RuleSet;
-use crate::select::{self, low_bits};
+use crate::select;
 use crate::stats::Stats;
 use crate::world::{Action, Layout, Transition, World};
 
@@ -64,7 +65,7 @@ impl Flat {
         if let Some((recency, kappa)) = explore {
             recency.add_bonus(0, x, kappa, &mut scores);
         }
-        select::argmax(&mut scores, low_bits(PRIMITIVES), rng)
+        select::argmax(&mut scores, Mask::low(PRIMITIVES), rng)
     }
 
     /// One learning step: Q(x, a) += η_Q (r_EXT + γ max_a' Q(x', a') − Q(x, a)).
@@ -74,7 +75,7 @@ impl Flat {
         self.recency.note(0, x, a);
         self.last_action = Some(a);
         let tr = world.step(Action::from_index(a), rules);
-        let next = select::max(&self.q[tr.next as usize * PRIMITIVES..][..PRIMITIVES], low_bits(PRIMITIVES));
+        let next = select::max(&self.q[tr.next as usize * PRIMITIVES..][..PRIMITIVES], Mask::low(PRIMITIVES));
         let q = &mut self.q[x * PRIMITIVES + a];
         *q += self.params.eta_q * (tr.reward + self.params.gamma * next - *q);
         self.stats.record(a, -self.params.cost, true);

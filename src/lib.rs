@@ -32,6 +32,7 @@ pub mod flat;
 pub mod history;
 pub mod inspect;
 pub mod link;
+pub mod mask;
 pub mod nested;
 pub mod optimum;
 pub mod presets;

@@ -1,13 +1,14 @@
 //! The paper's experiments as named configurations (docs/DESIGN.md §2), and
-//! `rooms`, a larger world beyond the paper's.
+//! two larger worlds beyond the paper's: `rooms` and the field's `four-rooms`.
 
 use crate::config::{CONFIG_VERSION, Config, LearnerConfig, Phase};
 use crate::error::ConfigError;
 use crate::rules::{Completion, Rule, RuleSet};
 use crate::world::{Colour, Configuration, Floor, Light, Panel, Placement, WorldConfig};
 
-/// Every preset name, in the order the paper introduces them, then `rooms`.
-pub const PRESETS: [&str; 6] = ["eq16", "eq17", "eq18", "routes", "transfer", "rooms"];
+/// Every preset name, in the order the paper introduces them, then the
+/// worlds beyond it.
+pub const PRESETS: [&str; 7] = ["eq16", "eq17", "eq18", "routes", "transfer", "rooms", "four-rooms"];
 
 /// Default training steps per phase: enough for the claims each preset backs
 /// (measured over 20 seeds, see docs/DESIGN.md §5).
@@ -18,6 +19,9 @@ pub const TRANSFER_PHASE_STEPS: u64 = 1_000_000;
 /// 0.05 of the optimum by 50–100 k steps, median 100 k: docs/report/beyond.md;
 /// the measurements that chose it, on development formats, in docs/notebook/).
 pub const ROOMS_STEPS: u64 = 200_000;
+/// `four-rooms`: as short as the recommended learner allows (measured in
+/// docs/notebook/2026-12-24-four-rooms.md).
+pub const FOUR_ROOMS_STEPS: u64 = 1_000_000;
 
 /// The `rooms` world: 8 × 8 split by a wall down column 4 with one doorway
 /// (cell 28, row 3); the animat starts top-left (56) and both panels are in
@@ -34,6 +38,43 @@ pub fn rooms_world() -> WorldConfig {
             Configuration { name: "World2".into(), panels: panels(Colour::Blue, Colour::Green) },
         ],
         walls: (0..8).filter(|&row| row != 3).map(|row| row * 8 + 4).collect(),
+        ..WorldConfig::default()
+    }
+}
+
+/// The field's four rooms (Sutton, Precup & Singh 1999; the layout of the
+/// option-critic and intra-option code): an 11 × 11 grid of 104 free cells in
+/// four rooms joined by one-cell hallways (cells 16, 52, 56 and 93). Drawn
+/// top row first; the engine numbers cells from the bottom-left:
+///
+/// ```text
+/// . . . . . # . . . . .
+/// . . . . . # . . . . .
+/// . . . . . . . . . . .
+/// . . . . . # . . . . .
+/// . . . . . # . . . . .
+/// # . # # # # . . . . .
+/// . . . . . # # # . # #
+/// . . . . . # . . . . .
+/// . . . . . # . . . . .
+/// . . . . . . . . . . .
+/// . . . . . # . . . . .
+/// ```
+///
+/// The animat starts in the top-left corner (110); the panels are in the
+/// top-right (120) and bottom-right (10) corners, two other rooms, so every
+/// search passes a hallway. World1 has green at 120, World2 blue.
+pub fn four_rooms_world() -> WorldConfig {
+    let panels = |at120, at10| vec![Panel { cell: 120, colour: at120 }, Panel { cell: 10, colour: at10 }];
+    WorldConfig {
+        width: 11,
+        height: 11,
+        start: 110,
+        configurations: vec![
+            Configuration { name: "World1".into(), panels: panels(Colour::Green, Colour::Blue) },
+            Configuration { name: "World2".into(), panels: panels(Colour::Blue, Colour::Green) },
+        ],
+        walls: vec![5, 27, 38, 49, 50, 51, 53, 54, 55, 57, 58, 59, 60, 71, 82, 104, 115],
         ..WorldConfig::default()
     }
 }
@@ -107,6 +148,10 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
             world = rooms_world();
             vec![phase("rooms", ROOMS_STEPS, eq16())]
         }
+        "four-rooms" => {
+            world = four_rooms_world();
+            vec![phase("four-rooms", FOUR_ROOMS_STEPS, eq16())]
+        }
         _ => {
             return Err(ConfigError::new(
                 "preset",
@@ -119,9 +164,13 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
         preset: Some(name.into()),
         seed: 1,
         world,
-        // The paper's experiments run the paper's algorithm; `rooms` is
-        // beyond the paper and runs the recommended learner.
-        learner: if name == "rooms" { LearnerConfig::recommended() } else { LearnerConfig::paper_literal() },
+        // The paper's experiments run the paper's algorithm; the worlds
+        // beyond the paper run the recommended learner.
+        learner: if matches!(name, "rooms" | "four-rooms") {
+            LearnerConfig::recommended()
+        } else {
+            LearnerConfig::paper_literal()
+        },
         phases,
     })
 }

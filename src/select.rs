@@ -1,46 +1,27 @@
 //! Masked argmax with seeded random tie-breaking, and masked max. A mask bit
-//! `u` set means choice `u` is available; at most 80 choices (the largest
-//! grid has 5 + 6 + 64 = 75).
+//! `u` set means choice `u` is available ([`Mask`]).
 
 use rand::RngExt;
 use rand_pcg::Pcg64Mcg;
 
-/// Most choices any world can have.
-pub const MAX_CHOICES: usize = 80;
+use crate::choices::PRIMITIVES;
+use crate::mask::{self, Mask};
+use crate::world::MAX_SIDE;
 
-/// Whether bit `u` of `mask` is set, without a 128-bit variable shift.
-#[inline(always)]
-fn bit(mask: u128, u: usize) -> bool {
-    let word = if u < 64 { mask as u64 } else { (mask >> 64) as u64 };
-    word >> (u & 63) & 1 == 1
-}
-
-/// The set bits of `mask`, lowest first, a 64-bit word at a time (cheaper
-/// than 128-bit arithmetic per bit).
-#[inline(always)]
-fn ones(mask: u128) -> impl Iterator<Item = usize> {
-    [(0, mask as u64), (64, (mask >> 64) as u64)].into_iter().flat_map(|(base, mut word)| {
-        std::iter::from_fn(move || {
-            (word != 0).then(|| {
-                let u = base + word.trailing_zeros() as usize;
-                word &= word - 1;
-                u
-            })
-        })
-    })
-}
+/// Most choices any world can have: the largest grid has 5 + 6 + 16 · 16 = 267.
+pub const MAX_CHOICES: usize = PRIMITIVES + 6 + (MAX_SIDE * MAX_SIDE) as usize;
+const _: () = assert!(MAX_CHOICES <= mask::CAPACITY);
 
 /// Sets the scores of the unavailable choices to −∞, so that a scan needs
 /// no mask test per choice (few choices are unavailable: the features that
 /// hold, the skills on the stack).
 #[inline]
-fn mask_out(scores: &mut [f64], available: u128) {
-    let unavailable = !available & low_bits(scores.len());
-    if unavailable == 0 {
-        return;
-    }
-    for u in ones(unavailable) {
-        scores[u] = f64::NEG_INFINITY;
+fn mask_out(scores: &mut [f64], available: Mask) {
+    for (base, mut word) in (!available).words_below(scores.len()) {
+        while word != 0 {
+            scores[base + word.trailing_zeros() as usize] = f64::NEG_INFINITY;
+            word &= word - 1;
+        }
     }
 }
 
@@ -48,7 +29,7 @@ fn mask_out(scores: &mut [f64], available: u128) {
 /// uniformly at random with the run's RNG (drawn only when there is a tie).
 /// `scores` is used as scratch: the unavailable entries are overwritten.
 #[inline(always)]
-pub fn argmax(scores: &mut [f64], available: u128, rng: &mut Pcg64Mcg) -> usize {
+pub fn argmax(scores: &mut [f64], available: Mask, rng: &mut Pcg64Mcg) -> usize {
     mask_out(scores, available);
     let (mut best, mut first, mut count) = (f64::NEG_INFINITY, 0, 0u32);
     for (u, &s) in scores.iter().enumerate() {
@@ -62,22 +43,21 @@ pub fn argmax(scores: &mut [f64], available: u128, rng: &mut Pcg64Mcg) -> usize 
         return first;
     }
     // A tie: the k-th of the available choices scoring `best`, in index order.
-    let mut ties = ones(available & low_bits(scores.len())).fold(0u128, |m, u| m | ((scores[u] == best) as u128) << u);
-    debug_assert!(ties != 0, "no choice available");
-    if ties.count_ones() > 1 {
-        for _ in 0..rng.random_range(0..ties.count_ones()) {
-            ties &= ties - 1;
-        }
-    }
-    (ties.trailing_zeros() as usize) % 128
+    let ties: Mask = (available & Mask::low(scores.len())).ones().filter(|&u| scores[u] == best).collect();
+    debug_assert!(!ties.is_empty(), "no choice available");
+    let k = match ties.count() {
+        0 | 1 => 0,
+        n => rng.random_range(0..n),
+    };
+    ties.nth(k).unwrap_or(0)
 }
 
 /// The largest available value (Eq. 11's max_u).
 #[inline]
-pub fn max(values: &[f64], available: u128) -> f64 {
+pub fn max(values: &[f64], available: Mask) -> f64 {
     let mut best = f64::NEG_INFINITY;
     for (u, &v) in values.iter().enumerate() {
-        if bit(available, u) && v > best {
+        if available.has(u) && v > best {
             best = v;
         }
     }
@@ -88,7 +68,7 @@ pub fn max(values: &[f64], available: u128) -> f64 {
 /// as long), the unavailable entries set to −∞, and four running maxima kept
 /// so the comparisons do not wait on each other.
 #[inline]
-pub fn max_with(values: &[f64], available: u128, scratch: &mut [f64]) -> f64 {
+pub fn max_with(values: &[f64], available: Mask, scratch: &mut [f64]) -> f64 {
     let row = &mut scratch[..values.len()];
     row.copy_from_slice(values);
     mask_out(row, available);
@@ -118,15 +98,10 @@ pub fn max_with(values: &[f64], available: u128, scratch: &mut [f64]) -> f64 {
 /// than every one before it, which is the first available entry equal (==)
 /// to the maximum. `scratch` as in [`max_with`].
 #[inline]
-pub fn first_max_index(values: &[f64], available: u128, scratch: &mut [f64]) -> usize {
+pub fn first_max_index(values: &[f64], available: Mask, scratch: &mut [f64]) -> usize {
     let best = max_with(values, available, scratch);
     // `scratch` holds the row with the unavailable entries at −∞.
     scratch[..values.len()].iter().position(|&v| v == best).expect("some choice is available")
-}
-
-/// A mask with the low `n` bits set.
-pub fn low_bits(n: usize) -> u128 {
-    if n >= 128 { u128::MAX } else { (1u128 << n) - 1 }
 }
 
 #[cfg(test)]
@@ -138,7 +113,7 @@ mod tests {
     fn ties_are_broken_uniformly_and_masked_choices_never_win() {
         let mut rng = Pcg64Mcg::seed_from_u64(7);
         let scores = [1.0, 3.0, 3.0, 5.0, 3.0];
-        let avail = 0b10111; // choice 3 (the best) is masked out
+        let avail = Mask::from(0b10111); // choice 3 (the best) is masked out
         let mut seen = [0u32; 5];
         for _ in 0..3000 {
             seen[argmax(&mut scores.clone(), avail, &mut rng)] += 1;
@@ -156,13 +131,14 @@ mod tests {
     fn the_first_max_index_is_where_the_scan_takes_its_value_from() {
         let mut scratch = [0.0; MAX_CHOICES];
         let values = [-0.0, 0.0, -1.0, 0.0, 2.0, 2.0];
-        assert_eq!(first_max_index(&values, 0b001111, &mut scratch), 0, "−0.0 first: 0.0 is not larger");
-        assert_eq!(first_max_index(&values, 0b001110, &mut scratch), 1);
-        assert_eq!(first_max_index(&values, 0b111111, &mut scratch), 4, "the first of equal maxima");
-        assert_eq!(first_max_index(&values, 0b100100, &mut scratch), 5, "masked entries never win");
-        for avail in 1..64u128 {
+        let m = Mask::from;
+        assert_eq!(first_max_index(&values, m(0b001111), &mut scratch), 0, "−0.0 first: 0.0 is not larger");
+        assert_eq!(first_max_index(&values, m(0b001110), &mut scratch), 1);
+        assert_eq!(first_max_index(&values, m(0b111111), &mut scratch), 4, "the first of equal maxima");
+        assert_eq!(first_max_index(&values, m(0b100100), &mut scratch), 5, "masked entries never win");
+        for avail in (1..64u128).map(Mask::from) {
             let u = first_max_index(&values, avail, &mut scratch);
-            assert_eq!(values[u].to_bits(), max(&values, avail).to_bits(), "mask {avail:b}");
+            assert_eq!(values[u].to_bits(), max(&values, avail).to_bits(), "mask {avail:?}");
         }
     }
 }

@@ -417,7 +417,12 @@ impl Session {
 
     /// Fig. 7: B^u(x) for every choice u in the state seen under light `light`
     /// (0 none, 1 blue, 2 green) on `cell` of configuration `configuration`.
-    pub fn bottom_up(&self, light: u32, configuration: usize, cell: u32) -> Result<&[f64], ConfigError> {
+    pub fn bottom_up(
+        &self,
+        light: u32,
+        configuration: usize,
+        cell: u32,
+    ) -> Result<std::borrow::Cow<'_, [f64]>, ConfigError> {
         let x = inspect::state_at(self.sim.world(), light, configuration, cell)?;
         Ok(self.nested()?.b_row(x))
     }
@@ -426,8 +431,8 @@ impl Session {
     /// (Eq. 8's availability: a skill whose feature already holds is not offered).
     pub fn available(&self, light: u32, configuration: usize, cell: u32) -> Result<Vec<bool>, ConfigError> {
         let x = inspect::state_at(self.sim.world(), light, configuration, cell)?;
-        let mask = self.nested()?.model.available(x, 0, 0);
-        Ok((0..self.sim.stats().invocations.len()).map(|u| mask >> u & 1 == 1).collect())
+        let mask = self.nested()?.model.available(x, 0, crate::mask::Mask::EMPTY);
+        Ok((0..self.sim.stats().invocations.len()).map(|u| mask.has(u)).collect())
     }
 
     /// Figs. 8–10: who invokes whom in a greedy rollout of `steps` steps (at

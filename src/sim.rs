@@ -171,7 +171,7 @@ impl Simulation {
         }
         let (kind, params) = match &self.learner {
             Learner::Nested(n) => {
-                n.check(self.world.layout())?;
+                n.check(self.world.config(), self.world.layout())?;
                 (LearnerKind::Nested, &n.model.params)
             }
             Learner::Flat(f) => {
@@ -197,6 +197,10 @@ impl Simulation {
         let mut next = self.world.clone();
         next.reconfigure(&config.world)?;
         config.validate()?;
+        if let Learner::Nested(n) = &mut self.learner {
+            // A state the edited world can produce gets a row if it had none.
+            n.cover(&crate::nested::rows::producible(next.config(), next.layout()));
+        }
         self.world = next;
         self.config = config;
         Ok(())
@@ -282,9 +286,7 @@ pub fn start_values(config: &Config) -> StartValues {
 fn new_learner(world: &World, config: &Config) -> Learner {
     let (params, seed) = (&config.learner, derive_seed(config.seed, LEARNER_STREAM));
     match params.kind {
-        LearnerKind::Nested => {
-            Learner::Nested(Box::new(Nested::new(world.layout(), params, start_values(config), seed)))
-        }
+        LearnerKind::Nested => Learner::Nested(Box::new(Nested::for_world(world, params, start_values(config), seed))),
         LearnerKind::Flat => Learner::Flat(Box::new(Flat::new(world.layout(), params, seed))),
     }
 }

@@ -10,11 +10,12 @@ use crate::sim::Simulation;
 
 pub const SNAPSHOT_FORMAT: &str = "nestedq-snapshot";
 pub const SNAPSHOT_VERSION: u32 = 1;
-/// Largest snapshot accepted: the tables of an 8 × 8 world fit within it
-/// with every entry a full-length number (an 8 × 8 run with the recommended
-/// learner, whose Q values start at a non-zero value, writes about 74 MB;
-/// 64 MB, the limit before version 2, refused it).
-pub const MAX_SNAPSHOT_BYTES: usize = 192 * 1024 * 1024;
+/// Largest snapshot accepted: the tables of the largest world the nested
+/// learner takes (144 cells, [`crate::config::MAX_TABLE_BYTES`]) fit within
+/// it with every entry a full-length number. An 8 × 8 run with the
+/// recommended learner, whose Q values start at a non-zero value, writes
+/// about 74 MB, `four-rooms` about 430 MB.
+pub const MAX_SNAPSHOT_BYTES: usize = 1536 * 1024 * 1024;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

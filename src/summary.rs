@@ -138,9 +138,9 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
             let bu = |light| {
                 let x = inspect::start_state(world, light, world.configuration());
                 let values = n.b_row(x).to_vec();
-                let avail = n.model.available(x, 0, 0);
+                let avail = n.model.available(x, 0, crate::mask::Mask::EMPTY);
                 let argmax = (0..values.len())
-                    .filter(|&u| avail >> u & 1 == 1)
+                    .filter(|&u| avail.has(u))
                     .fold(None, |best: Option<Choice>, u| match best {
                         Some(b) if values[b] >= values[u] => Some(b),
                         _ => Some(u),

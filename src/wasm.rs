@@ -210,7 +210,7 @@ impl Playground {
     /// `light` (0 none, 1 blue, 2 green) on `cell` of configuration `configuration`.
     #[wasm_bindgen(js_name = bottomUp)]
     pub fn bottom_up(&self, light: u32, configuration: usize, cell: u32) -> Result<Float64Array, JsError> {
-        Ok(Float64Array::from(self.0.bottom_up(light, configuration, cell).map_err(js_error)?))
+        Ok(Float64Array::from(&*self.0.bottom_up(light, configuration, cell).map_err(js_error)?))
     }
 
     /// 1 for each choice the top level may choose in that state (Eq. 8's

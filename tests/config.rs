@@ -214,11 +214,11 @@ fn max_depth_of_99_is_refused_naming_learner_max_depth() {
 }
 
 #[test]
-fn world_width_0_and_9_are_refused_naming_world_width() {
-    for width in [0, 9] {
+fn world_width_0_and_17_are_refused_naming_world_width() {
+    for width in [0, 17] {
         let mut c = eq16();
         c.world.width = width;
-        assert_refused(&c, "world.width", "[1, 8]", true);
+        assert_refused(&c, "world.width", "[1, 16]", true);
     }
 }
 
@@ -564,8 +564,8 @@ fn hostile_json_is_refused_naming_the_field() {
             "unknown variant",
         ),
         (text(&|v| v["world"]["width"] = (-1).into()), "world.width", ""),
-        (text(&|v| v["world"]["width"] = 1000.into()), "world.width", "[1, 8]"),
-        (text(&|v| v["world"]["height"] = 0.into()), "world.height", "[1, 8]"),
+        (text(&|v| v["world"]["width"] = 1000.into()), "world.width", "[1, 16]"),
+        (text(&|v| v["world"]["height"] = 0.into()), "world.height", "[1, 16]"),
         (text(&|v| v["phases"][0]["steps"] = serde_json::json!(1e30)), "phases[0].steps", ""),
         (text(&|v| v["seed"] = "<script>".into()), "seed", ""),
         (

@@ -18,6 +18,7 @@ mod cli;
 mod config;
 mod crystallise;
 mod experiments;
+mod large;
 mod nested;
 mod properties;
 mod session;

@@ -22,9 +22,9 @@ use crate::row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, description, skill_choice};
 use nestedq::config::{Discount, LearnerConfig};
+use nestedq::mask::Mask;
 use nestedq::nested::{Nested, StartValues};
 use nestedq::rules::RuleSet;
-use nestedq::select::low_bits;
 use nestedq::world::{Floor, Light, Sensors, StateId, World};
 
 /// The skill whose feature is "blue floor": never reachable here (no panels).
@@ -360,8 +360,8 @@ fn a_skill_on_the_stack_is_not_available_unless_the_stack_mask_is_off() {
     };
 
     let mut t = setup(true);
-    assert_eq!(t.n.model.available(0, 1, 1 << a) >> a & 1, 0, "masked: A is on the stack");
-    assert_eq!(t.n.model.available(0, 1, 0) >> a & 1, 1, "A is available when not on the stack");
+    assert!(!t.n.model.available(0, 1, Mask::bit(a)).has(a), "masked: A is on the stack");
+    assert!(t.n.model.available(0, 1, Mask::EMPTY).has(a), "A is available when not on the stack");
     t.step(0, 0);
     assert_eq!(t.stack(), [(a, 1)], "A could not call itself");
     assert_eq!(t.n.runtime.last_primitive, Some(STAY));
@@ -371,7 +371,7 @@ fn a_skill_on_the_stack_is_not_available_unless_the_stack_mask_is_off() {
     assert_eq!(t.q(a, 0, STAY), -0.75);
 
     let mut t = setup(false);
-    assert_eq!(t.n.model.available(0, 1, 1 << a) >> a & 1, 1, "unmasked: A may call itself");
+    assert!(t.n.model.available(0, 1, Mask::bit(a)).has(a), "unmasked: A may call itself");
     t.step(0, 0);
     assert_eq!(t.stack(), [(a, 1), (a, 1)], "A called itself, up to the depth cap of 2");
     assert_eq!(t.n.runtime.last_primitive, Some(STAY));
@@ -389,12 +389,12 @@ fn at_the_depth_cap_only_primitives_are_available() {
         t.set_q(c, 0, STAY, 1.0);
         t
     };
-    let primitives = low_bits(PRIMITIVES);
+    let primitives = Mask::low(PRIMITIVES);
 
     // max_depth = 1: A, at depth 1, may only choose primitives.
     let mut t = setup(1);
-    assert_eq!(t.n.model.available(0, 1, 1 << a), primitives);
-    assert_ne!(t.n.model.available(0, 0, 0), primitives, "the top level may still call skills");
+    assert_eq!(t.n.model.available(0, 1, Mask::bit(a)), primitives);
+    assert_ne!(t.n.model.available(0, 0, Mask::EMPTY), primitives, "the top level may still call skills");
     t.n.runtime.forced_top = Some(a);
     t.step(0, 0);
     assert_eq!(t.stack(), [(a, 1)], "A chose a primitive");

@@ -387,7 +387,7 @@ fn check_cache(n: &Nested, what: &str) {
     let ns = n.model.layout.states() as u32;
     for f in PRIMITIVES..n.model.choices {
         for x in 0..ns {
-            let direct = select::max(n.q_row(f, x), n.alone(x, f));
+            let direct = select::max(&n.q_row(f, x), n.alone(x, f));
             let cached = cache.max(&n.model, f, x);
             assert_eq!(cached.to_bits(), direct.to_bits(), "{what}: Q{f} in {x}");
         }
@@ -566,14 +566,14 @@ fn a_skill_not_mastered_yet_is_open_to_the_top_level_only() {
         t.set_q(a, 0, b, 4.0); // A = "position 2" rates calling "blue floor" above Stay
         t.set_q(a, 0, STAY, 1.0);
         t.n.runtime.forced_top = Some(a);
-        let top = t.n.model.available_locked(0, 0, 0, t.n.tables.locked());
-        assert_eq!(top >> b & 1, 1, "the top level may always choose it");
+        let top = t.n.model.available_locked(0, 0, nestedq::mask::Mask::EMPTY, t.n.tables.locked());
+        assert!(top.has(b), "the top level may always choose it");
         t.step(0, 0);
         if stratify.is_some() {
             assert_eq!(t.stack(), [a], "blue floor is not mastered: A stays");
             // Eq. 11's max is over the same set: Q^A(0, Stay) = 1 + 0.5·(0.5·1 − 1 − 3) = −0.75.
             assert_eq!(t.q(a, 0, STAY), -0.75);
-            assert_eq!(t.n.alone(0, a) >> b & 1, 0);
+            assert!(!t.n.alone(0, a).has(b));
         } else {
             assert_eq!(t.stack()[..2], [a, b], "without stratification A calls it");
         }

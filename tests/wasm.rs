@@ -162,8 +162,8 @@ fn every_view_reads() {
     assert_eq!(p.checksum(), q.checksum(), "a snapshot continues exactly");
     assert!(Playground::from_snapshot("{}").is_err());
 
-    assert_eq!(preset_names().len(), 6);
-    assert!(get(&limits(), "max_side").as_f64().unwrap() >= 8.0);
+    assert_eq!(preset_names(), nestedq::presets::PRESETS.map(String::from));
+    assert_eq!(get(&limits(), "max_side").as_f64(), Some(16.0));
     assert!(validate_config("{\"version\": 1}").is_err());
     p.reset_learner();
     assert_eq!(p.steps(), 0.0);

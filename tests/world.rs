@@ -688,7 +688,7 @@ fn named_presets_use_the_equation_rules_on_the_paper_world() {
     let transfer = presets::preset("transfer").unwrap();
     let phases: Vec<_> = transfer.phases.iter().map(|p| p.rules.clone()).collect();
     assert_eq!(phases, [presets::eq17(), presets::eq18()], "transfer is eq17 then eq18");
-    assert_eq!(PRESETS, ["eq16", "eq17", "eq18", "routes", "transfer", "rooms"]);
+    assert_eq!(PRESETS, ["eq16", "eq17", "eq18", "routes", "transfer", "rooms", "four-rooms"]);
     let e = presets::preset("eq19").unwrap_err();
     assert_eq!(e.field, "preset");
 }

@@ -38,6 +38,13 @@ pub const MAX_CONFIG_BYTES: usize = 512 * 1024;
 /// Largest seed: 2^53 − 1, so a seed survives a trip through JavaScript's
 /// numbers (the page, its links) exactly.
 pub const MAX_SEED: u64 = (1 << 53) - 1;
+/// Most memory the nested learner's tables may take (bytes). They grow as
+/// skills × rows × choices, each about the number of cells (rows: the
+/// states the world can produce, `nested::Rows`): `four-rooms` takes
+/// 55 MiB, an open 12 × 12 world 105 MiB, 15 × 15 380 MiB; an open 16 × 16
+/// world (554 MiB) is refused.
+pub const MAX_TABLE_BYTES: u64 = 512 * 1024 * 1024;
+
 /// A stretch of the run under one rule set. Phases run in order on the same
 /// learner (nothing is reset between them: the §3.3 transfer experiment).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -91,6 +98,7 @@ impl Config {
         check_int("seed", self.seed, 0, MAX_SEED)?;
         self.world.validate()?;
         self.learner.validate()?;
+        self.check_table_memory()?;
         check_count("phases", self.phases.len(), 1, MAX_PHASES, "phases")?;
         for (i, p) in self.phases.iter().enumerate() {
             let field = format!("phases[{i}]");
@@ -102,6 +110,30 @@ impl Config {
             check_rules_off_walls(&format!("{field}.rules"), &p.rules, &self.world)?;
         }
         Ok(())
+    }
+
+    /// Refuses a world whose nested tables would not fit in [`MAX_TABLE_BYTES`].
+    fn check_table_memory(&self) -> Result<(), ConfigError> {
+        if self.learner.kind != LearnerKind::Nested {
+            return Ok(());
+        }
+        let (w, h) = (self.world.width, self.world.height);
+        let layout = crate::world::Layout { cells: (w * h) as usize };
+        let rows = crate::nested::Rows::for_world(&self.world, layout).len();
+        let bytes = crate::nested::table_bytes(layout, rows);
+        if bytes <= MAX_TABLE_BYTES {
+            return Ok(());
+        }
+        let mib = |b: u64| b.div_ceil(1024 * 1024);
+        Err(ConfigError::new(
+            "world.width",
+            format!(
+                "a {w} × {h} world needs {} MiB for the nested learner's tables, more than this build's {} MiB \
+                 (they grow as the cube of the reachable cells: an open 15 × 15 world fits)",
+                mib(bytes),
+                mib(MAX_TABLE_BYTES)
+            ),
+        ))
     }
 
     /// Parses and validates a configuration document (a file, a link, the

@@ -8,16 +8,20 @@
 pub mod crystal;
 mod model;
 mod policy;
+pub mod rows;
 mod runtime;
 mod share;
 mod step;
 pub mod strata;
 
 pub use model::Model;
+pub use rows::Rows;
 pub use runtime::{Frame, Runtime};
 pub use share::RowBest;
 
 use step::{advance, score_into};
+
+use std::borrow::Cow;
 
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
@@ -25,20 +29,33 @@ use serde::{Deserialize, Serialize};
 use crate::choices::{Choice, PRIMITIVES};
 use crate::config::LearnerConfig;
 use crate::explore::Recency;
+use crate::mask::Mask;
 use crate::rules::RuleSet;
 use crate::select;
 use crate::stats::Stats;
-use crate::world::{Layout, StateId, Transition, World};
+use crate::world::{Layout, StateId, Transition, World, WorldConfig};
 use crystal::Crystal;
 use strata::Strata;
 
+/// The bytes the tables of a world of `layout` take with `rows` rows: Q and
+/// the recency counts per skill × row × choice, B per row × choice, the
+/// visit counts per chooser × row, and shared experience's row maxima.
+pub fn table_bytes(layout: Layout, rows: usize) -> u64 {
+    let (nc, ns) = (crate::choices::choice_count(layout) as u64, rows as u64);
+    let skills = nc - PRIMITIVES as u64;
+    let entries = skills * ns * nc;
+    let f64s = 2 * entries + ns * nc + (1 + skills) * ns;
+    8 * f64s + skills * ns * (2 + 8)
+}
+
 /// Learned values: Q^f(x, u) for every skill, B^u(x) for every choice, and the
-/// exploration counts.
+/// exploration counts, one row per state that has one ([`Rows`]: r = the
+/// model's `row(x)`, every state's own index in worlds up to 64 cells).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Tables {
-    /// `q[(f · states + x) · choices + u]`.
+    /// `q[(f · rows + r) · choices + u]`.
     pub q: Vec<f64>,
-    /// `b[x · choices + u]`.
+    /// `b[r · choices + u]`.
     pub b: Vec<f64>,
     pub recency: Recency,
     /// Per-skill exploration scales (crystallisation); `None` when off.
@@ -52,13 +69,21 @@ pub struct Tables {
     /// writes `q` directly drops it ([`Nested::q_changed`]).
     #[serde(skip)]
     pub row_best: Option<RowBest>,
+    /// The states the rows are for, in order, when not every state has one
+    /// (worlds above 64 cells); absent, and every state has a row, otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub states: Option<Vec<StateId>>,
+    /// Where Q starts, for a row added when a live edit makes a new state
+    /// producible; present exactly when `states` is.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<StartValues>,
 }
 
 impl Tables {
-    /// The skills stratification keeps from other skills (0 when off).
+    /// The skills stratification keeps from other skills (none when off).
     #[inline]
-    pub fn locked(&self) -> u128 {
-        self.strata.as_ref().map_or(0, |s| s.locked)
+    pub fn locked(&self) -> Mask {
+        self.strata.as_ref().map_or(Mask::EMPTY, |s| s.locked)
     }
 
     /// Skill choice `skill`'s run ended by its own rule (its feature,
@@ -80,6 +105,23 @@ impl Tables {
             self.row_best = Some(RowBest::build(m, &self.q, st.locked));
         }
     }
+}
+
+/// A fresh Q table for `model` with `rows` rows: every Q^f(x, u) at
+/// `start.q` but a position skill's primitive choices, at
+/// `start.position_moves`.
+fn start_q(model: &Model, start: StartValues, rows: usize) -> Vec<f64> {
+    let nc = model.choices;
+    let mut q = vec![start.q; model.skills() * rows * nc];
+    if start.position_moves != start.q {
+        let spatial = model.spatial_mask();
+        for (k, row) in q.chunks_exact_mut(nc).enumerate() {
+            if spatial.has(PRIMITIVES + k / rows) {
+                row[..PRIMITIVES].fill(start.position_moves);
+            }
+        }
+    }
+    q
 }
 
 /// Hooks a caller can watch a step through (traces, the structure graph).
@@ -128,7 +170,8 @@ impl Access for Frozen<'_> {
 /// Where a fresh learner's Q values start: `learner.initial_q` and
 /// `learner.initial_q_position_moves` resolved for one experiment
 /// ([`crate::config::InitialQ::value`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StartValues {
     /// Every Q^f(x, u) but the position skills' primitive choices.
     pub q: f64,
@@ -145,6 +188,7 @@ impl StartValues {
 
 /// The nested learner: model, tables, stack and statistics.
 #[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(from = "StoredNested")]
 pub struct Nested {
     pub model: Model,
     pub tables: Tables,
@@ -152,22 +196,45 @@ pub struct Nested {
     pub stats: Stats,
 }
 
+/// A learner as a snapshot holds it: the model's rows are the tables' list.
+#[derive(Deserialize)]
+struct StoredNested {
+    model: Model,
+    tables: Tables,
+    runtime: Runtime,
+    stats: Stats,
+}
+
+impl From<StoredNested> for Nested {
+    fn from(s: StoredNested) -> Nested {
+        let StoredNested { mut model, tables, runtime, stats } = s;
+        if let Some(states) = &tables.states {
+            model.rows = Rows::listed(model.layout, states);
+        }
+        Nested { model, tables, runtime, stats }
+    }
+}
+
 impl Nested {
     /// A learner that knows nothing yet: every Q^f(x, u) at `start.q` but a
     /// position skill's primitive choices, at `start.position_moves`; every
     /// B^u(x) 0.
     pub fn new(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested {
-        let model = Model::new(layout, params);
-        let (nc, ns) = (model.choices, layout.states());
-        let mut q = vec![start.q; model.skills() * ns * nc];
-        if start.position_moves != start.q {
-            let spatial = model.spatial_mask();
-            for (k, row) in q.chunks_exact_mut(nc).enumerate() {
-                if spatial >> (PRIMITIVES + k / ns) & 1 == 1 {
-                    row[..PRIMITIVES].fill(start.position_moves);
-                }
-            }
-        }
+        Nested::with_rows(layout, params, start, seed, Rows::every(layout))
+    }
+
+    /// [`Nested::new`] with the rows a learner for `world` keeps
+    /// ([`Rows::for_world`]).
+    pub fn for_world(world: &World, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested {
+        let layout = world.layout();
+        Nested::with_rows(layout, params, start, seed, Rows::for_world(world.config(), layout))
+    }
+
+    fn with_rows(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64, rows: Rows) -> Nested {
+        let model = Model::with_rows(layout, params, rows);
+        let (nc, ns) = (model.choices, model.rows.len());
+        let q = start_q(&model, start, ns);
+        let listed = !model.rows.is_every();
         let tables = Tables {
             q,
             b: vec![0.0; ns * nc],
@@ -175,8 +242,43 @@ impl Nested {
             crystal: params.crystallise.as_ref().map(|_| Crystal::new(model.skills())),
             strata: params.stratify.as_ref().map(|_| Strata::new(model.skills())),
             row_best: None,
+            states: listed.then(|| model.rows.states().to_vec()),
+            start: listed.then_some(start),
         };
         Nested { stats: Stats::new(nc), model, tables, runtime: Runtime::new(seed) }
+    }
+
+    /// Gives every state in `states` a row (a live edit of the world made
+    /// them producible): a new row starts where a fresh learner's does, the
+    /// others keep what they learned. Nothing to do when every state has one.
+    pub fn cover(&mut self, states: &[StateId]) {
+        if self.model.rows.covers(states) {
+            return;
+        }
+        let start = self.tables.start.expect("listed rows keep their start values");
+        let old = self.model.rows.clone();
+        let all: Vec<StateId> = old.states().iter().chain(states).copied().collect();
+        let rows = Rows::listed(self.model.layout, &all);
+        let mut model = self.model.clone();
+        model.rows = rows.clone();
+        let (nc, ns, sk) = (model.choices, rows.len(), model.skills());
+        let from: Vec<Option<usize>> = (0..ns).map(|r| old.get(rows.state(r))).collect();
+        let mut q = start_q(&model, start, ns);
+        let mut b = vec![0.0; ns * nc];
+        for (r, o) in from.iter().enumerate() {
+            if let Some(o) = *o {
+                for f in 0..sk {
+                    q[(f * ns + r) * nc..][..nc].copy_from_slice(&self.tables.q[(f * old.len() + o) * nc..][..nc]);
+                }
+                b[r * nc..][..nc].copy_from_slice(&self.tables.b[o * nc..][..nc]);
+            }
+        }
+        self.tables.q = q;
+        self.tables.b = b;
+        self.tables.recency = self.tables.recency.remapped(&from);
+        self.tables.states = Some(rows.states().to_vec());
+        self.tables.row_best = None;
+        self.model = model;
     }
 
     /// Changes the parameters live. When a cap or the stack masking changes,
@@ -221,13 +323,35 @@ impl Nested {
     /// Checks a learner loaded from a snapshot against `layout`: the model is
     /// what its parameters build, tables have their shapes and finite values,
     /// and the stack is one [`advance`] could have left.
-    pub(crate) fn check(&self, layout: Layout) -> Result<(), crate::ConfigError> {
+    pub(crate) fn check(&self, world: &WorldConfig, layout: Layout) -> Result<(), crate::ConfigError> {
         use crate::error::{ConfigError, check_finite, check_len};
         self.model.params.validate()?;
-        if self.model != Model::new(layout, &self.model.params) {
+        if self.model != Model::with_rows(layout, &self.model.params, self.model.rows.clone()) {
             return Err(ConfigError::new("learner.model", "does not match the world and the parameters"));
         }
-        let (nc, ns, sk) = (self.model.choices, layout.states(), self.model.skills());
+        if let Some(states) = &self.tables.states {
+            if states.is_empty()
+                || states.windows(2).any(|w| w[0] >= w[1])
+                || states.iter().any(|&x| x as usize >= layout.states())
+            {
+                return Err(ConfigError::new(
+                    "learner.tables.states",
+                    format!("must be increasing state indices below {}", layout.states()),
+                ));
+            }
+            match self.tables.start {
+                Some(s) => check_finite("learner.tables.start", &[s.q, s.position_moves])?,
+                None => {
+                    return Err(ConfigError::new("learner.tables.start", "must be present with learner.tables.states"));
+                }
+            }
+        } else if self.tables.start.is_some() {
+            return Err(ConfigError::new("learner.tables.start", "must be absent without learner.tables.states"));
+        }
+        if !self.model.rows.covers(&rows::producible(world, layout)) {
+            return Err(ConfigError::new("learner.tables.states", "leaves out a state the world can produce"));
+        }
+        let (nc, ns, sk) = (self.model.choices, self.model.rows.len(), self.model.skills());
         check_len("learner.tables.q", self.tables.q.len(), sk * ns * nc)?;
         check_len("learner.tables.b", self.tables.b.len(), ns * nc)?;
         check_finite("learner.tables.q", &self.tables.q)?;
@@ -286,18 +410,37 @@ impl Nested {
 
     /// The choices open to skill `skill` alone on the stack in `x`
     /// (stratification included).
-    pub fn alone(&self, x: StateId, skill: Choice) -> u128 {
+    pub fn alone(&self, x: StateId, skill: Choice) -> Mask {
         self.model.alone(x, skill, self.tables.locked())
     }
 
-    /// Q^f(x, ·) for skill choice `skill`.
-    pub fn q_row(&self, skill: Choice, x: StateId) -> &[f64] {
-        &self.tables.q[self.model.q_index(skill, x)..][..self.model.choices]
+    /// Q^f(x, ·) for skill choice `skill`: where it starts for a state the
+    /// world cannot produce (no row; the views may ask).
+    pub fn q_row(&self, skill: Choice, x: StateId) -> Cow<'_, [f64]> {
+        match self.model.rows.get(x) {
+            Some(_) => Cow::Borrowed(&self.tables.q[self.model.q_index(skill, x)..][..self.model.choices]),
+            None => Cow::Owned(self.start_row(skill)),
+        }
     }
 
-    /// B^u(x) for every choice u (Fig. 7).
-    pub fn b_row(&self, x: StateId) -> &[f64] {
-        &self.tables.b[x as usize * self.model.choices..][..self.model.choices]
+    /// B^u(x) for every choice u (Fig. 7): 0 for a state without a row.
+    pub fn b_row(&self, x: StateId) -> Cow<'_, [f64]> {
+        let nc = self.model.choices;
+        match self.model.rows.get(x) {
+            Some(r) => Cow::Borrowed(&self.tables.b[r * nc..][..nc]),
+            None => Cow::Owned(vec![0.0; nc]),
+        }
+    }
+
+    /// Where Q^skill(x, ·) starts ([`start_q`]).
+    fn start_row(&self, skill: Choice) -> Vec<f64> {
+        let m = &self.model;
+        let start = self.tables.start.unwrap_or(StartValues::uniform(0.0));
+        let mut row = vec![start.q; m.choices];
+        if m.spatial_mask().has(skill) {
+            row[..PRIMITIVES].fill(start.position_moves);
+        }
+        row
     }
 
     /// The greedy choice of skill `skill` in `x` when it is the only skill on
@@ -305,9 +448,11 @@ impl Nested {
     pub fn greedy_choice(&self, skill: Choice, x: StateId, rng: &mut Pcg64Mcg) -> (Choice, f64) {
         let m = &self.model;
         let avail = self.alone(x, skill);
-        let mut scores = [0.0; select::MAX_CHOICES];
-        let scores = &mut scores[..m.choices];
-        score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, scores);
-        (select::argmax(scores, avail, rng), select::max(self.q_row(skill, x), avail))
+        let mut scores = vec![0.0; m.choices];
+        match m.rows.get(x) {
+            Some(_) => score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, &mut scores),
+            None => scores.copy_from_slice(&self.start_row(skill)),
+        }
+        (select::argmax(&mut scores, avail, rng), select::max(&self.q_row(skill, x), avail))
     }
 }

@@ -7,6 +7,7 @@
 
 use crate::choices::{Choice, is_primitive};
 use crate::config::{AcrossCompletion, Discount, ExternalReward, LearnerConfig, Share};
+use crate::mask::Mask;
 
 use super::crystal::Crystal;
 
@@ -32,8 +33,8 @@ pub struct Sharing {
     /// Whether it is on at all: the runs then track the skills pushed
     /// above them and whose feature held on their way.
     pub(super) on: bool,
-    /// The skills a primitive step is shared with (0: none).
-    pub(super) steps: u128,
+    /// The skills a primitive step is shared with (empty: none).
+    pub(super) steps: Mask,
     /// Whether a skill's run that ended by its own rule is shared.
     pub(super) runs: bool,
     /// Whether the runs note a completion on their way (it limits sharing).
@@ -44,7 +45,7 @@ pub struct Sharing {
 impl Policy {
     /// The options of `params` for a model whose skills are `skills` and
     /// position skills `spatial`.
-    pub fn new(params: &LearnerConfig, skills: u128, spatial: u128) -> Policy {
+    pub fn new(params: &LearnerConfig, skills: Mask, spatial: Mask) -> Policy {
         let share = params.share;
         Policy {
             every_level: params.external_reward == ExternalReward::EveryLevel,
@@ -56,7 +57,7 @@ impl Policy {
                 steps: match share {
                     Share::Primitives | Share::All => skills,
                     Share::Spatial => spatial,
-                    Share::Off | Share::Returns => 0,
+                    Share::Off | Share::Returns => Mask::EMPTY,
                 },
                 runs: matches!(share, Share::Returns | Share::Spatial | Share::All),
                 notes_completions: share != Share::Off && params.share_across_completion != AcrossCompletion::Always,

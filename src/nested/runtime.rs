@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use super::Model;
 use crate::choices::{Choice, PRIMITIVES};
 use crate::config::Share;
+use crate::mask::Mask;
 use crate::world::StateId;
 
 /// One active skill invocation on the call stack.
@@ -32,9 +33,9 @@ pub struct Frame {
     /// the skills whose feature held at an arrival of this run that did not
     /// end it, and the skills pushed above it during the run.
     #[serde(default, skip_serializing_if = "is_zero")]
-    pub(super) held: u128,
+    pub(super) held: Mask,
     #[serde(default, skip_serializing_if = "is_zero")]
-    pub(super) above: u128,
+    pub(super) above: Mask,
     /// Shared experience that stops at a completion only
     /// (`share_across_completion` `false` or `"terminal"`; false, and left
     /// out of snapshots, otherwise): the task was completed at an arrival of
@@ -43,8 +44,8 @@ pub struct Frame {
     pub(super) crossed: bool,
 }
 
-fn is_zero(m: &u128) -> bool {
-    *m == 0
+fn is_zero(m: &Mask) -> bool {
+    m.is_empty()
 }
 
 fn is_false(b: &bool) -> bool {
@@ -57,23 +58,29 @@ fn is_false(b: &bool) -> bool {
 pub struct Runtime {
     pub stack: Vec<Frame>,
     /// Bit u set when skill choice u is on the stack.
-    pub(super) stack_mask: u128,
+    pub(super) stack_mask: Mask,
     #[serde(with = "crate::rng_text")]
     pub(super) rng: Pcg64Mcg,
     /// Makes the next top-level choice this one (traces).
     pub forced_top: Option<Choice>,
     /// The primitive executed by the last step.
     pub last_primitive: Option<Choice>,
+    /// Scratch for a step's choice scores, one per choice (never stored:
+    /// a stack array as long as the largest world's choices costs a 2 KB
+    /// clear every step).
+    #[serde(skip)]
+    pub(super) scores: Vec<f64>,
 }
 
 impl Runtime {
     pub fn new(seed: u64) -> Runtime {
         Runtime {
             stack: Vec::new(),
-            stack_mask: 0,
+            stack_mask: Mask::EMPTY,
             rng: Pcg64Mcg::seed_from_u64(seed),
             forced_top: None,
             last_primitive: None,
+            scores: Vec::new(),
         }
     }
 
@@ -84,7 +91,7 @@ impl Runtime {
     pub(super) fn push(&mut self, u: Choice, x: StateId, note_above: bool) {
         if note_above {
             for f in &mut self.stack {
-                f.above |= 1 << u;
+                f.above.insert(u);
             }
         }
         self.stack.push(Frame {
@@ -96,11 +103,11 @@ impl Runtime {
             dec_state: x,
             dec_choice: u,
             dec_start: 0,
-            held: 0,
-            above: 0,
+            held: Mask::EMPTY,
+            above: Mask::EMPTY,
             crossed: false,
         });
-        self.stack_mask |= 1 << u;
+        self.stack_mask.insert(u);
     }
 
     /// Pops the innermost invocation, which the cut reached (docs/DESIGN.md
@@ -109,9 +116,9 @@ impl Runtime {
     pub(super) fn pop(&mut self, mask_stack: bool) -> Frame {
         let f = self.stack.pop().expect("a frame to pop");
         if mask_stack {
-            self.stack_mask &= !(1 << f.skill);
+            self.stack_mask.remove(f.skill);
         } else {
-            self.stack_mask = self.stack.iter().fold(0, |mk, g| mk | 1 << g.skill);
+            self.stack_mask = self.stack.iter().map(|g| g.skill).collect();
         }
         f
     }
@@ -119,7 +126,7 @@ impl Runtime {
     /// Drops every invocation in progress, uncredited (caps changed live).
     pub fn abandon_stack(&mut self) {
         self.stack.clear();
-        self.stack_mask = 0;
+        self.stack_mask = Mask::EMPTY;
     }
 
     /// Checks a stack loaded from a snapshot: every index in range, every
@@ -130,7 +137,7 @@ impl Runtime {
         let (nc, ns) = (m.choices, m.layout.states() as StateId);
         let p = &m.params;
         check_int("learner.runtime.stack", self.stack.len(), 0, p.max_depth as usize)?;
-        let mut mask = 0u128;
+        let mut mask = Mask::EMPTY;
         for (i, f) in self.stack.iter().enumerate() {
             let at = format!("learner.runtime.stack[{i}]");
             check_int(&format!("{at}.skill"), f.skill, PRIMITIVES, nc - 1)?;
@@ -140,17 +147,17 @@ impl Runtime {
             check_int(&format!("{at}.steps"), f.steps, 0, p.max_skill_steps - 1)?;
             check_int(&format!("{at}.dec_start"), f.dec_start, 0, f.steps)?;
             check_finite(&format!("{at}.sum"), &[f.sum, f.disc])?;
-            if p.share == Share::Off && (f.held | f.above) != 0 {
+            if p.share == Share::Off && !(f.held | f.above).is_empty() {
                 return Err(ConfigError::new(format!("{at}.held"), "must be absent when learner.share is off"));
             }
-            if (f.held | f.above) & !m.skills_mask != 0 {
+            if !((f.held | f.above) & !m.skills_mask).is_empty() {
                 return Err(ConfigError::new(format!("{at}.held"), "names a choice that is not a skill"));
             }
-            let pushed = self.stack[i + 1..].iter().fold(0u128, |mk, g| mk | 1 << g.skill);
+            let pushed: Mask = self.stack[i + 1..].iter().map(|g| g.skill).collect();
             if p.share != Share::Off && f.above & pushed != pushed {
                 return Err(ConfigError::new(format!("{at}.above"), "must include every skill above it"));
             }
-            if p.mask_stack && mask >> f.skill & 1 == 1 {
+            if p.mask_stack && mask.has(f.skill) {
                 return Err(ConfigError::new(format!("{at}.skill"), "is already on the stack"));
             }
             if let Some(next) = self.stack.get(i + 1)
@@ -158,7 +165,7 @@ impl Runtime {
             {
                 return Err(ConfigError::new(format!("{at}.dec_choice"), "must be the skill invoked above it"));
             }
-            mask |= 1 << f.skill;
+            mask.insert(f.skill);
         }
         if mask != self.stack_mask {
             return Err(ConfigError::new("learner.runtime.stack_mask", "does not match the stack"));
@@ -174,6 +181,13 @@ impl Runtime {
 
     /// An empty stack with the same RNG state.
     pub fn fresh_copy(&self) -> Runtime {
-        Runtime { stack: Vec::new(), stack_mask: 0, rng: self.rng.clone(), forced_top: None, last_primitive: None }
+        Runtime {
+            stack: Vec::new(),
+            stack_mask: Mask::EMPTY,
+            rng: self.rng.clone(),
+            forced_top: None,
+            last_primitive: None,
+            scores: Vec::new(),
+        }
     }
 }

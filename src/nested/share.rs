@@ -20,6 +20,7 @@ use super::step::{Next, Returned, feature, learn_q, next_max, totals};
 use super::{Frame, Model, Tables};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
 use crate::config::AcrossCompletion;
+use crate::mask::Mask;
 use crate::select;
 use crate::world::{StateId, Transition};
 
@@ -48,22 +49,22 @@ pub(super) fn returned(
     m: &Model,
     t: &mut Tables,
     stack: &[Frame],
-    stack_mask: u128,
+    stack_mask: Mask,
     ret: &Returned,
     tr: &Transition,
     scores: &mut [f64],
 ) {
     let s = &m.policy.share;
     if is_primitive(ret.choice) {
-        if s.steps != 0 {
+        if !s.steps.is_empty() {
             let with = s.steps & shareable_with(m, ret, tr);
-            if with != 0 {
+            if !with.is_empty() {
                 share_primitive(m, t, stack, ret, tr, with, scores);
             }
         }
     } else if s.runs && ret.updates_b {
         let with = shareable_with(m, ret, tr);
-        if with != 0 {
+        if !with.is_empty() {
             share_return(m, t, stack_mask, with, ret, tr, scores);
         }
     }
@@ -76,12 +77,12 @@ pub(super) fn returned(
 /// completion was the last arrival, the skills whose feature holds there
 /// (Eq. 11's max is 0 for them: none looks past the completion's jump).
 #[inline]
-fn shareable_with(m: &Model, ret: &Returned, tr: &Transition) -> u128 {
+fn shareable_with(m: &Model, ret: &Returned, tr: &Transition) -> Mask {
     match m.policy.share.across {
-        AcrossCompletion::Always => u128::MAX,
-        _ if !(ret.crossed || tr.completed) => u128::MAX,
+        AcrossCompletion::Always => Mask::FULL,
+        _ if !(ret.crossed || tr.completed) => Mask::FULL,
         AcrossCompletion::Terminal if !ret.crossed => m.holding[tr.arrival as usize],
-        _ => 0,
+        _ => Mask::EMPTY,
     }
 }
 
@@ -97,17 +98,17 @@ fn share_primitive(
     stack: &[Frame],
     ret: &Returned,
     tr: &Transition,
-    with: u128,
+    with: Mask,
     scores: &mut [f64],
 ) {
-    let chooser = stack.last().map_or(0, |f| 1u128 << f.skill);
-    let on_stack = stack.iter().fold(0u128, |mk, g| mk | 1 << g.skill);
+    let chooser = stack.last().map_or(Mask::EMPTY, |f| Mask::bit(f.skill));
+    let on_stack: Mask = stack.iter().map(|g| g.skill).collect();
     let learners = with & !chooser & !m.holding[ret.invoked as usize];
     let from = |f: Choice| {
-        if on_stack >> f & 1 == 1
+        if on_stack.has(f)
             && let Some(i) = stack.iter().rposition(|g| g.skill == f)
         {
-            Next::Stack { depth: i + 1, mask: stack[..=i].iter().fold(0u128, |mk, g| mk | 1 << g.skill) }
+            Next::Stack { depth: i + 1, mask: stack[..=i].iter().map(|g| g.skill).collect() }
         } else {
             Next::Alone
         }
@@ -125,18 +126,18 @@ fn share_primitive(
 fn share_return(
     m: &Model,
     t: &mut Tables,
-    below: u128,
-    with: u128,
+    below: Mask,
+    with: Mask,
     ret: &Returned,
     tr: &Transition,
     scores: &mut [f64],
 ) {
     let (c, x0) = (ret.choice, ret.invoked);
     // c available to a skill alone in x₀ (c ≠ f is excluded below).
-    if m.available_locked(x0, 1, 0, t.locked()) >> c & 1 == 0 {
+    if !m.available_locked(x0, 1, Mask::EMPTY, t.locked()).has(c) {
         return;
     }
-    let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | 1 << c;
+    let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | Mask::bit(c);
     learn_from(m, t, !skip, ret, tr, |_| Next::Alone, scores);
 }
 
@@ -148,17 +149,14 @@ fn share_return(
 fn learn_from(
     m: &Model,
     t: &mut Tables,
-    learners: u128,
+    learners: Mask,
     ret: &Returned,
     tr: &Transition,
     from: impl Fn(Choice) -> Next,
     scores: &mut [f64],
 ) {
     let r_ext = m.policy.r_ext(ret.choice, tr.reward); // Eq. 10
-    let mut left = learners & m.skills_mask;
-    while left != 0 {
-        let f = left.trailing_zeros() as Choice;
-        left &= left - 1;
+    for f in (learners & m.skills_mask).ones() {
         let (holds, r_feat) = feature(m, f, tr.arrival); // Eq. 7
         let next = next_max(m, t, f, holds, tr.next, from(f), scores); // Eq. 11
         let (total, disc) = totals(m, ret, r_ext, r_feat); // Eq. 10
@@ -167,34 +165,45 @@ fn learn_from(
 }
 
 /// Per (skill, state), the index of the standard-mask maximum of Q^f(x, ·).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct RowBest {
-    best: Vec<u8>,
+    best: Vec<u16>,
     /// The value at `best` (the same f64): read without touching the Q table.
     value: Vec<f64>,
     /// The skills stratification locked when it was built (part of the mask).
-    locked: u128,
+    locked: Mask,
+    /// A row's worth of scratch for a rescan.
+    scratch: Vec<f64>,
+}
+
+/// Equal when they cache the same maxima for the same mask (the scratch
+/// is not part of it).
+impl PartialEq for RowBest {
+    fn eq(&self, o: &RowBest) -> bool {
+        (&self.best, &self.value, self.locked) == (&o.best, &o.value, o.locked)
+    }
 }
 
 impl RowBest {
     /// The cache for tables `q` (the model's layout: skill, then state, then choice).
-    pub fn build(m: &Model, q: &[f64], locked: u128) -> RowBest {
-        let ns = m.layout.states();
-        let mut best = vec![0u8; m.skills() * ns];
+    pub fn build(m: &Model, q: &[f64], locked: Mask) -> RowBest {
+        let ns = m.rows.len();
+        let mut best = vec![0u16; m.skills() * ns];
         let mut value = vec![0.0; m.skills() * ns];
+        let mut scratch = vec![0.0; m.choices];
         for s in 0..m.skills() {
-            for x in 0..ns as StateId {
-                let k = s * ns + x as usize;
-                best[k] = scan(m, q, PRIMITIVES + s, x, locked);
+            for r in 0..ns {
+                let (k, x) = (s * ns + r, m.rows.state(r));
+                best[k] = scan(m, q, PRIMITIVES + s, x, locked, &mut scratch);
                 value[k] = q[m.q_index(PRIMITIVES + s, x) + best[k] as usize];
             }
         }
-        RowBest { best, value, locked }
+        RowBest { best, value, locked, scratch }
     }
 
     #[inline]
     fn key(m: &Model, skill: Choice, x: StateId) -> usize {
-        (skill - PRIMITIVES) * m.layout.states() + x as usize
+        (skill - PRIMITIVES) * m.rows.len() + m.row(x)
     }
 
     /// max_u Q^skill(x, u) over the standard mask: the same value as
@@ -216,37 +225,34 @@ impl RowBest {
             // Every earlier available entry is below `old`, every later one
             // at most `old`: it stays the first maximum unless it fell.
             if new < old {
-                self.best[k] = scan(m, q, skill, x, self.locked);
+                self.best[k] = scan(m, q, skill, x, self.locked, &mut self.scratch);
                 self.value[k] = q[m.q_index(skill, x) + self.best[k] as usize];
             } else {
                 self.value[k] = new;
             }
-        } else if (new > self.value[k] || (new == self.value[k] && u < b))
-            && m.alone(x, skill, self.locked) >> u & 1 == 1
-        {
-            self.best[k] = u as u8;
+        } else if (new > self.value[k] || (new == self.value[k] && u < b)) && m.alone(x, skill, self.locked).has(u) {
+            self.best[k] = u as u16;
             self.value[k] = new;
         }
     }
 
     /// Whether every entry is what a scan of `q` finds (tests, checks).
-    pub fn matches(&self, m: &Model, q: &[f64], locked: u128) -> bool {
+    pub fn matches(&self, m: &Model, q: &[f64], locked: Mask) -> bool {
         *self == RowBest::build(m, q, locked)
     }
 
     /// The locked skills it was built for.
-    pub fn locked(&self) -> u128 {
+    pub fn locked(&self) -> Mask {
         self.locked
     }
 }
 
 /// The index the direct scan finds: the first available entry larger than
 /// every one before it.
-fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId, locked: u128) -> u8 {
+fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId, locked: Mask, scratch: &mut [f64]) -> u16 {
     let row = &q[m.q_index(skill, x)..][..m.choices];
     let avail = m.alone(x, skill, locked);
-    let mut scratch = [0.0; select::MAX_CHOICES];
-    let u = select::first_max_index(row, avail, &mut scratch);
+    let u = select::first_max_index(row, avail, scratch);
     debug_assert_eq!(row[u].to_bits(), select::max(row, avail).to_bits());
-    u as u8
+    u as u16
 }

@@ -10,6 +10,7 @@
 use super::{Access, Frame, Model, Observer, Runtime, Tables, share};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
 use crate::config::Discount;
+use crate::mask::Mask;
 use crate::rules::RuleSet;
 use crate::select;
 use crate::world::{Action, StateId, Transition, World};
@@ -31,8 +32,8 @@ pub(super) struct Returned {
     reached: bool,
     /// Shared experience: the skills whose feature held at an arrival of the
     /// run before its last, and the skills pushed above it (zero for a primitive).
-    pub(super) held: u128,
-    pub(super) above: u128,
+    pub(super) held: Mask,
+    pub(super) above: Mask,
     /// Shared experience that stops at a completion: the task was completed
     /// at an arrival of the run before its last.
     pub(super) crossed: bool,
@@ -49,8 +50,8 @@ impl Returned {
             invoked: x,
             updates_b: true,
             reached: true,
-            held: 0,
-            above: 0,
+            held: Mask::EMPTY,
+            above: Mask::EMPTY,
             crossed: false,
         }
     }
@@ -78,12 +79,12 @@ impl Returned {
 /// plus the exploration bonus E when exploring.
 #[inline]
 pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, explore: bool, scores: &mut [f64]) {
-    let nc = m.choices;
-    let b = &t.b[x as usize * nc..][..nc];
+    let (nc, row) = (m.choices, m.row(x));
+    let b = &t.b[row * nc..][..nc];
     if chooser == 0 {
         scores.copy_from_slice(b);
     } else {
-        let q = &t.q[((chooser - 1) * m.layout.states() + x as usize) * nc..][..nc];
+        let q = &t.q[m.q_index(PRIMITIVES + chooser - 1, x)..][..nc];
         // A crystallising skill chooses more by its own values: 1 (exactly,
         // so w·B is unchanged) when c = 1 or the skill is still exploring.
         let settle = m.policy.b_factor(t.crystal.as_ref(), chooser - 1);
@@ -97,7 +98,7 @@ pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, expl
             Some(c) if chooser > 0 => c.scale[chooser - 1],
             _ => 1.0,
         };
-        t.recency.add_bonus(chooser, x as usize, m.params.kappa * scale, scores);
+        t.recency.add_bonus(chooser, row, m.params.kappa * scale, scores);
     }
 }
 
@@ -117,13 +118,11 @@ pub(super) fn advance<A: Access, O: Observer>(
 ) -> Transition {
     let x = world.state();
     // One buffer of choice scores for the whole step: Eq. 8's arguments in
-    // the descent, scratch for Eq. 11's masked max in the crediting.
-    // Aligned to a cache line, so clearing it takes the fewest instructions
-    // wherever it lands on the stack.
-    #[repr(align(64))]
-    struct Scores([f64; select::MAX_CHOICES]);
-    let mut scores = Scores([0.0; select::MAX_CHOICES]);
-    let scores = &mut scores.0[..m.choices];
+    // the descent, scratch for Eq. 11's masked max in the crediting. Every
+    // use writes it before reading it.
+    let mut buffer = std::mem::take(&mut rt.scores);
+    buffer.resize(m.choices, 0.0);
+    let scores = &mut buffer[..];
 
     let primitive = descend(m, acc, rt, x, obs, scores);
     let tr = world.step(Action::from_index(primitive), rules);
@@ -134,6 +133,7 @@ pub(super) fn advance<A: Access, O: Observer>(
     }
     let cut = cut_at(m, &rt.stack, tr.arrival);
     credit(m, acc, rt, x, primitive, &tr, cut, obs, scores);
+    rt.scores = buffer;
     if A::LEARN {
         share::arrived(m, &mut rt.stack, &tr);
         acc.learn().1.tick(tr.reward);
@@ -167,7 +167,7 @@ fn descend<A: Access, O: Observer>(
             }
         };
         if A::LEARN {
-            acc.learn().0.recency.note(chooser, x as usize, u);
+            acc.learn().0.recency.note(chooser, m.row(x), u);
         }
         obs.invoke(depth + 1, rt.stack.last().map(|f| f.skill), u);
         if let Some(f) = rt.stack.last_mut() {
@@ -218,7 +218,7 @@ fn credit<A: Access, O: Observer>(
             if ret.updates_b {
                 // Eqs. 14–15: r_EVT is the reinforcement of the arrival step,
                 // not a sum over the path, so B does not depend on distance.
-                let b = &mut t.b[ret.invoked as usize * m.choices + ret.choice];
+                let b = &mut t.b[m.row(ret.invoked) * m.choices + ret.choice];
                 *b += p.eta_b * (tr.reward - *b);
             }
             share::returned(m, t, &rt.stack, rt.stack_mask, &ret, tr, scores);
@@ -274,7 +274,7 @@ pub(super) fn totals(m: &Model, ret: &Returned, r_ext: f64, r_feat: f64) -> (f64
 pub(super) enum Next {
     /// On the stack with `depth` skills on it, those in `mask` (itself
     /// included): exactly the set it will choose from.
-    Stack { depth: usize, mask: u128 },
+    Stack { depth: usize, mask: Mask },
     /// Alone on the stack (a skill off it, shared experience): its cached
     /// row maximum ([`super::RowBest`]).
     Alone,

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::choices::PRIMITIVES;
 use crate::config::Stratify;
+use crate::mask::Mask;
 
 /// Per skill, the running window; and which skills are locked (not mastered).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -17,13 +18,13 @@ pub struct Strata {
     count: Vec<u32>,
     reached: Vec<u32>,
     /// Bit u set when skill choice u is not mastered: open to the top level only.
-    pub locked: u128,
+    pub locked: Mask,
 }
 
 impl Strata {
     /// Every skill locked: none is mastered before it has been tried.
     pub fn new(skills: usize) -> Strata {
-        let all = (0..skills).fold(0u128, |m, s| m | 1 << (PRIMITIVES + s));
+        let all = (0..skills).map(|s| PRIMITIVES + s).collect();
         Strata { count: vec![0; skills], reached: vec![0; skills], locked: all }
     }
 
@@ -38,20 +39,20 @@ impl Strata {
         let rate = self.reached[skill] as f64 / self.count[skill] as f64;
         self.count[skill] = 0;
         self.reached[skill] = 0;
-        let bit = 1u128 << (PRIMITIVES + skill);
-        let was = self.locked & bit != 0;
+        let u = PRIMITIVES + skill;
+        let was = self.locked.has(u);
         let locked = if was { rate < rule.reach } else { rate < rule.keep };
         if locked {
-            self.locked |= bit
+            self.locked.insert(u)
         } else {
-            self.locked &= !bit
+            self.locked.remove(u)
         }
         locked != was
     }
 
     /// Whether skill number `skill` is mastered.
     pub fn mastered(&self, skill: usize) -> bool {
-        self.locked >> (PRIMITIVES + skill) & 1 == 0
+        !self.locked.has(PRIMITIVES + skill)
     }
 
     /// Starts a new window for every skill (the rule changed), keeping the locks.
@@ -64,7 +65,7 @@ impl Strata {
     pub(crate) fn check(
         &self,
         field: &str,
-        skills_mask: u128,
+        skills_mask: Mask,
         skills: usize,
         rule: &Stratify,
     ) -> Result<(), crate::ConfigError> {
@@ -75,7 +76,7 @@ impl Strata {
             check_int(&format!("{field}.count[{s}]"), self.count[s], 0, rule.window - 1)?;
             check_int(&format!("{field}.reached[{s}]"), self.reached[s], 0, self.count[s])?;
         }
-        if self.locked & !skills_mask != 0 {
+        if !(self.locked & !skills_mask).is_empty() {
             return Err(ConfigError::new(format!("{field}.locked"), "names a choice that is not a skill"));
         }
         Ok(())

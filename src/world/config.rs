@@ -7,9 +7,10 @@ use serde::{Deserialize, Serialize};
 use super::sensors::{Floor, Light};
 use crate::error::{ConfigError, check_count, check_int};
 
-/// Largest grid side accepted: 8 × 8 keeps the nested tables (skills × states ×
-/// choices ≈ 3 M entries) small enough to run at interactive speed in a browser.
-pub const MAX_SIDE: u32 = 8;
+/// Largest grid side accepted. The nested learner's tables grow as the cube
+/// of the cells, and [`crate::config::MAX_TABLE_BYTES`] limits them to 12 × 12
+/// for now; the flat learner takes every size.
+pub const MAX_SIDE: u32 = 16;
 /// Longest light sequence accepted.
 pub const MAX_LIGHTS: usize = 32;
 /// Most panel configurations accepted.

@@ -38,3 +38,30 @@ test('a link gives the same run in the page and in `nestedq run --link`', async 
   assert.deepEqual(errors, []);
   await closePage(page);
 });
+
+// A world of more than 128 choices (masks of more than two words) and more
+// than 64 cells (rows only for the states it can produce): `four-rooms`.
+test('a four-rooms link replays in the page to the checksum of `nestedq run --link`', async () => {
+  const { page: p0 } = await open(env.browser, env.base);
+  const link = await p0.evaluate(async () => {
+    const m = await import('/pkg/nestedq.js');
+    await m.default();
+    const c = JSON.parse(m.presetJson('four-rooms'));
+    c.seed = 11;
+    c.phases[0].steps = 20_000;
+    return m.encodeLink(JSON.stringify(c));
+  });
+  await closePage(p0);
+
+  const { page, errors } = await open(env.browser, `${env.base}#${link}`);
+  await runSteps(page, 20_000);
+  const shown = await about(page);
+  const out = execFileSync(...cliCommand('run', '--link', link, '--json'), {
+    cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  const cli = JSON.parse(out);
+  assert.equal(cli.steps, 20_000);
+  assert.equal(shown.checksum, cli.checksum, 'same checksum natively and in the page');
+  assert.deepEqual(errors, []);
+  await closePage(page);
+});

@@ -30,7 +30,7 @@ struct Cli {
 /// What to run: a preset, optionally replaced by a configuration file, with overrides.
 #[derive(clap::Args)]
 struct Experiment {
-    /// Preset: eq16, eq17, eq18, routes, transfer, rooms.
+    /// Preset: the paper's eq16, eq17, eq18, routes, transfer; rooms and four-rooms beyond it.
     #[arg(long, default_value = "eq16", value_parser = clap::builder::PossibleValuesParser::new(PRESETS))]
     preset: String,
     /// A configuration JSON file (see `nestedq config`); replaces the preset.

@@ -9,7 +9,7 @@ export class Controls {
     this.exp = experiment;
     this.runner = runner;
     const presets = experiment.presetNames().map((n) => [n, n]);
-    this.preset = select(presets, 'eq16', { id: 'preset', title: 'A preset experiment of the paper: eq16 (§3.1, Tables 1–4, Figs. 5–8), eq17/eq18 (§3.3 tasks), routes (§3.2), transfer (§3.3: eq17 then eq18 on the same learner); rooms (beyond the paper: two rooms of a larger grid joined by a doorway).' });
+    this.preset = select(presets, 'eq16', { id: 'preset', title: 'A preset experiment of the paper: eq16 (§3.1, Tables 1–4, Figs. 5–8), eq17/eq18 (§3.3 tasks), routes (§3.2), transfer (§3.3: eq17 then eq18 on the same learner); rooms (beyond the paper: two rooms of a larger grid joined by a doorway); four-rooms (beyond the paper: the field’s four rooms joined by one-cell hallways).' });
     const load = el('button', { id: 'load-preset', text: 'Load preset', title: 'Start a new run of the chosen preset (the seed is kept).' });
     this.playBtn = el('button', { id: 'play', class: 'primary', text: 'Play', title: 'Play / pause learning (space).' });
     const step = el('button', { id: 'step', text: 'Step', title: 'One primitive step (→).' });
