@@ -106,7 +106,7 @@ fn trials_stop_after_two_consecutive_passes_and_time_only_training() {
             }
             None => {
                 assert_eq!(o.steps_trained, schedule.budget);
-                assert_eq!(o.steps_to_threshold(schedule), schedule.budget, "never reached counts as the budget");
+                assert_eq!(o.steps_to_threshold(), schedule.budget, "never reached counts as the budget");
             }
         }
     }
@@ -144,6 +144,7 @@ fn rows_count_seeds_that_never_reach_as_the_budget_and_speedup_divides_the_media
         optimum: -0.7,
         final_greedy: -0.7,
         loops_in: loops,
+        budget: schedule.budget,
     };
     let outcomes = [
         o(Setting::PAPER_LITERAL, 1, None, 40.0, Some((0, 1))),
@@ -153,7 +154,7 @@ fn rows_count_seeds_that_never_reach_as_the_budget_and_speedup_divides_the_media
         o(Setting::RECOMMENDED, 2, Some(100), 1.0, None),
         o(Setting::RECOMMENDED, 3, Some(200), 4.0, None),
     ];
-    let rows = beyond::rows(&outcomes, schedule);
+    let rows = beyond::rows(&outcomes);
     assert_eq!(rows.len(), 2);
     let (p, r) = (&rows[0], &rows[1]);
     assert_eq!((p.setting, p.seeds, p.reached, p.loops), (Setting::PAPER_LITERAL, 3, 1, 2));
@@ -182,4 +183,16 @@ fn near_optimal_is_within_0_05_of_the_optimum_or_80_percent_of_the_way_from_minu
     assert!((optimum::near_optimal_threshold(-0.75) - -0.8).abs() < 1e-12);
     // A positive optimum: 0.05 below it.
     assert_eq!(optimum::near_optimal_threshold(1.0), 0.95);
+}
+
+#[test]
+fn the_paper_literal_learner_trains_a_sixth_of_the_budget_in_the_worlds_above_64_cells_only() {
+    let schedule = Schedule::FULL;
+    for w in World::ALL {
+        let cells = w.config(Setting::RECOMMENDED, 1).world.cells();
+        assert_eq!(w.large(), cells > 64, "{}", w.name());
+        assert_eq!(w.budget(Setting::RECOMMENDED, schedule), 30_000_000);
+        let want = if cells > 64 { 5_000_000 } else { 30_000_000 };
+        assert_eq!(w.budget(Setting::PAPER_LITERAL, schedule), want, "{}", w.name());
+    }
 }

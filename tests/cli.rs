@@ -288,19 +288,28 @@ fn reproduce_beyond_measures_every_world_under_every_setting_and_claim_7() {
         serde_json::from_str(&std::fs::read_to_string(out.join("beyond.json")).unwrap()).unwrap();
     let rows = json["rows"].as_array().unwrap();
     let settings = nestedq::config::Setting::ALL.len();
-    assert_eq!(rows.len(), 5 * settings, "five worlds × every setting");
+    let worlds = nestedq::experiments::beyond::World::ALL.len();
+    assert_eq!(rows.len(), worlds * settings, "every world × every setting");
     for r in rows {
         assert_eq!(r["seeds"], 2);
         let steps: Vec<f64> = r["steps"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
         assert!(steps[0] <= steps[1] && steps[1] <= steps[2] && steps[2] <= 600_000.0, "{r}");
     }
-    assert_eq!(json["seeds"].as_array().unwrap().len(), 5 * settings * 2, "every (world, setting, seed)");
+    assert_eq!(json["seeds"].as_array().unwrap().len(), worlds * settings * 2, "every (world, setting, seed)");
+    for o in json["seeds"].as_array().unwrap() {
+        let large = o["world"] == "FourRooms" || o["world"] == "Rooms12x12";
+        let want = if large && o["setting"] == "paper-literal" { 100_000 } else { 600_000 };
+        assert_eq!(o["budget"], want, "{o}");
+    }
     assert_eq!(json["schedule"]["budget"], 600_000, "30 M scaled by 0.02");
     let claim_7 = json["claim_7"].as_array().unwrap();
     assert_eq!(claim_7.len(), settings);
     assert!(claim_7.iter().all(|c| c["seeds"] == 2));
     let md = std::fs::read_to_string(out.join("beyond.md")).unwrap();
     assert!(md.contains("| 8×8 | paper-literal |") && md.contains("| rooms (8×8, walls) | recommended |"));
+    assert!(
+        md.contains("| four-rooms (11×11) | recommended |") && md.contains("| four rooms, 12×12 | paper-literal |")
+    );
     assert!(md.contains("## Claim 7"));
     assert!(md.contains("reproduce --beyond --seeds 2"), "the command is recorded");
     let svg = std::fs::read_to_string(out.join("beyond_steps_to_threshold.svg")).unwrap();

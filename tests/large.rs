@@ -2,10 +2,11 @@
 //! widened choice masks, the limit on the nested tables' memory.
 
 use nestedq::config::{LearnerConfig, LearnerKind, MAX_TABLE_BYTES};
+use nestedq::optimum;
 use nestedq::presets;
 use nestedq::sim::Simulation;
 use nestedq::snapshot::Snapshot;
-use nestedq::world::World;
+use nestedq::world::{Colour, Panel, World, WorldConfig};
 
 /// Cell numbers of an ASCII grid drawn top row first, cells numbered from the
 /// bottom-left: the `#`s.
@@ -180,4 +181,100 @@ fn rows_for_the_producible_states_learn_exactly_what_a_row_for_every_state_learn
         assert_eq!(every.b_row(x), listed.b_row(x), "B(x = {x})");
     }
     assert!(every.tables.q.len() > 5 * listed.tables.q.len());
+}
+
+/// A second solver, written apart from `src/optimum.rs`, for eq16 in a world
+/// of two configurations that swap two panels' colours, drawn at random after
+/// each completion, with the animat back at the start and the lights
+/// alternating blue and green. An episode ends on the panel of the light's
+/// colour; which panel that is stays unknown until one is stood on, each
+/// equally likely. Every step earns −1 but the completing one (+2 blue, +4
+/// green), so over a cycle of the two lights the average reward is
+/// (2 + 4 + 2 − 2m) / 2m for m the least expected episode length: go to one
+/// panel, and on to the other if it was the wrong one.
+fn two_panel_optimum(world: &WorldConfig) -> f64 {
+    let (w, h) = (world.width as i64, world.height as i64);
+    let wall: std::collections::HashSet<u32> = world.walls.iter().copied().collect();
+    let bfs = |from: u32| {
+        let mut d = vec![u64::MAX; (w * h) as usize];
+        d[from as usize] = 0;
+        let mut q = std::collections::VecDeque::from([from]);
+        while let Some(c) = q.pop_front() {
+            let (col, row) = (c as i64 % w, c as i64 / w);
+            for (dc, dr) in [(0, 1), (0, -1), (-1, 0), (1, 0)] {
+                let (nc, nr) = (col + dc, row + dr);
+                if nc < 0 || nr < 0 || nc >= w || nr >= h {
+                    continue;
+                }
+                let n = (nr * w + nc) as u32;
+                if !wall.contains(&n) && d[n as usize] == u64::MAX {
+                    d[n as usize] = d[c as usize] + 1;
+                    q.push_back(n);
+                }
+            }
+        }
+        d
+    };
+    let panels: Vec<u32> = world.configurations[0].panels.iter().map(|p| p.cell).collect();
+    let (a, b) = (panels[0], panels[1]);
+    let (from_start, from_a) = (bfs(world.start), bfs(a));
+    let ab = from_a[b as usize] as f64;
+    let m = (from_start[a as usize] as f64 + ab / 2.0).min(from_start[b as usize] as f64 + ab / 2.0);
+    (8.0 - 2.0 * m) / (2.0 * m)
+}
+
+/// The four-rooms layout scaled to `side` (walls down the middle column and
+/// across each half, one hallway in each), start top-left, panels top-right
+/// and bottom-right.
+fn scaled_four_rooms(side: u32) -> WorldConfig {
+    let mut c = presets::four_rooms_world();
+    let (mid, left, right) = (side / 2, side / 2 - 1, side / 2);
+    let mut walls = vec![];
+    for r in 0..side {
+        if r != side / 4 && r != side - 1 - side / 4 {
+            walls.push(r * side + mid);
+        }
+    }
+    for col in 0..mid {
+        if col != mid / 3 {
+            walls.push(left * side + col);
+        }
+    }
+    for col in mid + 1..side {
+        if col != mid + 1 + (side - mid) / 2 {
+            walls.push(right * side + col);
+        }
+    }
+    walls.sort();
+    walls.dedup();
+    c.width = side;
+    c.height = side;
+    c.start = (side - 1) * side;
+    c.walls = walls;
+    let (tr, br) = (side * side - 1, side - 1);
+    for (conf, (x, y)) in
+        c.configurations.iter_mut().zip([(Colour::Green, Colour::Blue), (Colour::Blue, Colour::Green)])
+    {
+        conf.panels = vec![Panel { cell: tr, colour: x }, Panel { cell: br, colour: y }];
+    }
+    c.validate().unwrap();
+    assert_eq!(c.reachable().len() as u32, side * side - c.walls.len() as u32, "{side}: every free cell reachable");
+    c
+}
+
+#[test]
+fn the_optimum_of_four_rooms_and_of_a_16_by_16_four_room_world_agrees_with_a_second_solver() {
+    let rules = presets::eq16();
+    let four = presets::preset("four-rooms").unwrap().world;
+    let want = two_panel_optimum(&four);
+    // By hand: 110 → 120 is 14 moves (through hallway 93), 110 → 10 is 20,
+    // 120 → 10 is 14 (through 52): m = min(14 + 7, 20 + 7) = 21.
+    assert!((want - (8.0 - 42.0) / 42.0).abs() < 1e-12, "{want}");
+    let got = optimum::optimal_reward_per_step(&four, &rules).unwrap();
+    assert!((got - want).abs() < 1e-6, "four-rooms: {got} against {want}");
+    for side in [12, 16] {
+        let world = scaled_four_rooms(side);
+        let (got, want) = (optimum::optimal_reward_per_step(&world, &rules).unwrap(), two_panel_optimum(&world));
+        assert!((got - want).abs() < 1e-6, "{side} × {side}: {got} against {want}");
+    }
 }

@@ -44,7 +44,8 @@ impl Schedule {
 }
 
 /// The worlds measured: the paper's, one corner layout of each larger grid
-/// from `examples/worlds/` (start and panels in opposite corners), and `rooms`.
+/// from `examples/worlds/` (start and panels in opposite corners), `rooms`,
+/// `four-rooms` and the 12 × 12 four-room world of `examples/worlds/`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum World {
     Paper,
@@ -52,10 +53,42 @@ pub enum World {
     Grid8x5,
     Grid8x8,
     Rooms,
+    FourRooms,
+    Rooms12x12,
 }
 
+/// The paper-literal learner's budget in the worlds above 64 cells, as a
+/// share of the schedule's: it has not reached the optimum of `four-rooms`
+/// by 2 M steps, and 30 M would double the report's time.
+pub const LARGE_PAPER_LITERAL_BUDGET: f64 = 1.0 / 6.0;
+
 impl World {
-    pub const ALL: [World; 5] = [World::Paper, World::Grid6x4, World::Grid8x5, World::Grid8x8, World::Rooms];
+    pub const ALL: [World; 7] = [
+        World::Paper,
+        World::Grid6x4,
+        World::Grid8x5,
+        World::Grid8x8,
+        World::Rooms,
+        World::FourRooms,
+        World::Rooms12x12,
+    ];
+
+    /// Whether it has more than 64 cells.
+    pub fn large(self) -> bool {
+        matches!(self, World::FourRooms | World::Rooms12x12)
+    }
+
+    /// The steps a seed may train under `setting` before it counts as
+    /// never reaching the optimum: the schedule's, but
+    /// [`LARGE_PAPER_LITERAL_BUDGET`] of it for the paper-literal learner in
+    /// a large world.
+    pub fn budget(self, setting: Setting, schedule: Schedule) -> u64 {
+        if self.large() && setting == Setting::PAPER_LITERAL {
+            ((schedule.budget as f64 * LARGE_PAPER_LITERAL_BUDGET).round() as u64).max(schedule.every)
+        } else {
+            schedule.budget
+        }
+    }
 
     pub fn name(self) -> &'static str {
         match self {
@@ -64,6 +97,8 @@ impl World {
             World::Grid8x5 => "8×5",
             World::Grid8x8 => "8×8",
             World::Rooms => "rooms (8×8, walls)",
+            World::FourRooms => "four-rooms (11×11)",
+            World::Rooms12x12 => "four rooms, 12×12",
         }
     }
 
@@ -75,6 +110,8 @@ impl World {
             World::Grid8x5 => "examples/worlds/8x5-opposite-free.json",
             World::Grid8x8 => "examples/worlds/8x8-opposite-free.json",
             World::Rooms => "preset rooms",
+            World::FourRooms => "preset four-rooms",
+            World::Rooms12x12 => "examples/worlds/12x12-rooms.json",
         }
     }
 
@@ -84,11 +121,17 @@ impl World {
             World::Grid6x4 => Some(include_str!("../../examples/worlds/6x4-opposite-free.json")),
             World::Grid8x5 => Some(include_str!("../../examples/worlds/8x5-opposite-free.json")),
             World::Grid8x8 => Some(include_str!("../../examples/worlds/8x8-opposite-free.json")),
-            World::Paper | World::Rooms => None,
+            World::Rooms12x12 => Some(include_str!("../../examples/worlds/12x12-rooms.json")),
+            World::Paper | World::Rooms | World::FourRooms => None,
+        };
+        let preset = match self {
+            World::Paper => "eq16",
+            World::FourRooms => "four-rooms",
+            _ => "rooms",
         };
         let mut c = match doc {
             Some(d) => Config::from_json(d).expect("the example worlds are valid"),
-            None => presets::preset(if self == World::Paper { "eq16" } else { "rooms" }).expect("the presets exist"),
+            None => presets::preset(preset).expect("the presets exist"),
         };
         c.seed = seed;
         c.under(setting)
@@ -120,12 +163,14 @@ pub struct SeedOutcome {
     /// A (configuration, light index) from whose start the final greedy
     /// policy does not complete within [`LOOP_FACTOR`] × the shortest path.
     pub loops_in: Option<(usize, usize)>,
+    /// The steps it could train ([`World::budget`]).
+    pub budget: u64,
 }
 
 impl SeedOutcome {
     /// Steps to threshold, the budget for a seed that never got there.
-    pub fn steps_to_threshold(&self, schedule: Schedule) -> u64 {
-        self.reached_at.unwrap_or(schedule.budget)
+    pub fn steps_to_threshold(&self) -> u64 {
+        self.reached_at.unwrap_or(self.budget)
     }
 }
 
@@ -161,8 +206,9 @@ pub fn run_seed(
     let mut streak: Option<(u64, f64)> = None;
     let mut reached = None;
     let mut final_greedy = f64::NAN;
-    while sim.steps() < schedule.budget {
-        let n = schedule.every.min(schedule.budget - sim.steps());
+    let budget = world.budget(setting, schedule);
+    while sim.steps() < budget {
+        let n = schedule.every.min(budget - sim.steps());
         let t0 = clock.seconds();
         sim.run(n);
         trained += clock.seconds() - t0;
@@ -190,6 +236,7 @@ pub fn run_seed(
         optimum,
         final_greedy,
         loops_in: loops_in(&sim, &rules),
+        budget,
     })
 }
 
@@ -262,7 +309,7 @@ pub fn quartiles(values: &[f64]) -> [f64; 3] {
 
 /// One row per (world, setting) present in `outcomes`, in [`World::ALL`] ×
 /// [`Setting::ALL`] order.
-pub fn rows(outcomes: &[SeedOutcome], schedule: Schedule) -> Vec<Row> {
+pub fn rows(outcomes: &[SeedOutcome]) -> Vec<Row> {
     let mut rows = Vec::new();
     for world in World::ALL {
         for setting in Setting::ALL {
@@ -270,7 +317,7 @@ pub fn rows(outcomes: &[SeedOutcome], schedule: Schedule) -> Vec<Row> {
             if o.is_empty() {
                 continue;
             }
-            let steps: Vec<f64> = o.iter().map(|o| o.steps_to_threshold(schedule) as f64).collect();
+            let steps: Vec<f64> = o.iter().map(|o| o.steps_to_threshold() as f64).collect();
             let seconds: Vec<f64> = o.iter().map(|o| o.seconds_to_threshold).collect();
             rows.push(Row {
                 world,

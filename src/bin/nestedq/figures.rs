@@ -549,7 +549,7 @@ pub fn beyond_steps(
 ) -> Res<Figure> {
     use nestedq::config::Setting;
     let file = "beyond_steps_to_threshold.svg";
-    let lo = outcomes.iter().map(|o| o.steps_to_threshold(schedule)).min().unwrap_or(1).max(1) as f64 / 1.5;
+    let lo = outcomes.iter().map(|o| o.steps_to_threshold()).min().unwrap_or(1).max(1) as f64 / 1.5;
     let hi = schedule.budget as f64 * 1.5;
     let n = rows.len();
     render(dir, file, (900, 90 + 34 * n as u32), |root| {
@@ -572,7 +572,7 @@ pub fn beyond_steps(
             .y_labels(n)
             .y_label_formatter(&label)
             .x_label_formatter(&|x| steps_label(*x))
-            .x_desc("steps (log scale); seeds that never got there sit at the budget")
+            .x_desc("steps (log scale); seeds that never got there sit at their budget")
             .label_style((FONT, 13))
             .draw()
             .map_err(err(file))?;
@@ -587,7 +587,7 @@ pub fn beyond_steps(
                 .draw_series(seeds.iter().enumerate().map(|(j, o)| {
                     // A small vertical jitter by seed index, so equal values stay visible.
                     let dy = (j as f64 / k - 0.5) * 0.5;
-                    Circle::new((o.steps_to_threshold(schedule) as f64, y + dy), 3, colour(r.setting).mix(0.6).filled())
+                    Circle::new((o.steps_to_threshold() as f64, y + dy), 3, colour(r.setting).mix(0.6).filled())
                 }))
                 .map_err(err(file))?;
             chart
