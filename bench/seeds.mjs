@@ -6,7 +6,10 @@
 //      workers run (target: ≥ 30 frames/s);
 //   3. memory for 8 seeds of the 8 × 8 rooms world at its length: each
 //      worker's wasm memory at its end (its peak: it never shrinks) and the
-//      page's JS heap with the rows held.
+//      page's JS heap with the rows held;
+//   4. `four-rooms` at its length: one seed on one worker (issue 27's
+//      target: ≤ 20 s), then two seeds on two workers, with each worker's
+//      wasm memory (target: ≤ 64 MiB). FOUR_ROOMS_ONLY=1 runs only this.
 // Medians over RUNS runs; the load average is printed before and after, as
 // other work on the machine disturbs the ratio. A benchmark, not a test.
 import { loadavg, cpus } from 'node:os';
@@ -18,6 +21,7 @@ const STEPS = 200_000;
 const FPS_SECONDS = Number(process.env.FPS_SECONDS ?? 5);
 /** RATIO_ONLY=1: only the speed-up (part 1), to repeat it when the machine is quiet. */
 const RATIO_ONLY = process.env.RATIO_ONLY === '1';
+const FOUR_ROOMS_ONLY = process.env.FOUR_ROOMS_ONLY === '1';
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -64,6 +68,10 @@ try {
   const ua = await page.evaluate(() => `${navigator.userAgent.match(/Chrome\/[\d.]+/)?.[0]} headless, hardwareConcurrency ${navigator.hardwareConcurrency}`);
   console.log(ua);
 
+  if (FOUR_ROOMS_ONLY) {
+    await fourRooms(page);
+    process.exit(0);
+  }
   // 1. Speed-up, main view paused (the page never plays here).
   await page.goto(`${env.base}#${await linkOf(page, 'eq16', STEPS)}`);
   await page.waitForSelector('body[data-ready="1"]');
@@ -125,8 +133,26 @@ async function framesAndMemory(page, errors, { t1, t2, times }) {
   const mem = await runPanel(fresh.page, 8, workers);
   if (mem.failed.length) throw new Error(`rooms seeds failed: ${mem.failed.join('; ')}`);
   console.log(`8 seeds of rooms (8 × 8, its default length each) on ${workers} worker${workers > 1 ? 's' : ''} in ${mem.seconds.toFixed(1)} s: wasm memory per worker at its end ${MiB(Math.min(...mem.memory))}–${MiB(Math.max(...mem.memory))} (at most ${workers} alive at once), rows held by the page ${(mem.rowBytes / 1024).toFixed(0)} KiB as JSON, page JS heap ${heap0 === null ? '–' : MiB(heap0)} → ${mem.heap === null ? '–' : MiB(mem.heap)}`);
+  await fourRooms(fresh.page);
   console.log(`load average after ${load()}`);
   console.log(JSON.stringify({ ratio: t1 / t2, one_worker_s: times[1], two_workers_s: times[2], fps: fpsRuns, memory: mem.memory, row_bytes: mem.rowBytes, heap_before: heap0, heap_after: mem.heap }));
   if (errors.length || fresh.errors.length) console.log('page errors:', errors, fresh.errors);
   await fresh.context.close();
+}
+
+/** 4. `four-rooms` at its default length: 1 seed on 1 worker, then 2 on 2; seconds and wasm memory per worker. */
+async function fourRooms(page) {
+  await page.goto(`${(new URL(page.url())).origin}/#${await linkOf(page, 'four-rooms', null)}`);
+  await page.waitForSelector('body[data-ready="1"]');
+  for (const [n, w] of [[1, 1], [2, 2]]) {
+    const times = [];
+    let memory = [];
+    for (let r = 0; r < RUNS; r++) {
+      const res = await runPanel(page, n, w);
+      if (res.failed.length) throw new Error(`four-rooms seeds failed: ${res.failed.join('; ')}`);
+      times.push(res.seconds);
+      memory = memory.concat(res.memory);
+    }
+    console.log(`four-rooms (its default length), ${n} seed${n > 1 ? 's' : ''} on ${w} worker${w > 1 ? 's' : ''}, median of ${RUNS}: ${median(times).toFixed(1)} s (runs ${times.map((t) => t.toFixed(1)).join(', ')}); wasm memory per worker at its end ${MiB(Math.min(...memory))}–${MiB(Math.max(...memory))} (load ${load()})`);
+  }
 }

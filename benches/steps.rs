@@ -1,11 +1,14 @@
 //! Primitive steps per second: the nested learner and the flat baseline on
 //! `eq16`, each after 200,000 steps of training (so the hierarchy exists),
 //! and a plain hand-written flat Q-learning loop on the same world as the
-//! in-process baseline docs/guide.md "Speed" quotes ratios against.
+//! in-process baseline docs/guide.md "Speed" quotes ratios against. Then
+//! the nested learner under both settings side by side on the 8 × 8
+//! "opposite free" world and on `four-rooms` (issue 27: recommended over
+//! paper-literal per step), each after 200,000 steps.
 //!
 //!     cargo bench --bench steps
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use nestedq::config::LearnerKind;
+use nestedq::config::{Config, LearnerKind, Setting};
 use nestedq::{Simulation, presets};
 use std::hint::black_box;
 
@@ -92,5 +95,29 @@ fn steps(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, steps);
+fn trained_under(mut c: Config, setting: Setting) -> Simulation {
+    c.seed = 1;
+    let mut sim = Simulation::new(&c.under(setting)).unwrap();
+    sim.run(200_000);
+    sim
+}
+
+fn settings(c: &mut Criterion) {
+    let worlds = [
+        ("8x8", Config::from_json(include_str!("../examples/worlds/8x8-opposite-free.json")).unwrap()),
+        ("four-rooms", presets::preset("four-rooms").unwrap()),
+    ];
+    let mut g = c.benchmark_group("settings");
+    g.throughput(Throughput::Elements(BATCH / 4));
+    g.sample_size(10);
+    for (name, config) in worlds {
+        for setting in [Setting::PAPER_LITERAL, Setting::RECOMMENDED] {
+            let mut sim = trained_under(config.clone(), setting);
+            g.bench_function(format!("{name}/{}", setting.name()), |b| b.iter(|| sim.run(black_box(BATCH / 4))));
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, steps, settings);
 criterion_main!(benches);

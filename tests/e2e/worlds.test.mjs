@@ -1,5 +1,6 @@
 // Every view for every world (issue 10): links of 8 × 8, 7 × 2 and 1 × 1
-// worlds and of the `rooms` preset (8 × 8 with walls), made by the engine, opened and trained 200 k steps. What is drawn
+// worlds, of the `rooms` preset (8 × 8 with walls) and of `four-rooms`
+// (11 × 11, 132 choices), made by the engine, opened and trained 200 k steps. What is drawn
 // is checked without depending on what was learned: no two skill boxes of
 // the structure graph overlap (also with every choice shown), every choice
 // can be picked in the skill plot and has a heatmap row, the other pickers
@@ -87,8 +88,9 @@ async function openWorld(width, height, preset) {
   return opened;
 }
 
-// `rooms`: 8 × 8 with walls (its wall cells keep their position skills).
-for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms']]) {
+// `rooms`: 8 × 8 with walls (its wall cells keep their position skills);
+// `four-rooms`: more choices than two 64-bit words hold.
+for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms'], [11, 11, 'four-rooms']]) {
   const name = preset ?? `${width}x${height}`;
   test(`a ${width} × ${height} world${preset ? ` (${preset})` : ''}: every view draws every choice, in this world's words`, async () => {
     const { page, errors } = await openWorld(width, height, preset);
@@ -150,7 +152,15 @@ for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms']])
     const row = hb.height / n;
     assert.ok(row >= 8, `rows are ${row} px high`);
     for (let u = 0; u < n; u++) {
-      await page.mouse.move(hb.x + hb.width * 0.8, hb.y + (u + 0.5) * row);
+      // A map taller than the window (four-rooms: 132 rows) is scrolled to the row, as a user would.
+      const at = await page.evaluate(({ u, n }) => {
+        const c = document.querySelector('#heatmap-canvas');
+        const y = () => c.getBoundingClientRect().top + ((u + 0.5) * c.getBoundingClientRect().height) / n;
+        if (y() < 0 || y() > innerHeight) window.scrollBy(0, y() - innerHeight / 2);
+        const r = c.getBoundingClientRect();
+        return { x: r.left + r.width * 0.8, y: y() };
+      }, { u, n });
+      await page.mouse.move(at.x, at.y);
       assert.match(await text(page, '#heatmap-tip'), new RegExp(`^Q${u} `), `heatmap row ${u}`);
     }
 
