@@ -187,7 +187,9 @@ fuzz: setup-fuzz fuzz-seeds
 bench-memory: wasm setup-npm setup-browser
 	$(CARGO) run --release --no-default-features --example memory -- 100000000
 	$(CARGO) run --release --no-default-features --example memory -- 100000000 rooms
+	$(CARGO) run --release --no-default-features --example memory -- 100000000 four-rooms
 	node bench/memory.mjs 100000000
+	node bench/memory.mjs 100000000 four-rooms
 
 # Learning speed and frame rate of the page at maximum speed (docs/guide.md "Speed").
 bench-browser: wasm setup-npm setup-browser

@@ -1,12 +1,13 @@
 // Memory of a long run in the browser (docs/guide.md "Limits and guarantees"): runs
-// eq16 for 10^8 steps in headless Chromium through the wasm boundary and
-// prints the WebAssembly memory (which only ever grows, so its final size is
-// the peak) and the JS heap at each decade.
-// `node bench/memory.mjs [steps]` after `make wasm setup-npm` (or `make bench-memory`).
+// a preset (eq16 unless named) for 10^8 steps in headless Chromium through
+// the wasm boundary and prints the WebAssembly memory (which only ever
+// grows, so its final size is the peak) and the JS heap at each decade.
+// `node bench/memory.mjs [steps] [preset]` after `make wasm setup-npm` (or `make bench-memory`).
 import { chromium } from 'playwright-core';
 import { serve } from '../scripts/serve.mjs';
 
 const steps = Number(process.argv[2] ?? 1e8);
+const preset = process.argv[3] ?? 'eq16';
 const server = await serve({ port: 0 });
 const origin = `http://127.0.0.1:${server.address().port}`;
 const browser = await chromium.launch({
@@ -19,10 +20,10 @@ try {
   await page.route(`${origin}/memory.html`, (route) =>
     route.fulfill({ contentType: 'text/html', body: '<!doctype html><title>memory</title>' }));
   await page.goto(`${origin}/memory.html`);
-  const rows = await page.evaluate(async (steps) => {
+  const rows = await page.evaluate(async ({ steps, preset }) => {
     const m = await import('/pkg/nestedq.js');
     const wasm = await m.default();
-    const config = JSON.parse(m.presetJson('eq16'));
+    const config = JSON.parse(m.presetJson(preset));
     config.seed = 1;
     const p = new m.Playground(JSON.stringify(config));
     const rows = [];
@@ -45,8 +46,8 @@ try {
       next *= 10;
     }
     return rows;
-  }, steps);
-  console.log('eq16, seed 1, headless Chromium');
+  }, { steps, preset });
+  console.log(`${preset}, seed 1, headless Chromium`);
   console.log('       steps  wasm memory (MiB)  JS heap (MiB)  elapsed (s)');
   for (const r of rows) {
     console.log(`${String(r.steps).padStart(12)}  ${r.wasm_mib.toFixed(1).padStart(17)}  ${(r.js_heap_mib ?? NaN).toFixed(1).padStart(13)}  ${r.seconds.toFixed(1).padStart(11)}`);

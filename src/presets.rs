@@ -28,16 +28,23 @@ pub const FOUR_ROOMS_STEPS: u64 = 1_000_000;
 /// the other room, at the right-hand corners (7 and 63), so every search
 /// passes the doorway. World1 has green at 7, World2 blue.
 pub fn rooms_world() -> WorldConfig {
-    let panels = |at7, at63| vec![Panel { cell: 7, colour: at7 }, Panel { cell: 63, colour: at63 }];
+    walled_world(8, 56, [7, 63], (0..8).filter(|&row| row != 3).map(|row| row * 8 + 4).collect())
+}
+
+/// A square `side` × `side` world with `walls`, the animat starting at
+/// `start`, and two panels that World1 colours green and blue and World2
+/// the other way round.
+fn walled_world(side: u32, start: u32, [a, b]: [u32; 2], walls: Vec<u32>) -> WorldConfig {
+    let panels = |at_a, at_b| vec![Panel { cell: a, colour: at_a }, Panel { cell: b, colour: at_b }];
     WorldConfig {
-        width: 8,
-        height: 8,
-        start: 56,
+        width: side,
+        height: side,
+        start,
         configurations: vec![
             Configuration { name: "World1".into(), panels: panels(Colour::Green, Colour::Blue) },
             Configuration { name: "World2".into(), panels: panels(Colour::Blue, Colour::Green) },
         ],
-        walls: (0..8).filter(|&row| row != 3).map(|row| row * 8 + 4).collect(),
+        walls,
         ..WorldConfig::default()
     }
 }
@@ -65,18 +72,7 @@ pub fn rooms_world() -> WorldConfig {
 /// top-right (120) and bottom-right (10) corners, two other rooms, so every
 /// search passes a hallway. World1 has green at 120, World2 blue.
 pub fn four_rooms_world() -> WorldConfig {
-    let panels = |at120, at10| vec![Panel { cell: 120, colour: at120 }, Panel { cell: 10, colour: at10 }];
-    WorldConfig {
-        width: 11,
-        height: 11,
-        start: 110,
-        configurations: vec![
-            Configuration { name: "World1".into(), panels: panels(Colour::Green, Colour::Blue) },
-            Configuration { name: "World2".into(), panels: panels(Colour::Blue, Colour::Green) },
-        ],
-        walls: vec![5, 27, 38, 49, 50, 51, 53, 54, 55, 57, 58, 59, 60, 71, 82, 104, 115],
-        ..WorldConfig::default()
-    }
+    walled_world(11, 110, [120, 10], vec![5, 27, 38, 49, 50, 51, 53, 54, 55, 57, 58, 59, 60, 71, 82, 104, 115])
 }
 
 fn colour_rule(light: Light, floor: Floor, reward: f64) -> Rule {

@@ -76,6 +76,10 @@ fn a_world_with_more_than_128_choices_runs_and_a_snapshot_continues_it_exactly()
     let mut a = Simulation::new(&c).unwrap();
     a.run(20_000);
     let text = Snapshot::new(a.clone(), None).to_json();
+    // The page exports and imports it as one JavaScript string: at most
+    // 2^29 − 24 characters in Chromium's V8.
+    eprintln!("four-rooms snapshot after 20 k steps: {} bytes", text.len());
+    assert!(text.len() < (1 << 29) - 24, "a four-rooms snapshot is {} bytes", text.len());
     let mut b = Snapshot::from_json(&text).unwrap().simulation;
     a.run(10_000);
     b.run(10_000);

@@ -216,7 +216,14 @@ fn markdown(
     s.push_str("\nPaper-literal over recommended, medians (steps; training seconds):\n\n");
     for w in World::ALL {
         if let Some((steps, secs)) = beyond::speedup(rows, w) {
-            s.push_str(&format!("- {}: {steps:.1}× fewer steps, {secs:.1}× less training time\n", w.name()));
+            // A paper-literal seed that never got there counts as its budget:
+            // then the ratios are only lower bounds.
+            let short = rows.iter().any(|r| r.world == w && r.setting == Setting::PAPER_LITERAL && r.reached < r.seeds);
+            let bound = if short { "at least " } else { "" };
+            s.push_str(&format!(
+                "- {}: {bound}{steps:.1}× fewer steps, {bound}{secs:.1}× less training time\n",
+                w.name()
+            ));
         }
     }
     s.push_str(&format!("\n![{}]({})\n\n{}\n", figure.title, figure.file, figure.caption));
