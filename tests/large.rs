@@ -282,3 +282,39 @@ fn the_optimum_of_four_rooms_and_of_a_16_by_16_four_room_world_agrees_with_a_sec
         assert!((got - want).abs() < 1e-6, "{side} × {side}: {got} against {want}");
     }
 }
+
+#[test]
+fn a_72_cell_world_keeps_148_rows_and_a_snapshot_that_drops_one_is_refused_by_name() {
+    // 9 × 8, the paper's panels at cells 0 and 14, lights blue and green:
+    // 2 lights × (70 white cells + 2 panel cells × 2 colours) = 148 rows.
+    let mut c = presets::preset("eq16").unwrap();
+    (c.world.width, c.world.height) = (9, 8);
+    c.learner = LearnerConfig::recommended();
+    let mut sim = Simulation::new(&c).unwrap();
+    assert_eq!(sim.nested().unwrap().model.rows.len(), 148);
+    sim.run(3_000);
+    let text = Snapshot::new(sim, None).to_json();
+    // Edited as text: serde_json::Value would turn the masks above 2^64 into floats.
+    let at = text.find("\"states\":[").expect("the row list") + "\"states\":[".len();
+    let (x0, x1) = {
+        let mut it = text[at..].split([',', ']']);
+        (it.next().unwrap().to_string(), it.next().unwrap().to_string())
+    };
+    let refused = |from: &str, to: &str| {
+        let edited = format!("{}{}", &text[..at], text[at..].replacen(from, to, 1));
+        Snapshot::from_json(&edited).unwrap_err()
+    };
+    let e = refused(&format!("{x0},"), "");
+    assert_eq!(
+        (e.field.as_str(), e.message.as_str()),
+        ("snapshot.simulation.learner.tables.states", "leaves out a state the world can produce")
+    );
+    let e = refused(&format!("{x0},{x1}"), &format!("{x1},{x0}"));
+    assert_eq!(e.field, "snapshot.simulation.learner.tables.states");
+    assert!(e.message.contains("increasing"), "{e}");
+    let start = text.find("\"start\":{").expect("the start values");
+    let end = start + text[start..].find('}').unwrap() + 1;
+    let e = Snapshot::from_json(&format!("{}\"start\":null{}", &text[..start], &text[end..])).unwrap_err();
+    assert_eq!(e.field, "snapshot.simulation.learner.tables.start");
+    assert!(Snapshot::from_json(&text).is_ok(), "the snapshot as written loads");
+}
