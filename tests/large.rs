@@ -92,18 +92,19 @@ fn a_world_with_more_than_128_choices_runs_and_a_snapshot_continues_it_exactly()
 }
 
 #[test]
-fn the_nested_tables_memory_limit_refuses_an_open_16_by_16_world_by_name_and_not_the_flat_learner() {
+fn the_nested_tables_memory_limit_refuses_16_by_16_with_three_lights_by_name_and_not_the_flat_learner() {
     let mut c = presets::preset("eq16").unwrap();
     c.learner = LearnerConfig::recommended();
     c.world.start = 0;
-    for side in [12, 15] {
+    for side in [12, 16] {
         (c.world.width, c.world.height) = (side, side);
         c.validate().unwrap_or_else(|e| panic!("{side} × {side} fits: {e}"));
     }
-    (c.world.width, c.world.height) = (16, 16);
+    // A third light: 3 × (254 + 2 × 2) rows instead of 2 × 258.
+    c.world.lights.push(nestedq::world::Light::None);
     let e = c.validate().unwrap_err();
     assert_eq!(e.field, "world.width");
-    assert!(e.message.contains("16 × 16 world needs 555 MiB"), "{e}");
+    assert!(e.message.contains("16 × 16 world needs 832 MiB"), "{e}");
     assert!(e.message.contains(&format!("{} MiB", MAX_TABLE_BYTES >> 20)), "{e}");
     c.learner.kind = LearnerKind::Flat;
     c.validate().expect("the flat learner's table is small at 16 × 16");

@@ -41,9 +41,10 @@ pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Most memory the nested learner's tables may take (bytes). They grow as
 /// skills × rows × choices, each about the number of cells (rows: the
 /// states the world can produce, `nested::Rows`): `four-rooms` takes
-/// 55 MiB, an open 12 × 12 world 105 MiB, 15 × 15 380 MiB; an open 16 × 16
-/// world (554 MiB) is refused.
-pub const MAX_TABLE_BYTES: u64 = 512 * 1024 * 1024;
+/// 55 MiB, an open 12 × 12 world 105 MiB, a 16 × 16 four-room world
+/// 493 MiB, an open 16 × 16 one 555 MiB; with a third light in the
+/// sequence an open 16 × 16 world (832 MiB) is refused.
+pub const MAX_TABLE_BYTES: u64 = 640 * 1024 * 1024;
 
 /// A stretch of the run under one rule set. Phases run in order on the same
 /// learner (nothing is reset between them: the §3.3 transfer experiment).
@@ -129,7 +130,7 @@ impl Config {
             "world.width",
             format!(
                 "a {w} × {h} world needs {} MiB for the nested learner's tables, more than this build's {} MiB \
-                 (they grow as the cube of the reachable cells: an open 15 × 15 world fits)",
+                 (they grow as the cube of the reachable cells and with the lights: an open 16 × 16 world with two lights fits)",
                 mib(bytes),
                 mib(MAX_TABLE_BYTES)
             ),

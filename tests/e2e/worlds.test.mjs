@@ -90,7 +90,7 @@ async function openWorld(width, height, preset) {
 
 // `rooms`: 8 × 8 with walls (its wall cells keep their position skills);
 // `four-rooms`: more choices than two 64-bit words hold.
-for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms'], [11, 11, 'four-rooms']]) {
+for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms'], [11, 11, 'four-rooms'], [16, 16]]) {
   const name = preset ?? `${width}x${height}`;
   test(`a ${width} × ${height} world${preset ? ` (${preset})` : ''}: every view draws every choice, in this world's words`, async () => {
     const { page, errors } = await openWorld(width, height, preset);
