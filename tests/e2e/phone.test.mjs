@@ -4,7 +4,7 @@
 // values the desktop shows on hover show on tap.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSite, open, runSteps, shot, text, PHONE } from './helpers.mjs';
+import { startSite, open, runSteps, shot, text, PHONE, closePage } from './helpers.mjs';
 
 let env;
 before(async () => { env = await startSite(); });
@@ -97,6 +97,35 @@ test('at 390 × 844 nothing scrolls sideways, and play, step, editors and views 
 
   assert.deepEqual(await fits(), { width: 390, scroll: 390 }, 'no horizontal overflow after training and editing');
   await shot(page, 'phone');
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('at 390 × 844 a 16 × 16 world fits the screen and its editor takes a tap on the right cell', async () => {
+  // The link, made by the published engine (under the sub-path, so imported relative to the page).
+  const { page: p0 } = await open(env.browser, env.base);
+  const hash = await p0.evaluate(async () => {
+    const m = await import(new URL('pkg/nestedq.js', location.href));
+    await m.default();
+    const c = JSON.parse(m.presetJson('eq16'));
+    c.world.width = 16;
+    c.world.height = 16;
+    c.world.configurations[0].panels = [{ cell: 0, colour: 'green' }, { cell: 255, colour: 'blue' }];
+    c.world.configurations[1].panels = [{ cell: 0, colour: 'blue' }, { cell: 255, colour: 'green' }];
+    return '#' + m.encodeLink(JSON.stringify(c));
+  });
+  await closePage(p0);
+  const { page, errors, close } = await open(env.browser, env.base + hash, { device: PHONE });
+  const view = await page.evaluate(() => window.playground.experiment.handle.worldView());
+  assert.deepEqual([view.width, view.height], [16, 16], 'the link opens its world');
+  assert.deepEqual(await page.evaluate(() => ({ width: innerWidth, scroll: document.scrollingElement.scrollWidth })), { width: 390, scroll: 390 }, 'no horizontal overflow');
+  // A tap on cell 17 (second column of the second row from the bottom), white in World1, puts a blue panel there.
+  const grid = page.locator('#config-grids canvas[data-configuration="0"]');
+  await tapAt(page, grid, 1.5 / 16, 1 - 1.5 / 16);
+  const panels = await page.evaluate(() => window.playground.experiment.config.world.configurations[0].panels);
+  assert.deepEqual(panels.find((p) => p.cell === 17), { cell: 17, colour: 'blue' }, `a tap put a blue panel on cell 17: ${JSON.stringify(panels)}`);
+  const b = await grid.boundingBox();
+  assert.ok(b.width / 16 >= 20, `a cell of the editor is ${b.width / 16} px wide, enough for a finger`);
   assert.deepEqual(errors, []);
   await close();
 });

@@ -128,7 +128,10 @@ export class WorldEditor {
       : 'Click: white → blue → green. Drag a panel to move it, also onto another configuration. Dark cells are walls (wall mode edits them).';
     const walls = view.walls;
     const canvas = el('canvas', { 'data-configuration': i, 'data-walls': walls.join(' '), title });
-    const size = cellSize(w.width, w.height, 230, 44);
+    // Two small grids side by side; a large one (up to 16 × 16) gets 22 px a
+    // cell, enough for a finger on a phone, and the grids wrap.
+    const side = Math.max(w.width, w.height);
+    const size = cellSize(w.width, w.height, side > 10 ? 22 * side : 230, 44);
     const floors = view.floors[i];
     drawFloors(fit(canvas, w.width, w.height, size), { width: w.width, height: w.height, floors, start: w.start, size, walls });
     const name = el('input', { type: 'text', value: conf.name, maxlength: 32, 'aria-label': `configuration ${i + 1} name`, title: 'The configuration\'s name.' });
