@@ -69,21 +69,28 @@ fn four_rooms_is_the_fields_layout_with_104_free_cells_all_reachable() {
     assert_eq!(world.layout().cells, 121);
 }
 
+/// Saves `a` as a snapshot, loads it, runs both `steps` further and asserts
+/// the two went the same way; returns the snapshot's length in bytes.
+fn continues_through_a_snapshot(a: &mut Simulation, steps: u64) -> usize {
+    let text = Snapshot::new(a.clone(), None).to_json();
+    let mut b = Snapshot::from_json(&text).unwrap().simulation;
+    a.run(steps);
+    b.run(steps);
+    assert_eq!(a.checksum(), b.checksum(), "the loaded snapshot continues as the run");
+    text.len()
+}
+
 #[test]
 fn a_world_with_more_than_128_choices_runs_and_a_snapshot_continues_it_exactly() {
     let mut c = presets::preset("four-rooms").unwrap();
     c.seed = 3;
     let mut a = Simulation::new(&c).unwrap();
     a.run(20_000);
-    let text = Snapshot::new(a.clone(), None).to_json();
+    let bytes = continues_through_a_snapshot(&mut a, 10_000);
     // The page exports and imports it as one JavaScript string: at most
     // 2^29 − 24 characters in Chromium's V8.
-    eprintln!("four-rooms snapshot after 20 k steps: {} bytes", text.len());
-    assert!(text.len() < (1 << 29) - 24, "a four-rooms snapshot is {} bytes", text.len());
-    let mut b = Snapshot::from_json(&text).unwrap().simulation;
-    a.run(10_000);
-    b.run(10_000);
-    assert_eq!(a.checksum(), b.checksum());
+    eprintln!("four-rooms snapshot after 20 k steps: {bytes} bytes");
+    assert!(bytes < (1 << 29) - 24, "a four-rooms snapshot is {bytes} bytes");
     let n = a.nested().expect("the nested learner");
     assert_eq!(n.model.choices, 5 + 6 + 121);
     // Choices above 128 were chosen (position skills of the top rows).
@@ -155,11 +162,7 @@ fn a_live_edit_that_makes_a_new_state_producible_gives_it_a_row_and_keeps_what_w
     assert_eq!(n.q_row(11, fresh), before.q_row(11, fresh), "a new row starts where a fresh learner's does");
     a.run(5_000);
     // It still continues exactly through a snapshot.
-    let text = Snapshot::new(a.clone(), None).to_json();
-    let mut b = Snapshot::from_json(&text).unwrap().simulation;
-    a.run(2_000);
-    b.run(2_000);
-    assert_eq!(a.checksum(), b.checksum());
+    continues_through_a_snapshot(&mut a, 2_000);
 }
 
 #[test]

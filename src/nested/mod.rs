@@ -107,21 +107,19 @@ impl Tables {
     }
 }
 
-/// A fresh Q table for `model` with `rows` rows: every Q^f(x, u) at
-/// `start.q` but a position skill's primitive choices, at
-/// `start.position_moves`.
-fn start_q(model: &Model, start: StartValues, rows: usize) -> Vec<f64> {
-    let nc = model.choices;
-    let mut q = vec![start.q; model.skills() * rows * nc];
-    if start.position_moves != start.q {
-        let spatial = model.spatial_mask();
-        for (k, row) in q.chunks_exact_mut(nc).enumerate() {
-            if spatial.has(PRIMITIVES + k / rows) {
-                row[..PRIMITIVES].fill(start.position_moves);
-            }
-        }
+/// Where Q^skill(x, ·) starts, in every state: every choice at `start.q`
+/// but a position skill's primitive choices, at `start.position_moves`.
+fn start_row(model: &Model, start: StartValues, skill: Choice) -> Vec<f64> {
+    let mut row = vec![start.q; model.choices];
+    if model.spatial_mask().has(skill) {
+        row[..PRIMITIVES].fill(start.position_moves);
     }
-    q
+    row
+}
+
+/// A fresh Q table for `model` with `rows` rows ([`start_row`] in each).
+fn start_q(model: &Model, start: StartValues, rows: usize) -> Vec<f64> {
+    (PRIMITIVES..model.choices).flat_map(|f| start_row(model, start, f).repeat(rows)).collect()
 }
 
 /// Hooks a caller can watch a step through (traces, the structure graph).
@@ -419,7 +417,7 @@ impl Nested {
     pub fn q_row(&self, skill: Choice, x: StateId) -> Cow<'_, [f64]> {
         match self.model.rows.get(x) {
             Some(_) => Cow::Borrowed(&self.tables.q[self.model.q_index(skill, x)..][..self.model.choices]),
-            None => Cow::Owned(self.start_row(skill)),
+            None => Cow::Owned(self.fresh_row(skill)),
         }
     }
 
@@ -432,15 +430,10 @@ impl Nested {
         }
     }
 
-    /// Where Q^skill(x, ·) starts ([`start_q`]).
-    fn start_row(&self, skill: Choice) -> Vec<f64> {
-        let m = &self.model;
-        let start = self.tables.start.unwrap_or(StartValues::uniform(0.0));
-        let mut row = vec![start.q; m.choices];
-        if m.spatial_mask().has(skill) {
-            row[..PRIMITIVES].fill(start.position_moves);
-        }
-        row
+    /// Where Q^skill(x, ·) starts in a state without a row (only listed
+    /// rows leave states out, and they keep their start values).
+    fn fresh_row(&self, skill: Choice) -> Vec<f64> {
+        start_row(&self.model, self.tables.start.unwrap_or(StartValues::uniform(0.0)), skill)
     }
 
     /// The greedy choice of skill `skill` in `x` when it is the only skill on
@@ -451,7 +444,7 @@ impl Nested {
         let mut scores = vec![0.0; m.choices];
         match m.rows.get(x) {
             Some(_) => score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, &mut scores),
-            None => scores.copy_from_slice(&self.start_row(skill)),
+            None => scores.copy_from_slice(&self.fresh_row(skill)),
         }
         (select::argmax(&mut scores, avail, rng), select::max(&self.q_row(skill, x), avail))
     }

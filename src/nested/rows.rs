@@ -22,14 +22,13 @@ const NO_ROW: u32 = u32::MAX;
 pub struct Rows {
     of: Vec<u32>,
     list: Vec<StateId>,
-    every: bool,
 }
 
 impl Rows {
     /// A row for every state of `layout`, in state order.
     pub fn every(layout: Layout) -> Rows {
         let n = layout.states() as u32;
-        Rows { of: (0..n).collect(), list: (0..n).collect(), every: true }
+        Rows { of: (0..n).collect(), list: (0..n).collect() }
     }
 
     /// Rows for `states` (sorted and without repeats; states outside the
@@ -43,8 +42,7 @@ impl Rows {
         for (r, &x) in list.iter().enumerate() {
             of[x as usize] = r as u32;
         }
-        let every = list.len() == n;
-        Rows { of, list, every }
+        Rows { of, list }
     }
 
     /// The rows a learner for `config` keeps: every state up to
@@ -86,7 +84,7 @@ impl Rows {
 
     /// Whether every state has a row (the dense form).
     pub fn is_every(&self) -> bool {
-        self.every
+        self.list.len() == self.of.len()
     }
 
     /// The states with rows, in row order.
