@@ -72,7 +72,11 @@ test('reset learner goes back to step 0; a new seed starts a new run', async () 
   await page.locator('#seed').dispatchEvent('change');
   await page.waitForFunction(() => document.querySelector('#about-what').textContent.includes('seed 42'));
   await page.click('#new-seed');
-  await page.waitForFunction(() => !document.querySelector('#about-what').textContent.includes('seed 42'));
+  // A fresh seed can begin with the digits 42 (about 1 in 90 do), so match the whole number.
+  await page.waitForFunction(() => document.querySelector('#seed').value !== '42');
+  const fresh = await page.inputValue('#seed');
+  assert.match(fresh, /^\d+$/);
+  await page.waitForFunction((s) => new RegExp(`seed ${s}(?!\\d)`).test(document.querySelector('#about-what').textContent), fresh);
   assert.deepEqual(errors, []);
   await closePage(page);
 });
