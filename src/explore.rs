@@ -8,50 +8,59 @@
 
 use serde::{Deserialize, Serialize};
 
-/// 2^53: where f64 stops counting exactly; counts stop there.
-const COUNT_LIMIT: f64 = 9_007_199_254_740_992.0;
+use crate::values::Count;
 
+/// The counts, stored as `C` ([`crate::values`]: f64, exact up to 2^53, or
+/// u32 in the largest worlds).
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Recency {
+#[serde(bound = "")]
+pub struct Recency<C: Count = f64> {
     choices: usize,
     /// Rows per chooser: one per state that has one (the tables' rows).
     states: usize,
-    /// n^f(x), `[chooser][row]`. Counts are kept as f64 (exact up to 2^53)
-    /// so the bonus loop is a subtraction and a √ per lane, which vectorises.
-    visits: Vec<f64>,
+    /// n^f(x), `[chooser][row]`. Wide counts are f64 so the bonus loop is
+    /// a subtraction and a √ per lane, which vectorises.
+    visits: Vec<C>,
     /// n_last^f(x, u), `[chooser][row][choice]`.
-    last: Vec<f64>,
+    last: Vec<C>,
 }
 
-impl Recency {
-    pub fn new(choosers: usize, states: usize, choices: usize) -> Recency {
-        Recency { choices, states, visits: vec![0.0; choosers * states], last: vec![0.0; choosers * states * choices] }
+impl<C: Count> Recency<C> {
+    pub fn new(choosers: usize, states: usize, choices: usize) -> Recency<C> {
+        let zero = C::put(0.0);
+        Recency {
+            choices,
+            states,
+            visits: vec![zero; choosers * states],
+            last: vec![zero; choosers * states * choices],
+        }
     }
 
     /// Adds κ·√(n − n_last) to each score.
     #[inline]
     pub fn add_bonus(&self, chooser: usize, x: usize, kappa: f64, scores: &mut [f64]) {
         let cs = chooser * self.states + x;
-        let n = self.visits[cs];
+        let n = self.visits[cs].get();
         let last = &self.last[cs * self.choices..][..self.choices];
         for (s, &l) in scores.iter_mut().zip(last) {
-            *s += kappa * (n - l).sqrt();
+            *s += kappa * (n - l.get()).sqrt();
         }
     }
 
-    /// Notes that `chooser` chose `u` in `x`. A count stops at 2^53 (where
-    /// f64 stops counting exactly) rather than drift, so every difference
-    /// stays a non-negative integer however long the run.
+    /// Notes that `chooser` chose `u` in `x`. A count stops at its limit
+    /// (2^53 for f64, where it stops counting exactly; u32::MAX) rather than
+    /// drift, so every difference stays a non-negative integer however long
+    /// the run.
     #[inline]
     pub fn note(&mut self, chooser: usize, x: usize, u: usize) {
         let cs = chooser * self.states + x;
-        let n = (self.visits[cs] + 1.0).min(COUNT_LIMIT);
+        let n = self.visits[cs].next();
         self.visits[cs] = n;
         self.last[cs * self.choices + u] = n;
     }
 
     /// Checks counts loaded from a snapshot: the shape `choosers × states ×
-    /// choices`, and 0 ≤ n_last ≤ n ≤ 2^53 so every √ is of a non-negative number.
+    /// choices`, and 0 ≤ n_last ≤ n ≤ the limit so every √ is of a non-negative number.
     pub(crate) fn check(
         &self,
         field: &str,
@@ -65,9 +74,10 @@ impl Recency {
         check_len(&format!("{field}.visits"), self.visits.len(), choosers * states)?;
         check_len(&format!("{field}.last"), self.last.len(), choosers * states * choices)?;
         for (cs, &n) in self.visits.iter().enumerate() {
-            check_range(&format!("{field}.visits[{cs}]"), n, 0.0, COUNT_LIMIT)?;
+            let n = n.get();
+            check_range(&format!("{field}.visits[{cs}]"), n, 0.0, C::LIMIT)?;
             for (u, &l) in self.last[cs * choices..][..choices].iter().enumerate() {
-                check_range(&format!("{field}.last[{}]", cs * choices + u), l, 0.0, n)?;
+                check_range(&format!("{field}.last[{}]", cs * choices + u), l.get(), 0.0, n)?;
             }
         }
         Ok(())
@@ -86,7 +96,7 @@ impl Recency {
 
     /// The counts for new rows: row r of the result is row `from[r]` of
     /// these, or fresh (no choice made yet) where that is `None`.
-    pub fn remapped(&self, from: &[Option<usize>]) -> Recency {
+    pub fn remapped(&self, from: &[Option<usize>]) -> Recency<C> {
         let (nc, choosers) = (self.choices, self.visits.len() / self.states.max(1));
         let mut r = Recency::new(choosers, from.len(), nc);
         for c in 0..choosers {
@@ -103,6 +113,6 @@ impl Recency {
 
     /// How many choices `chooser` has made in `x`.
     pub fn visits(&self, chooser: usize, x: usize) -> f64 {
-        self.visits[chooser * self.states + x]
+        self.visits[chooser * self.states + x].get()
     }
 }

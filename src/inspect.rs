@@ -9,8 +9,9 @@ use serde::Serialize;
 
 use crate::choices::{self, Choice, PRIMITIVES, is_primitive};
 use crate::error::{ConfigError, check_int};
-use crate::nested::{Nested, Observer};
+use crate::nested::Observer;
 use crate::rules::RuleSet;
+use crate::sim::NestedRef;
 use crate::world::{Floor, Light, Sensors, StateId, Transition, World};
 
 /// One line of a trace table.
@@ -113,7 +114,7 @@ pub fn default_light_index(world: &World, top: Choice) -> usize {
 /// The greedy trace of top-level choice `top` from cell `start` under
 /// configuration `configuration` and light `lights[light_index]`.
 pub fn trace(
-    nested: &Nested,
+    nested: NestedRef<'_>,
     world: &World,
     rules: &RuleSet,
     top: Choice,
@@ -121,38 +122,44 @@ pub fn trace(
     start: u32,
     light_index: usize,
 ) -> Result<Trace, ConfigError> {
-    check_int("top", top, 0, nested.model.choices - 1)?;
-    let mut w = world.clone();
-    w.place(start, configuration, light_index)?;
-    let light = w.light();
-    let mut rt = nested.runtime.fresh_copy();
-    rt.forced_top = Some(top);
-    let cells = world.layout().cells as u32;
-    let mut rec =
-        TraceRecorder { commands: Vec::new(), cells: vec![start], grid_cells: cells, top_reached: is_primitive(top) };
-    let mut steps = 0;
-    // The top-level choice ends within max_skill_steps: the cap aborts it.
-    loop {
-        nested.greedy_step(&mut rt, &mut w, rules, &mut rec);
-        steps += 1;
-        if rt.stack.is_empty() {
-            break;
+    crate::with_nested!(nested, |nested| {
+        check_int("top", top, 0, nested.model.choices - 1)?;
+        let mut w = world.clone();
+        w.place(start, configuration, light_index)?;
+        let light = w.light();
+        let mut rt = nested.runtime.fresh_copy();
+        rt.forced_top = Some(top);
+        let cells = world.layout().cells as u32;
+        let mut rec = TraceRecorder {
+            commands: Vec::new(),
+            cells: vec![start],
+            grid_cells: cells,
+            top_reached: is_primitive(top),
+        };
+        let mut steps = 0;
+        // The top-level choice ends within max_skill_steps: the cap aborts it.
+        loop {
+            nested.greedy_step(&mut rt, &mut w, rules, &mut rec);
+            steps += 1;
+            if rt.stack.is_empty() {
+                break;
+            }
         }
-    }
-    if rec.top_reached
-        && let Some(last) = rec.commands.last_mut()
-    {
-        last.comment = comment(last.choice, true);
-    }
-    Ok(Trace {
-        top,
-        world: w.config().configurations[configuration].name.clone(),
-        start,
-        light,
-        commands: rec.commands,
-        cells: rec.cells,
-        steps,
-        reached: rec.top_reached,
+        if rec.top_reached
+            && let Some(last) = rec.commands.last_mut()
+        {
+            last.comment = comment(last.choice, true);
+        }
+        Ok(Trace {
+            top,
+            world: w.config().configurations[configuration].name.clone(),
+            start,
+            light,
+            commands: rec.commands,
+            cells: rec.cells,
+            steps,
+            reached: rec.top_reached,
+        })
     })
 }
 
@@ -198,28 +205,31 @@ impl Observer for StructureRecorder {
 
 /// Runs the greedy policy for `steps` steps on a copy of `world` and records
 /// which choice invoked which.
-pub fn structure(nested: &Nested, world: &World, rules: &RuleSet, steps: u64) -> Structure {
-    let nc = nested.model.choices;
-    let mut rec = StructureRecorder { choices: nc, counts: vec![0; (nc + 1) * nc], depth: vec![None; nc], reward: 0.0 };
-    let mut w = world.clone();
-    let mut rt = nested.runtime.fresh_copy();
-    for _ in 0..steps {
-        nested.greedy_step(&mut rt, &mut w, rules, &mut rec);
-    }
-    let mut edges: Vec<Edge> = rec
-        .counts
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| **c > 0)
-        .map(|(i, &count)| Edge { parent: (i / nc).checked_sub(1), child: i % nc, count })
-        .collect();
-    edges.sort_by(|a, b| b.count.cmp(&a.count).then((a.parent, a.child).cmp(&(b.parent, b.child))));
-    Structure {
-        edges,
-        depth: rec.depth,
-        reward_per_step: if steps == 0 { 0.0 } else { rec.reward / steps as f64 },
-        steps,
-    }
+pub fn structure(nested: NestedRef<'_>, world: &World, rules: &RuleSet, steps: u64) -> Structure {
+    crate::with_nested!(nested, |nested| {
+        let nc = nested.model.choices;
+        let mut rec =
+            StructureRecorder { choices: nc, counts: vec![0; (nc + 1) * nc], depth: vec![None; nc], reward: 0.0 };
+        let mut w = world.clone();
+        let mut rt = nested.runtime.fresh_copy();
+        for _ in 0..steps {
+            nested.greedy_step(&mut rt, &mut w, rules, &mut rec);
+        }
+        let mut edges: Vec<Edge> = rec
+            .counts
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| **c > 0)
+            .map(|(i, &count)| Edge { parent: (i / nc).checked_sub(1), child: i % nc, count })
+            .collect();
+        edges.sort_by(|a, b| b.count.cmp(&a.count).then((a.parent, a.child).cmp(&(b.parent, b.child))));
+        Structure {
+            edges,
+            depth: rec.depth,
+            reward_per_step: if steps == 0 { 0.0 } else { rec.reward / steps as f64 },
+            steps,
+        }
+    })
 }
 
 /// A skill's greedy choice in one cell.
@@ -235,25 +245,27 @@ pub struct PolicyCell {
 /// Skill `skill`'s greedy choice and value in every cell, under light `light`
 /// with the floors of configuration `configuration`.
 pub fn policy(
-    nested: &Nested,
+    nested: NestedRef<'_>,
     world: &World,
     skill: Choice,
     light: Light,
     configuration: usize,
 ) -> Result<Vec<PolicyCell>, ConfigError> {
-    check_int("skill", skill, PRIMITIVES, nested.model.choices - 1)?;
-    let mut rng = Pcg64Mcg::seed_from_u64(0);
-    (0..world.layout().cells as u32)
-        .map(|cell| {
-            let x = state_at(world, light as u32, configuration, cell)?;
-            Ok(if nested.model.holds(skill, x) {
-                PolicyCell { cell, choice: None, value: 0.0 }
-            } else {
-                let (choice, value) = nested.greedy_choice(skill, x, &mut rng);
-                PolicyCell { cell, choice: Some(choice), value }
+    crate::with_nested!(nested, |nested| {
+        check_int("skill", skill, PRIMITIVES, nested.model.choices - 1)?;
+        let mut rng = Pcg64Mcg::seed_from_u64(0);
+        (0..world.layout().cells as u32)
+            .map(|cell| {
+                let x = state_at(world, light as u32, configuration, cell)?;
+                Ok(if nested.model.holds(skill, x) {
+                    PolicyCell { cell, choice: None, value: 0.0 }
+                } else {
+                    let (choice, value) = nested.greedy_choice(skill, x, &mut rng);
+                    PolicyCell { cell, choice: Some(choice), value }
+                })
             })
-        })
-        .collect()
+            .collect()
+    })
 }
 
 /// The start state under light `light` in configuration `configuration`

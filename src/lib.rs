@@ -46,6 +46,7 @@ pub mod snapshot;
 pub mod stats;
 pub mod summary;
 pub mod sweep;
+pub mod values;
 pub mod version;
 pub mod world;
 

@@ -6,6 +6,7 @@ use rand_pcg::Pcg64Mcg;
 
 use crate::choices::PRIMITIVES;
 use crate::mask::{self, Mask};
+use crate::values::Value;
 use crate::world::MAX_SIDE;
 
 /// Most choices any world can have: the largest grid has 5 + 6 + 16 · 16 = 267.
@@ -54,9 +55,10 @@ pub fn argmax(scores: &mut [f64], available: Mask, rng: &mut Pcg64Mcg) -> usize 
 
 /// The largest available value (Eq. 11's max_u).
 #[inline]
-pub fn max(values: &[f64], available: Mask) -> f64 {
+pub fn max<V: Value>(values: &[V], available: Mask) -> f64 {
     let mut best = f64::NEG_INFINITY;
-    for (u, &v) in values.iter().enumerate() {
+    for (u, v) in values.iter().enumerate() {
+        let v = v.get();
         if available.has(u) && v > best {
             best = v;
         }
@@ -68,9 +70,9 @@ pub fn max(values: &[f64], available: Mask) -> f64 {
 /// as long), the unavailable entries set to −∞, and four running maxima kept
 /// so the comparisons do not wait on each other.
 #[inline]
-pub fn max_with(values: &[f64], available: Mask, scratch: &mut [f64]) -> f64 {
+pub fn max_with<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> f64 {
     let row = &mut scratch[..values.len()];
-    row.copy_from_slice(values);
+    V::widen(values, row);
     mask_out(row, available);
     let mut lanes = [f64::NEG_INFINITY; 4];
     let mut chunks = row.chunks_exact(4);
@@ -98,7 +100,7 @@ pub fn max_with(values: &[f64], available: Mask, scratch: &mut [f64]) -> f64 {
 /// than every one before it, which is the first available entry equal (==)
 /// to the maximum. `scratch` as in [`max_with`].
 #[inline]
-pub fn first_max_index(values: &[f64], available: Mask, scratch: &mut [f64]) -> usize {
+pub fn first_max_index<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
     let best = max_with(values, available, scratch);
     // `scratch` holds the row with the unavailable entries at −∞.
     scratch[..values.len()].iter().position(|&v| v == best).expect("some choice is available")
@@ -130,7 +132,7 @@ mod tests {
     #[test]
     fn the_first_max_index_is_where_the_scan_takes_its_value_from() {
         let mut scratch = [0.0; MAX_CHOICES];
-        let values = [-0.0, 0.0, -1.0, 0.0, 2.0, 2.0];
+        let values: [f64; 6] = [-0.0, 0.0, -1.0, 0.0, 2.0, 2.0];
         let m = Mask::from;
         assert_eq!(first_max_index(&values, m(0b001111), &mut scratch), 0, "−0.0 first: 0.0 is not larger");
         assert_eq!(first_max_index(&values, m(0b001110), &mut scratch), 1);

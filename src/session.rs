@@ -13,10 +13,10 @@ use crate::config::{Config, LearnerConfig, LearnerKind, Setting};
 use crate::error::{ConfigError, check_int};
 use crate::inspect::{self, PolicyCell, Structure, Trace};
 use crate::link;
-use crate::nested::Nested;
 use crate::nested::crystal::{CRYSTALLISED, EventKind};
 use crate::optimum;
 use crate::rules::RuleSet;
+use crate::sim::NestedRef;
 use crate::sim::{Learner, Simulation};
 use crate::snapshot::Snapshot;
 use crate::world::{Light, WorldConfig};
@@ -328,16 +328,17 @@ impl Session {
         self.path.push_back(self.sim.world().position());
     }
 
-    fn nested(&self) -> Result<&Nested, ConfigError> {
+    fn nested(&self) -> Result<NestedRef<'_>, ConfigError> {
         self.sim.nested().ok_or_else(|| ConfigError::new("learner.kind", "this view needs the nested learner"))
     }
 
     /// The live call stack, outermost first, ending with the last primitive
     /// (the flat learner has only that).
     pub fn stack(&self) -> Vec<StackEntry> {
-        let (frames, last) = match self.sim.learner() {
-            Learner::Nested(n) => (&n.runtime.stack[..], n.runtime.last_primitive),
-            Learner::Flat(f) => (&[][..], f.last_action),
+        let (frames, last) = match (self.sim.nested(), self.sim.learner()) {
+            (Some(n), _) => (&n.runtime().stack[..], n.runtime().last_primitive),
+            (None, Learner::Flat(f)) => (&[][..], f.last_action),
+            (None, _) => unreachable!("a learner is nested or flat"),
         };
         let mut stack: Vec<StackEntry> =
             frames.iter().enumerate().map(|(i, f)| StackEntry::new(i + 1, f.skill, f.steps)).collect();
@@ -431,7 +432,7 @@ impl Session {
     /// (Eq. 8's availability: a skill whose feature already holds is not offered).
     pub fn available(&self, light: u32, configuration: usize, cell: u32) -> Result<Vec<bool>, ConfigError> {
         let x = inspect::state_at(self.sim.world(), light, configuration, cell)?;
-        let mask = self.nested()?.model.available(x, 0, crate::mask::Mask::EMPTY);
+        let mask = self.nested()?.model().available(x, 0, crate::mask::Mask::EMPTY);
         Ok((0..self.sim.stats().invocations.len()).map(|u| mask.has(u)).collect())
     }
 
@@ -512,7 +513,7 @@ impl Session {
     /// Every skill's exploration scale and the newest crystallisation events;
     /// `None` when crystallisation is off or the learner is flat.
     pub fn crystal(&self) -> Option<CrystalView> {
-        let c = self.sim.nested()?.tables.crystal.as_ref()?;
+        let c = self.sim.nested()?.crystal()?;
         let skills = c
             .scale
             .iter()

@@ -8,15 +8,20 @@ use serde::{Deserialize, Serialize};
 use crate::config::{Config, LearnerConfig, LearnerKind};
 use crate::error::ConfigError;
 use crate::flat::Flat;
-use crate::nested::{Nested, StartValues};
+use crate::nested::crystal::Crystal;
+use crate::nested::{Model, Nested, Runtime, StartValues};
 use crate::rules::RuleSet;
 use crate::stats::Stats;
 use crate::world::{Transition, World, WorldConfig};
 
-/// The learner behind a simulation.
+/// The learner behind a simulation: the nested learner stores its Q
+/// values as f64 in worlds of up to 64 cells and as f32 above
+/// ([`crate::nested::narrow`]).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub enum Learner {
     Nested(Box<Nested>),
+    #[serde(rename = "NestedF32")]
+    Narrow(Box<Nested<f32>>),
     Flat(Box<Flat>),
 }
 
@@ -24,14 +29,60 @@ impl Learner {
     pub fn stats(&self) -> &Stats {
         match self {
             Learner::Nested(n) => &n.stats,
+            Learner::Narrow(n) => &n.stats,
             Learner::Flat(f) => &f.stats,
         }
     }
-    pub fn as_nested(&self) -> Option<&Nested> {
+    pub fn as_nested(&self) -> Option<NestedRef<'_>> {
         match self {
-            Learner::Nested(n) => Some(n),
+            Learner::Nested(n) => Some(NestedRef::Wide(n)),
+            Learner::Narrow(n) => Some(NestedRef::Narrow(n)),
             Learner::Flat(_) => None,
         }
+    }
+}
+
+/// The nested learner of a simulation, whichever way it stores its values.
+/// [`with_nested!`](crate::with_nested) runs code generic over the two.
+#[derive(Debug, Clone, Copy)]
+pub enum NestedRef<'a> {
+    Wide(&'a Nested),
+    Narrow(&'a Nested<f32>),
+}
+
+/// Evaluates `$body` with `$n` bound to the `&Nested<V>` behind a
+/// [`NestedRef`], for either `V`.
+#[macro_export]
+macro_rules! with_nested {
+    ($r:expr, |$n:ident| $body:expr) => {
+        match $r {
+            $crate::sim::NestedRef::Wide($n) => $body,
+            $crate::sim::NestedRef::Narrow($n) => $body,
+        }
+    };
+}
+
+impl<'a> NestedRef<'a> {
+    pub fn model(self) -> &'a Model {
+        with_nested!(self, |n| &n.model)
+    }
+    pub fn runtime(self) -> &'a Runtime {
+        with_nested!(self, |n| &n.runtime)
+    }
+    pub fn stats(self) -> &'a Stats {
+        with_nested!(self, |n| &n.stats)
+    }
+    /// Per-skill exploration scales, when crystallisation is on.
+    pub fn crystal(self) -> Option<&'a Crystal> {
+        with_nested!(self, |n| n.tables.crystal.as_ref())
+    }
+    /// B^u(x) for every choice u ([`Nested::b_row`]).
+    pub fn b_row(self, x: crate::world::StateId) -> std::borrow::Cow<'a, [f64]> {
+        with_nested!(self, |n| n.b_row(x))
+    }
+    /// Q^skill(x, ·) as f64 values ([`Nested::q_values`]).
+    pub fn q_values(self, skill: crate::choices::Choice, x: crate::world::StateId) -> Vec<f64> {
+        with_nested!(self, |n| n.q_values(skill, x))
     }
 }
 
@@ -85,8 +136,23 @@ impl Simulation {
     pub fn learner(&self) -> &Learner {
         &self.learner
     }
-    pub fn nested(&self) -> Option<&Nested> {
+    /// The nested learner, whichever way it stores its values.
+    pub fn nested(&self) -> Option<NestedRef<'_>> {
         self.learner.as_nested()
+    }
+    /// The nested learner with f64 tables (worlds of up to 64 cells).
+    pub fn wide(&self) -> Option<&Nested> {
+        match &self.learner {
+            Learner::Nested(n) => Some(n),
+            _ => None,
+        }
+    }
+    /// The nested learner with f32 tables (worlds above 64 cells).
+    pub fn narrow(&self) -> Option<&Nested<f32>> {
+        match &self.learner {
+            Learner::Narrow(n) => Some(n),
+            _ => None,
+        }
     }
     pub fn stats(&self) -> &Stats {
         self.learner.stats()
@@ -118,6 +184,7 @@ impl Simulation {
         }
         let tr = match &mut self.learner {
             Learner::Nested(n) => n.step(&mut self.world, &self.rules),
+            Learner::Narrow(n) => n.step(&mut self.world, &self.rules),
             Learner::Flat(f) => f.step(&mut self.world, &self.rules),
         };
         self.completions += tr.completed as u64;
@@ -150,6 +217,7 @@ impl Simulation {
         }
         match &mut self.learner {
             Learner::Nested(n) => n.set_params(&params),
+            Learner::Narrow(n) => n.set_params(&params),
             Learner::Flat(f) => f.params = params.clone(),
         }
         self.config = Config { learner: params, ..self.config.clone() }.upgraded_if_needed();
@@ -171,6 +239,10 @@ impl Simulation {
         }
         let (kind, params) = match &self.learner {
             Learner::Nested(n) => {
+                n.check(self.world.config(), self.world.layout())?;
+                (LearnerKind::Nested, &n.model.params)
+            }
+            Learner::Narrow(n) => {
                 n.check(self.world.config(), self.world.layout())?;
                 (LearnerKind::Nested, &n.model.params)
             }
@@ -197,9 +269,12 @@ impl Simulation {
         let mut next = self.world.clone();
         next.reconfigure(&config.world)?;
         config.validate()?;
-        if let Learner::Nested(n) = &mut self.learner {
-            // A state the edited world can produce gets a row if it had none.
-            n.cover(&crate::nested::rows::producible(next.config(), next.layout()));
+        // A state the edited world can produce gets a row if it had none.
+        let producible = || crate::nested::rows::producible(next.config(), next.layout());
+        match &mut self.learner {
+            Learner::Nested(n) => n.cover(&producible()),
+            Learner::Narrow(n) => n.cover(&producible()),
+            Learner::Flat(_) => {}
         }
         self.world = next;
         self.config = config;
@@ -251,18 +326,18 @@ impl Simulation {
         let mut world = self.world.clone();
         let mut sum = 0.0;
         match &self.learner {
-            Learner::Nested(n) => {
-                let mut rt = n.runtime.fresh_copy();
-                for _ in 0..steps {
-                    sum += n.greedy_step(&mut rt, &mut world, &self.rules, &mut ()).reward;
-                }
-            }
             Learner::Flat(f) => {
                 let mut rng = Pcg64Mcg::seed_from_u64(derive_seed(self.config.seed, GREEDY_STREAM));
                 for _ in 0..steps {
                     sum += f.greedy_step(&mut rng, &mut world, &self.rules).reward;
                 }
             }
+            nested => with_nested!(nested.as_nested().expect("not flat"), |n| {
+                let mut rt = n.runtime.fresh_copy();
+                for _ in 0..steps {
+                    sum += n.greedy_step(&mut rt, &mut world, &self.rules, &mut ()).reward;
+                }
+            }),
         }
         if steps == 0 { 0.0 } else { sum / steps as f64 }
     }
@@ -286,6 +361,9 @@ pub fn start_values(config: &Config) -> StartValues {
 fn new_learner(world: &World, config: &Config) -> Learner {
     let (params, seed) = (&config.learner, derive_seed(config.seed, LEARNER_STREAM));
     match params.kind {
+        LearnerKind::Nested if crate::nested::narrow(world.layout()) => {
+            Learner::Narrow(Box::new(Nested::for_world(world, params, start_values(config), seed)))
+        }
         LearnerKind::Nested => Learner::Nested(Box::new(Nested::for_world(world, params, start_values(config), seed))),
         LearnerKind::Flat => Learner::Flat(Box::new(Flat::new(world.layout(), params, seed))),
     }

@@ -138,7 +138,7 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
             let bu = |light| {
                 let x = inspect::start_state(world, light, world.configuration());
                 let values = n.b_row(x).to_vec();
-                let avail = n.model.available(x, 0, crate::mask::Mask::EMPTY);
+                let avail = n.model().available(x, 0, crate::mask::Mask::EMPTY);
                 let argmax = (0..values.len())
                     .filter(|&u| avail.has(u))
                     .fold(None, |best: Option<Choice>, u| match best {
@@ -149,7 +149,7 @@ pub fn summarize(sim: &Simulation, window: &Stats) -> RunSummary {
                 BottomUp { values, argmax }
             };
             let mut traces = Vec::new();
-            for top in [choices::FIND_BLUE, choices::FIND_GREEN].into_iter().filter(|&t| t < n.model.choices) {
+            for top in [choices::FIND_BLUE, choices::FIND_GREEN].into_iter().filter(|&t| t < n.model().choices) {
                 for c in 0..world.config().configurations.len() {
                     let light = default_light_index(world, top);
                     let t = inspect::trace(n, world, sim.rules(), top, c, world.config().start, light)

@@ -78,7 +78,7 @@ fn a_greedy_policy_that_always_stays_loops_from_the_first_configuration_and_ligh
     // everywhere, so the animat never leaves the start cell.
     let (s, rules) = sim(World::Paper, Setting::PAPER_LITERAL, 1);
     let mut doc = serde_json::to_value(&s).unwrap();
-    let nc = s.nested().unwrap().model.choices;
+    let nc = s.wide().unwrap().model.choices;
     let b = doc.pointer_mut("/learner/Nested/tables/b").expect("the snapshot holds B").as_array_mut().unwrap();
     for (i, v) in b.iter_mut().enumerate() {
         *v = serde_json::json!(if i % nc == 4 { 1.0 } else { 0.0 });

@@ -28,15 +28,15 @@ fn exploration_fades_and_re_opens_after_the_rewards_change() {
         // The control: the same run with nothing changed.
         let mut same = eq16_then(seed, at, -1.0);
         same.run(at + 100_000);
-        let c = same.nested().unwrap().tables.crystal.as_ref().unwrap();
+        let c = same.wide().unwrap().tables.crystal.as_ref().unwrap();
         without += c.log.iter().filter(|e| e.step > at && e.kind == EventKind::Reopened).count();
         let mut sim = eq16_then(seed, at, -5.0);
         sim.run(at);
-        let c = sim.nested().unwrap().tables.crystal.as_ref().expect("crystallisation is on");
+        let c = sim.wide().unwrap().tables.crystal.as_ref().expect("crystallisation is on");
         let crystallised: Vec<usize> = (0..c.scale.len()).filter(|&s| c.scale[s] <= CRYSTALLISED).collect();
         faded += !crystallised.is_empty() as usize;
         sim.run(100_000);
-        let c = sim.nested().unwrap().tables.crystal.as_ref().unwrap();
+        let c = sim.wide().unwrap().tables.crystal.as_ref().unwrap();
         let after: Vec<_> = c.log.iter().filter(|e| e.step > at && e.kind == EventKind::Reopened).collect();
         println!("seed {seed}: crystallised at {at}: {crystallised:?}; re-opened after the change: {after:?}");
         reopened += after.iter().any(|e| crystallised.contains(&(e.skill as usize))) as usize;
@@ -52,7 +52,7 @@ fn exploration_fades_and_re_opens_after_the_rewards_change() {
 fn the_paper_literal_setting_has_no_crystallisation_state() {
     let mut sim = Simulation::new(&presets::preset("eq16").unwrap()).unwrap();
     sim.run(10_000);
-    assert!(sim.nested().unwrap().tables.crystal.is_none());
+    assert!(sim.wide().unwrap().tables.crystal.is_none());
 }
 
 use crate::row_world;
@@ -77,7 +77,7 @@ fn settled_q(c: f64, scale: f64) -> f64 {
     };
     params.validate().unwrap();
     let (mut world, rules) = row_world::row_world(3);
-    let mut n = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
+    let mut n: Nested = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
     let a = go(2);
     let states = world.layout().states();
     let qi = |x: usize, u: usize| ((a - nestedq::choices::PRIMITIVES) * states + x) * n.model.choices + u;
@@ -124,7 +124,7 @@ fn settled_choice(on: bool, c: f64, scale: f64) -> nestedq::choices::Choice {
     params.validate().unwrap();
     assert_eq!(params.bottom_up_weight, 2.0);
     let (world, _) = row_world::row_world(3);
-    let mut n = Nested::new(world.layout(), &params, StartValues::uniform(-10.0), 7);
+    let mut n: Nested = Nested::new(world.layout(), &params, StartValues::uniform(-10.0), 7);
     let (a, x) = (go(2), 0);
     let states = world.layout().states();
     let qi = |u: usize| ((a - nestedq::choices::PRIMITIVES) * states + x) * n.model.choices + u;

@@ -91,7 +91,7 @@ fn a_world_with_more_than_128_choices_runs_and_a_snapshot_continues_it_exactly()
     // 2^29 − 24 characters in Chromium's V8.
     eprintln!("four-rooms snapshot after 20 k steps: {bytes} bytes");
     assert!(bytes < (1 << 29) - 24, "a four-rooms snapshot is {bytes} bytes");
-    let n = a.nested().expect("the nested learner");
+    let n = a.narrow().expect("the nested learner, with f32 tables above 64 cells");
     assert_eq!(n.model.choices, 5 + 6 + 121);
     // Choices above 128 were chosen (position skills of the top rows).
     let stats = a.stats();
@@ -99,7 +99,8 @@ fn a_world_with_more_than_128_choices_runs_and_a_snapshot_continues_it_exactly()
 }
 
 #[test]
-fn the_nested_tables_memory_limit_refuses_16_by_16_with_three_lights_by_name_and_not_the_flat_learner() {
+fn the_nested_tables_memory_limit_refuses_a_16_by_16_world_with_many_panel_states_by_name_and_not_the_flat_learner() {
+    use nestedq::world::{Colour, Configuration, Light, Panel};
     let mut c = presets::preset("eq16").unwrap();
     c.learner = LearnerConfig::recommended();
     c.world.start = 0;
@@ -107,11 +108,15 @@ fn the_nested_tables_memory_limit_refuses_16_by_16_with_three_lights_by_name_and
         (c.world.width, c.world.height) = (side, side);
         c.validate().unwrap_or_else(|e| panic!("{side} × {side} fits: {e}"));
     }
-    // A third light: 3 × (254 + 2 × 2) rows instead of 2 × 258.
-    c.world.lights.push(nestedq::world::Light::None);
+    // A third light fits too with f32 values and u32 counts: 3 × (254 + 2 × 2) rows.
+    c.world.lights.push(Light::None);
+    c.validate().expect("an open 16 × 16 world with three lights fits");
+    // A third configuration with 150 panels: about 3 × (256 + 150) rows, 661 MiB.
+    let panels = (1..=150).map(|cell| Panel { cell, colour: if cell % 2 == 0 { Colour::Blue } else { Colour::Green } });
+    c.world.configurations.push(Configuration { name: "Many".into(), panels: panels.collect() });
     let e = c.validate().unwrap_err();
     assert_eq!(e.field, "world.width");
-    assert!(e.message.contains("16 × 16 world needs 832 MiB"), "{e}");
+    assert!(e.message.contains("16 × 16 world needs 661 MiB"), "{e}");
     assert!(e.message.contains(&format!("{} MiB", MAX_TABLE_BYTES >> 20)), "{e}");
     c.learner.kind = LearnerKind::Flat;
     c.validate().expect("the flat learner's table is small at 16 × 16");
@@ -121,15 +126,15 @@ fn the_nested_tables_memory_limit_refuses_16_by_16_with_three_lights_by_name_and
 fn a_world_above_64_cells_keeps_rows_only_for_the_states_it_can_produce() {
     let c = presets::preset("four-rooms").unwrap();
     let sim = Simulation::new(&c).unwrap();
-    let n = sim.nested().unwrap();
+    let n = sim.narrow().unwrap();
     // 2 lights × (102 white free cells + 2 panel cells × 2 colours).
     assert_eq!(n.model.rows.len(), 2 * (102 + 2 * 2));
     assert_eq!(n.tables.q.len(), (5 + 6 + 121 - 5) * 212 * (5 + 6 + 121));
     assert_eq!(n.tables.states.as_deref(), Some(n.model.rows.states()));
     // A 64-cell world keeps every state's row: its runs serialise as before.
     let rooms = Simulation::new(&presets::preset("rooms").unwrap()).unwrap();
-    assert_eq!(rooms.nested().unwrap().model.rows.len(), 9 * 64);
-    assert!(rooms.nested().unwrap().tables.states.is_none());
+    assert_eq!(rooms.wide().unwrap().model.rows.len(), 9 * 64);
+    assert!(rooms.wide().unwrap().tables.states.is_none());
 }
 
 #[test]
@@ -138,13 +143,13 @@ fn a_live_edit_that_makes_a_new_state_producible_gives_it_a_row_and_keeps_what_w
     c.seed = 2;
     let mut a = Simulation::new(&c).unwrap();
     a.run(5_000);
-    let before = a.nested().unwrap().clone();
+    let before = a.narrow().unwrap().clone();
     // Open the wall at cell 5 and add the light "none": new producible states.
     let mut w = c.world.clone();
     w.walls.retain(|&x| x != 5);
     w.lights.push(nestedq::world::Light::None);
     a.set_world(w.clone()).unwrap();
-    let n = a.nested().unwrap();
+    let n = a.narrow().unwrap();
     assert_eq!(n.model.rows.len(), 3 * (103 + 2 * 2));
     // Every state that had a row keeps its values, and a new one starts fresh.
     for &x in before.model.rows.states() {
@@ -174,8 +179,8 @@ fn rows_for_the_producible_states_learn_exactly_what_a_row_for_every_state_learn
     let start = start_values(&c);
     let mut wa = World::new(&c.world, 9).unwrap();
     let mut wb = wa.clone();
-    let mut every = Nested::new(wa.layout(), &c.learner, start, 4);
-    let mut listed = Nested::for_world(&wb, &c.learner, start, 4);
+    let mut every: Nested = Nested::new(wa.layout(), &c.learner, start, 4);
+    let mut listed: Nested = Nested::for_world(&wb, &c.learner, start, 4);
     assert_eq!(every.model.rows.len(), 9 * 121);
     assert_eq!(listed.model.rows.len(), 212);
     for step in 0..30_000 {
@@ -295,7 +300,7 @@ fn a_72_cell_world_keeps_148_rows_and_a_snapshot_that_drops_one_is_refused_by_na
     (c.world.width, c.world.height) = (9, 8);
     c.learner = LearnerConfig::recommended();
     let mut sim = Simulation::new(&c).unwrap();
-    assert_eq!(sim.nested().unwrap().model.rows.len(), 148);
+    assert_eq!(sim.narrow().unwrap().model.rows.len(), 148);
     sim.run(3_000);
     let text = Snapshot::new(sim, None).to_json();
     // Edited as text: serde_json::Value would turn the masks above 2^64 into floats.

@@ -55,7 +55,7 @@ struct Tiny {
 fn tiny(width: u32, params: LearnerConfig) -> Tiny {
     params.validate().expect("valid parameters");
     let (world, rules) = row_world::row_world(width);
-    let n = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
+    let n: Nested = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
     let t = Tiny { world, rules, n };
     for p in 0..width {
         assert_eq!(t.x(p), p, "a state is its cell in this world");
@@ -116,7 +116,7 @@ fn the_position_skills_are_numbered_after_the_lights_and_floors() {
 fn a_fresh_learner_starts_the_position_skills_moves_at_their_own_value_and_every_other_q_at_initial_q() {
     let (world, _) = row_world::row_world(3);
     let start = StartValues { q: -7.5, position_moves: 0.25 };
-    let n = Nested::new(world.layout(), &params(), start, 7);
+    let n: Nested = Nested::new(world.layout(), &params(), start, 7);
     let states = world.layout().states();
     for skill in skill_choice(0)..go(2) + 1 {
         // Lights and floors come first (3 + 3 features), then one skill per cell.
@@ -129,7 +129,7 @@ fn a_fresh_learner_starts_the_position_skills_moves_at_their_own_value_and_every
             }
         }
     }
-    let uniform = Nested::new(world.layout(), &params(), StartValues::uniform(-7.5), 7);
+    let uniform: Nested = Nested::new(world.layout(), &params(), StartValues::uniform(-7.5), 7);
     assert!(uniform.tables.q.iter().all(|&q| q == -7.5));
 }
 
@@ -420,4 +420,45 @@ fn at_the_depth_cap_only_primitives_are_available() {
         assert_eq!(t.stack(), stack, "max_depth {max_depth}");
         assert_eq!(t.n.runtime.last_primitive, Some(STAY), "max_depth {max_depth}");
     }
+}
+
+/// The learner of worlds above 64 cells stores Q as f32 (src/values.rs):
+/// Eqs. 11–12 are computed in f64 from the stored values, widened exactly,
+/// and only the result is rounded to the nearest f32 (ties to even).
+#[test]
+fn a_narrow_learner_computes_eq_12_in_f64_and_stores_the_nearest_f32() {
+    let (mut world, rules) = row_world::row_world(3);
+    let (a, layout) = (go(2), world.layout());
+    let mut n: Nested<f32> = Nested::new(layout, &params(), StartValues::uniform(0.0), 7);
+    let qi = |skill: Choice, x: StateId, u: Choice| ((skill - PRIMITIVES) * layout.states() + x as usize) * n.model.choices + u;
+    let (right, up) = (qi(a, 0, RIGHT), qi(a, 1, UP));
+    n.tables.q[right] = 2.0;
+    n.tables.q[up] = 0.7; // stored as 0.699999988079071044921875 = 11744051 / 2^24
+    n.q_changed();
+    n.runtime.forced_top = Some(a);
+    let q0 = n.tables.q.clone();
+    let tr = n.step(&mut world, &rules);
+    assert_eq!((tr.arrival, tr.reward), (1, 0.5), "a steps Right into cell 1");
+    // As in a_primitive_choice_of_a_skill_is_learned_by_eqs_11_and_12, with the max
+    // Q^a(1, Up) = 11744051 / 2^24 read exactly:
+    // Eq. 11: e_Q = 0.5 · 11744051 / 2^24 − 2 − 1.5 = −3.1500000059604644775390625 (exact in f64).
+    // Eq. 12: Q^a(0, Right) = 2 + 0.5 · e_Q = 28521267 / 2^26 = 0.42499999701976776…,
+    //   halfway between the f32 values 14260633 / 2^25 and 14260634 / 2^25: ties to
+    //   even give 14260634 / 2^25 = 0.42500001192092896.
+    let exact = 28_521_267.0 / (1u64 << 26) as f64;
+    assert_eq!(n.tables.q[right], 14_260_634.0 / (1u64 << 25) as f32);
+    assert_ne!(f64::from(n.tables.q[right]), exact, "the stored value is rounded");
+    assert_eq!(n.q_values(a, 0)[RIGHT], f64::from(n.tables.q[right]), "the views read the stored value widened");
+    // Eq. 13: no other entry changes.
+    let changed: Vec<usize> = (0..q0.len()).filter(|&i| q0[i] != n.tables.q[i]).collect();
+    assert_eq!(changed, [right]);
+    // The wide learner, from the same stored numbers, computes the unrounded value.
+    let mut world = row_world::row_world(3).0;
+    let mut w: Nested = Nested::new(layout, &params(), StartValues::uniform(0.0), 7);
+    w.tables.q[right] = 2.0;
+    w.tables.q[up] = f64::from(0.7f32);
+    w.q_changed();
+    w.runtime.forced_top = Some(a);
+    w.step(&mut world, &rules);
+    assert_eq!(w.tables.q[right], exact);
 }

@@ -220,6 +220,7 @@ fn config() -> impl Strategy<Value = Config> {
 fn table_values(sim: &Simulation) -> Vec<f64> {
     match sim.learner() {
         Learner::Nested(n) => n.tables.q.iter().chain(&n.tables.b).copied().collect(),
+        Learner::Narrow(n) => n.tables.q.iter().map(|&q| f64::from(q)).chain(n.tables.b.iter().copied()).collect(),
         Learner::Flat(f) => f.q.clone(),
     }
 }

@@ -355,7 +355,7 @@ fn the_crystal_view_is_the_learners_state() {
     let mut s = Session::new(&c).unwrap();
     s.run(250_000);
     let view = s.crystal().unwrap();
-    let crystal = s.simulation().nested().unwrap().tables.crystal.as_ref().unwrap();
+    let crystal = s.simulation().wide().unwrap().tables.crystal.as_ref().unwrap();
     assert_eq!(view.threshold, nestedq::nested::crystal::CRYSTALLISED);
     assert_eq!(view.skills.len(), s.choices().len() - PRIMITIVES);
     for (k, skill) in view.skills.iter().enumerate() {

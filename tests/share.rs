@@ -57,7 +57,7 @@ struct Tiny {
 fn tiny(params: LearnerConfig) -> Tiny {
     params.validate().expect("valid parameters");
     let (world, rules) = row_world::row_world(3);
-    let n = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
+    let n: Nested = Nested::new(world.layout(), &params, StartValues::uniform(0.0), 7);
     assert_eq!(n.model.choices, PRIMITIVES + 9);
     Tiny { world, rules, n }
 }
@@ -414,7 +414,7 @@ fn the_cached_row_maxima_equal_the_direct_max_after_random_steps() {
             let mut sim = Simulation::new(&c).unwrap();
             for k in 0..4 {
                 sim.run(if preset == &"rooms" { 3_000 } else { 10_000 });
-                check_cache(sim.nested().unwrap(), &format!("{preset} learner {j} after part {k}"));
+                check_cache(sim.wide().unwrap(), &format!("{preset} learner {j} after part {k}"));
             }
         }
     }
@@ -431,7 +431,7 @@ fn a_snapshot_with_sharing_on_continues_exactly_and_leaves_the_cache_out() {
     let mut a = Simulation::new(&c).unwrap();
     a.run(20_000);
     // Stop in the middle of a skill, so the frames carry what sharing tracks.
-    while a.nested().unwrap().runtime.stack.len() < 2 {
+    while a.wide().unwrap().runtime.stack.len() < 2 {
         a.step();
     }
     let text = Snapshot::new(a.clone(), None).to_json();
@@ -439,11 +439,11 @@ fn a_snapshot_with_sharing_on_continues_exactly_and_leaves_the_cache_out() {
     assert!(!text.contains("row_best"));
     assert!(text.contains(r#""strata":"#));
     let mut b = Snapshot::from_json(&text).unwrap().simulation;
-    assert!(b.nested().unwrap().tables.row_best.is_none(), "derived on load, not stored");
+    assert!(b.wide().unwrap().tables.row_best.is_none(), "derived on load, not stored");
     a.run(5_000);
     b.run(5_000);
     assert_eq!(a.checksum(), b.checksum());
-    check_cache(b.nested().unwrap(), "after loading");
+    check_cache(b.wide().unwrap(), "after loading");
 }
 
 #[test]
@@ -452,7 +452,7 @@ fn a_snapshot_whose_frames_break_what_sharing_tracks_is_refused_naming_the_field
     c.learner.share = Share::All;
     let mut sim = Simulation::new(&c).unwrap();
     sim.run(5_000);
-    while sim.nested().unwrap().runtime.stack.len() < 2 {
+    while sim.wide().unwrap().runtime.stack.len() < 2 {
         sim.step();
     }
     let text = Snapshot::new(sim, None).to_json();
@@ -549,13 +549,13 @@ fn a_cache_built_for_one_mask_is_dropped_when_the_mask_changes() {
     c.learner.share = Share::All;
     let mut sim = Simulation::new(&c).unwrap();
     sim.run(2_000);
-    assert!(sim.nested().unwrap().tables.row_best.is_some());
+    assert!(sim.wide().unwrap().tables.row_best.is_some());
     let unmasked = LearnerConfig { mask_stack: false, ..c.learner.clone() };
     sim.set_learner_params(unmasked).unwrap();
-    assert!(sim.nested().unwrap().tables.row_best.is_none(), "the standard mask changed");
+    assert!(sim.wide().unwrap().tables.row_best.is_none(), "the standard mask changed");
     sim.run(2_000);
-    check_cache(sim.nested().unwrap(), "rebuilt for the new mask");
-    let _ = RowBest::build; // the cache type is public for checks like these
+    check_cache(sim.wide().unwrap(), "rebuilt for the new mask");
+    let _ = RowBest::build::<f64>; // the cache type is public for checks like these
 }
 
 #[test]
@@ -586,7 +586,7 @@ fn skills_are_mastered_from_their_own_returns_and_locked_ones_keep_running_from_
     c.learner = LearnerConfig { stratify: Some(Stratify::default()), ..Setting::RECOMMENDED.apply(&c.learner) };
     let mut sim = Simulation::new(&c).unwrap();
     sim.run(100_000);
-    let n = sim.nested().unwrap();
+    let n = sim.wide().unwrap();
     let strata = n.tables.strata.as_ref().unwrap();
     let skills = n.model.skills();
     let mastered: Vec<usize> = (0..skills).filter(|&s| strata.mastered(s)).collect();

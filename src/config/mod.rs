@@ -40,11 +40,12 @@ pub const MAX_CONFIG_BYTES: usize = 512 * 1024;
 pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Most memory the nested learner's tables may take (bytes). They grow as
 /// skills × rows × choices, each about the number of cells (rows: the
-/// states the world can produce, `nested::Rows`): `four-rooms` takes
-/// 55 MiB, an open 12 × 12 world 105 MiB, a 16 × 16 four-room world
-/// 493 MiB, an open 16 × 16 one 555 MiB; with a third light in the
-/// sequence an open 16 × 16 world (832 MiB) is refused.
-pub const MAX_TABLE_BYTES: u64 = 640 * 1024 * 1024;
+/// states the world can produce, `nested::Rows`), 8 bytes an entry above
+/// 64 cells (`nested::narrow`): `four-rooms` takes 28 MiB, an open 12 × 12
+/// world 53 MiB, a 16 × 16 four-room world 249 MiB, an open one 278 MiB
+/// (417 MiB with a third light); a 16 × 16 world with three lights and 150
+/// more panel cells (661 MiB) is refused.
+pub const MAX_TABLE_BYTES: u64 = 512 * 1024 * 1024;
 
 /// A stretch of the run under one rule set. Phases run in order on the same
 /// learner (nothing is reset between them: the §3.3 transfer experiment).
@@ -130,7 +131,7 @@ impl Config {
             "world.width",
             format!(
                 "a {w} × {h} world needs {} MiB for the nested learner's tables, more than this build's {} MiB \
-                 (they grow as the cube of the reachable cells and with the lights: an open 16 × 16 world with two lights fits)",
+                 (they grow as the cube of the reachable cells and with the lights and panel cells: an open 16 × 16 world with three lights fits)",
                 mib(bytes),
                 mib(MAX_TABLE_BYTES)
             ),

@@ -266,9 +266,10 @@ pub fn loops_in(sim: &Simulation, rules: &RuleSet) -> Option<(usize, usize)> {
             let Some(shortest) = shortest_completion(sim, rules, configuration, light) else { continue };
             let mut world = sim.world().clone();
             world.place(start, configuration, light).expect("the start is a free cell");
-            let mut rt = n.runtime.fresh_copy();
-            let done =
-                (0..LOOP_FACTOR * shortest).any(|_| n.greedy_step(&mut rt, &mut world, rules, &mut ()).completed);
+            let done = crate::with_nested!(n, |n| {
+                let mut rt = n.runtime.fresh_copy();
+                (0..LOOP_FACTOR * shortest).any(|_| n.greedy_step(&mut rt, &mut world, rules, &mut ()).completed)
+            });
             if !done {
                 return Some((configuration, light));
             }

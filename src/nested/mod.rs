@@ -33,31 +33,41 @@ use crate::mask::Mask;
 use crate::rules::RuleSet;
 use crate::select;
 use crate::stats::Stats;
+use crate::values::Value;
 use crate::world::{Layout, StateId, Transition, World, WorldConfig};
 use crystal::Crystal;
 use strata::Strata;
 
 /// The bytes the tables of a world of `layout` take with `rows` rows: Q and
 /// the recency counts per skill × row × choice, B per row × choice, the
-/// visit counts per chooser × row, and shared experience's row maxima.
+/// visit counts per chooser × row, and shared experience's row maxima;
+/// 8 bytes a value and a count up to 64 cells, 4 above ([`narrow`]).
 pub fn table_bytes(layout: Layout, rows: usize) -> u64 {
     let (nc, ns) = (crate::choices::choice_count(layout) as u64, rows as u64);
     let skills = nc - PRIMITIVES as u64;
     let entries = skills * ns * nc;
-    let f64s = 2 * entries + ns * nc + (1 + skills) * ns;
-    8 * f64s + skills * ns * (2 + 8)
+    let width = if narrow(layout) { 4 } else { 8 };
+    width * (2 * entries + (1 + skills) * ns) + 8 * ns * nc + skills * ns * (2 + 8)
+}
+
+/// Whether a learner in a world of `layout` stores its Q values as f32 and
+/// its counts as u32 ([`crate::values`]): in worlds above
+/// [`rows::DENSE_CELLS`] cells, those whose tables keep only producible rows.
+pub fn narrow(layout: Layout) -> bool {
+    layout.cells > rows::DENSE_CELLS
 }
 
 /// Learned values: Q^f(x, u) for every skill, B^u(x) for every choice, and the
 /// exploration counts, one row per state that has one ([`Rows`]: r = the
 /// model's `row(x)`, every state's own index in worlds up to 64 cells).
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Tables {
+#[serde(bound = "")]
+pub struct Tables<V: Value = f64> {
     /// `q[(f · rows + r) · choices + u]`.
-    pub q: Vec<f64>,
+    pub q: Vec<V>,
     /// `b[r · choices + u]`.
     pub b: Vec<f64>,
-    pub recency: Recency,
+    pub recency: Recency<V::Count>,
     /// Per-skill exploration scales (crystallisation); `None` when off.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub crystal: Option<Crystal>,
@@ -79,7 +89,7 @@ pub struct Tables {
     pub start: Option<StartValues>,
 }
 
-impl Tables {
+impl<V: Value> Tables<V> {
     /// The skills stratification keeps from other skills (none when off).
     #[inline]
     pub fn locked(&self) -> Mask {
@@ -108,17 +118,18 @@ impl Tables {
 }
 
 /// Where Q^skill(x, ·) starts, in every state: every choice at `start.q`
-/// but a position skill's primitive choices, at `start.position_moves`.
-fn start_row(model: &Model, start: StartValues, skill: Choice) -> Vec<f64> {
-    let mut row = vec![start.q; model.choices];
+/// but a position skill's primitive choices, at `start.position_moves`
+/// (each as `V` stores it).
+fn start_row<V: Value>(model: &Model, start: StartValues, skill: Choice) -> Vec<V> {
+    let mut row = vec![V::put(start.q); model.choices];
     if model.spatial_mask().has(skill) {
-        row[..PRIMITIVES].fill(start.position_moves);
+        row[..PRIMITIVES].fill(V::put(start.position_moves));
     }
     row
 }
 
 /// A fresh Q table for `model` with `rows` rows ([`start_row`] in each).
-fn start_q(model: &Model, start: StartValues, rows: usize) -> Vec<f64> {
+fn start_q<V: Value>(model: &Model, start: StartValues, rows: usize) -> Vec<V> {
     (PRIMITIVES..model.choices).flat_map(|f| start_row(model, start, f).repeat(rows)).collect()
 }
 
@@ -136,31 +147,31 @@ impl Observer for () {}
 
 /// Read access to the tables, and write access when learning. Monomorphised,
 /// so a greedy rollout costs nothing for the learning it does not do.
-trait Access {
+trait Access<V: Value> {
     const LEARN: bool;
-    fn tables(&self) -> &Tables;
-    fn learn(&mut self) -> (&mut Tables, &mut Stats);
+    fn tables(&self) -> &Tables<V>;
+    fn learn(&mut self) -> (&mut Tables<V>, &mut Stats);
 }
 
-struct Learning<'a>(&'a mut Tables, &'a mut Stats);
-struct Frozen<'a>(&'a Tables);
+struct Learning<'a, V: Value>(&'a mut Tables<V>, &'a mut Stats);
+struct Frozen<'a, V: Value>(&'a Tables<V>);
 
-impl Access for Learning<'_> {
+impl<V: Value> Access<V> for Learning<'_, V> {
     const LEARN: bool = true;
-    fn tables(&self) -> &Tables {
+    fn tables(&self) -> &Tables<V> {
         self.0
     }
-    fn learn(&mut self) -> (&mut Tables, &mut Stats) {
+    fn learn(&mut self) -> (&mut Tables<V>, &mut Stats) {
         (self.0, self.1)
     }
 }
 
-impl Access for Frozen<'_> {
+impl<V: Value> Access<V> for Frozen<'_, V> {
     const LEARN: bool = false;
-    fn tables(&self) -> &Tables {
+    fn tables(&self) -> &Tables<V> {
         self.0
     }
-    fn learn(&mut self) -> (&mut Tables, &mut Stats) {
+    fn learn(&mut self) -> (&mut Tables<V>, &mut Stats) {
         unreachable!("a frozen rollout never learns")
     }
 }
@@ -184,27 +195,29 @@ impl StartValues {
     }
 }
 
-/// The nested learner: model, tables, stack and statistics.
+/// The nested learner: model, tables, stack and statistics; its Q values
+/// stored as `V` ([`crate::values`], [`narrow`]).
 #[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(from = "StoredNested")]
-pub struct Nested {
+#[serde(from = "StoredNested<V>", bound = "")]
+pub struct Nested<V: Value = f64> {
     pub model: Model,
-    pub tables: Tables,
+    pub tables: Tables<V>,
     pub runtime: Runtime,
     pub stats: Stats,
 }
 
 /// A learner as a snapshot holds it: the model's rows are the tables' list.
 #[derive(Deserialize)]
-struct StoredNested {
+#[serde(bound = "")]
+struct StoredNested<V: Value> {
     model: Model,
-    tables: Tables,
+    tables: Tables<V>,
     runtime: Runtime,
     stats: Stats,
 }
 
-impl From<StoredNested> for Nested {
-    fn from(s: StoredNested) -> Nested {
+impl<V: Value> From<StoredNested<V>> for Nested<V> {
+    fn from(s: StoredNested<V>) -> Nested<V> {
         let StoredNested { mut model, tables, runtime, stats } = s;
         if let Some(states) = &tables.states {
             model.rows = Rows::listed(model.layout, states);
@@ -213,22 +226,22 @@ impl From<StoredNested> for Nested {
     }
 }
 
-impl Nested {
+impl<V: Value> Nested<V> {
     /// A learner that knows nothing yet: every Q^f(x, u) at `start.q` but a
     /// position skill's primitive choices, at `start.position_moves`; every
     /// B^u(x) 0.
-    pub fn new(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested {
+    pub fn new(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested<V> {
         Nested::with_rows(layout, params, start, seed, Rows::every(layout))
     }
 
     /// [`Nested::new`] with the rows a learner for `world` keeps
     /// ([`Rows::for_world`]).
-    pub fn for_world(world: &World, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested {
+    pub fn for_world(world: &World, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested<V> {
         let layout = world.layout();
         Nested::with_rows(layout, params, start, seed, Rows::for_world(world.config(), layout))
     }
 
-    fn with_rows(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64, rows: Rows) -> Nested {
+    fn with_rows(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64, rows: Rows) -> Nested<V> {
         let model = Model::with_rows(layout, params, rows);
         let (nc, ns) = (model.choices, model.rows.len());
         let q = start_q(&model, start, ns);
@@ -352,7 +365,9 @@ impl Nested {
         let (nc, ns, sk) = (self.model.choices, self.model.rows.len(), self.model.skills());
         check_len("learner.tables.q", self.tables.q.len(), sk * ns * nc)?;
         check_len("learner.tables.b", self.tables.b.len(), ns * nc)?;
-        check_finite("learner.tables.q", &self.tables.q)?;
+        if let Some(i) = self.tables.q.iter().position(|v| !v.get().is_finite()) {
+            check_finite(&format!("learner.tables.q[{i}]"), &[self.tables.q[i].get()])?;
+        }
         check_finite("learner.tables.b", &self.tables.b)?;
         self.tables.recency.check("learner.tables.recency", 1 + sk, ns, nc)?;
         match (&self.model.params.crystallise, &self.tables.crystal) {
@@ -414,11 +429,16 @@ impl Nested {
 
     /// Q^f(x, ·) for skill choice `skill`: where it starts for a state the
     /// world cannot produce (no row; the views may ask).
-    pub fn q_row(&self, skill: Choice, x: StateId) -> Cow<'_, [f64]> {
+    pub fn q_row(&self, skill: Choice, x: StateId) -> Cow<'_, [V]> {
         match self.model.rows.get(x) {
             Some(_) => Cow::Borrowed(&self.tables.q[self.model.q_index(skill, x)..][..self.model.choices]),
             None => Cow::Owned(self.fresh_row(skill)),
         }
+    }
+
+    /// [`Nested::q_row`] as f64 values (exactly what is stored).
+    pub fn q_values(&self, skill: Choice, x: StateId) -> Vec<f64> {
+        self.q_row(skill, x).iter().map(|v| v.get()).collect()
     }
 
     /// B^u(x) for every choice u (Fig. 7): 0 for a state without a row.
@@ -432,7 +452,7 @@ impl Nested {
 
     /// Where Q^skill(x, ·) starts in a state without a row (only listed
     /// rows leave states out, and they keep their start values).
-    fn fresh_row(&self, skill: Choice) -> Vec<f64> {
+    fn fresh_row(&self, skill: Choice) -> Vec<V> {
         start_row(&self.model, self.tables.start.unwrap_or(StartValues::uniform(0.0)), skill)
     }
 
@@ -444,7 +464,7 @@ impl Nested {
         let mut scores = vec![0.0; m.choices];
         match m.rows.get(x) {
             Some(_) => score_into(m, &self.tables, 1 + skill - PRIMITIVES, x, false, &mut scores),
-            None => scores.copy_from_slice(&self.fresh_row(skill)),
+            None => V::widen(&self.fresh_row(skill), &mut scores),
         }
         (select::argmax(&mut scores, avail, rng), select::max(&self.q_row(skill, x), avail))
     }

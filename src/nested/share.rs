@@ -22,6 +22,7 @@ use crate::choices::{Choice, PRIMITIVES, is_primitive};
 use crate::config::AcrossCompletion;
 use crate::mask::Mask;
 use crate::select;
+use crate::values::Value;
 use crate::world::{StateId, Transition};
 
 /// The runs still going have passed the arrival of `tr`: they note the
@@ -45,9 +46,9 @@ pub(super) fn arrived(m: &Model, stack: &mut [Frame], tr: &Transition) {
 /// the skills primitive steps are shared with, a run that ended by its own
 /// rule for those it is valid for.
 #[inline]
-pub(super) fn returned(
+pub(super) fn returned<V: Value>(
     m: &Model,
-    t: &mut Tables,
+    t: &mut Tables<V>,
     stack: &[Frame],
     stack_mask: Mask,
     ret: &Returned,
@@ -92,9 +93,9 @@ fn shareable_with(m: &Model, ret: &Returned, tr: &Transition) -> Mask {
 /// skill on the stack, the one it will choose from (its depth and the skills
 /// below it); for one off the stack, the set it would have alone on the
 /// stack (the cached row maximum).
-fn share_primitive(
+fn share_primitive<V: Value>(
     m: &Model,
-    t: &mut Tables,
+    t: &mut Tables<V>,
     stack: &[Frame],
     ret: &Returned,
     tr: &Transition,
@@ -123,9 +124,9 @@ fn share_primitive(
 /// neither in x₀ nor at any arrival of the run but the last, and c was
 /// available to f alone in x₀. Eq. 11's max is over f's available set alone
 /// on the stack at x_w.
-fn share_return(
+fn share_return<V: Value>(
     m: &Model,
-    t: &mut Tables,
+    t: &mut Tables<V>,
     below: Mask,
     with: Mask,
     ret: &Returned,
@@ -146,9 +147,9 @@ fn share_return(
 /// with f's own r_FEAT on arrival and Eq. 11's max where `from` says f
 /// chooses next.
 #[inline]
-fn learn_from(
+fn learn_from<V: Value>(
     m: &Model,
-    t: &mut Tables,
+    t: &mut Tables<V>,
     learners: Mask,
     ret: &Returned,
     tr: &Transition,
@@ -186,7 +187,7 @@ impl PartialEq for RowBest {
 
 impl RowBest {
     /// The cache for tables `q` (the model's layout: skill, then state, then choice).
-    pub fn build(m: &Model, q: &[f64], locked: Mask) -> RowBest {
+    pub fn build<V: Value>(m: &Model, q: &[V], locked: Mask) -> RowBest {
         let ns = m.rows.len();
         let mut best = vec![0u16; m.skills() * ns];
         let mut value = vec![0.0; m.skills() * ns];
@@ -195,7 +196,7 @@ impl RowBest {
             for r in 0..ns {
                 let (k, x) = (s * ns + r, m.rows.state(r));
                 best[k] = scan(m, q, PRIMITIVES + s, x, locked, &mut scratch);
-                value[k] = q[m.q_index(PRIMITIVES + s, x) + best[k] as usize];
+                value[k] = q[m.q_index(PRIMITIVES + s, x) + best[k] as usize].get();
             }
         }
         RowBest { best, value, locked, scratch }
@@ -217,16 +218,16 @@ impl RowBest {
     /// increase, or a change off the argmax, is O(1); the argmax entry
     /// decreasing rescans the row.
     #[inline]
-    pub fn wrote(&mut self, m: &Model, q: &[f64], skill: Choice, x: StateId, u: Choice, old: f64) {
+    pub fn wrote<V: Value>(&mut self, m: &Model, q: &[V], skill: Choice, x: StateId, u: Choice, old: f64) {
         let k = Self::key(m, skill, x);
-        let new = q[m.q_index(skill, x) + u];
+        let new = q[m.q_index(skill, x) + u].get();
         let b = self.best[k] as usize;
         if u == b {
             // Every earlier available entry is below `old`, every later one
             // at most `old`: it stays the first maximum unless it fell.
             if new < old {
                 self.best[k] = scan(m, q, skill, x, self.locked, &mut self.scratch);
-                self.value[k] = q[m.q_index(skill, x) + self.best[k] as usize];
+                self.value[k] = q[m.q_index(skill, x) + self.best[k] as usize].get();
             } else {
                 self.value[k] = new;
             }
@@ -237,7 +238,7 @@ impl RowBest {
     }
 
     /// Whether every entry is what a scan of `q` finds (tests, checks).
-    pub fn matches(&self, m: &Model, q: &[f64], locked: Mask) -> bool {
+    pub fn matches<V: Value>(&self, m: &Model, q: &[V], locked: Mask) -> bool {
         *self == RowBest::build(m, q, locked)
     }
 
@@ -249,10 +250,10 @@ impl RowBest {
 
 /// The index the direct scan finds: the first available entry larger than
 /// every one before it.
-fn scan(m: &Model, q: &[f64], skill: Choice, x: StateId, locked: Mask, scratch: &mut [f64]) -> u16 {
+fn scan<V: Value>(m: &Model, q: &[V], skill: Choice, x: StateId, locked: Mask, scratch: &mut [f64]) -> u16 {
     let row = &q[m.q_index(skill, x)..][..m.choices];
     let avail = m.alone(x, skill, locked);
     let u = select::first_max_index(row, avail, scratch);
-    debug_assert_eq!(row[u].to_bits(), select::max(row, avail).to_bits());
+    debug_assert_eq!(row[u].get().to_bits(), select::max(row, avail).to_bits());
     u as u16
 }

@@ -13,6 +13,7 @@ use crate::config::Discount;
 use crate::mask::Mask;
 use crate::rules::RuleSet;
 use crate::select;
+use crate::values::Value;
 use crate::world::{Action, StateId, Transition, World};
 
 /// What a finished choice hands back to its chooser.
@@ -78,7 +79,14 @@ impl Returned {
 /// crystallises (c = `bottom_up_weight_crystallised`, docs/DESIGN.md §8);
 /// plus the exploration bonus E when exploring.
 #[inline]
-pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, explore: bool, scores: &mut [f64]) {
+pub(super) fn score_into<V: Value>(
+    m: &Model,
+    t: &Tables<V>,
+    chooser: usize,
+    x: StateId,
+    explore: bool,
+    scores: &mut [f64],
+) {
     let (nc, row) = (m.choices, m.row(x));
     let b = &t.b[row * nc..][..nc];
     if chooser == 0 {
@@ -89,7 +97,7 @@ pub(super) fn score_into(m: &Model, t: &Tables, chooser: usize, x: StateId, expl
         // so w·B is unchanged) when c = 1 or the skill is still exploring.
         let settle = m.policy.b_factor(t.crystal.as_ref(), chooser - 1);
         for (((s, &q), &b), &w) in scores.iter_mut().zip(q).zip(b).zip(&m.bottom_up_weight) {
-            *s = q + settle * w * b; // Eq. 8
+            *s = q.get() + settle * w * b; // Eq. 8
         }
     }
     if explore {
@@ -108,7 +116,7 @@ fn chooser_of(stack: &[Frame]) -> usize {
 }
 
 /// One primitive step: descend (Eq. 8), move, cut the stack, credit (Eqs. 7, 9–15).
-pub(super) fn advance<A: Access, O: Observer>(
+pub(super) fn advance<V: Value, A: Access<V>, O: Observer>(
     m: &Model,
     acc: &mut A,
     rt: &mut Runtime,
@@ -146,7 +154,7 @@ pub(super) fn advance<A: Access, O: Observer>(
 /// primitive is chosen, which is returned. The depth cap makes only primitives
 /// available at the bottom, so this loop runs at most max_depth + 1 times.
 #[inline]
-fn descend<A: Access, O: Observer>(
+fn descend<V: Value, A: Access<V>, O: Observer>(
     m: &Model,
     acc: &mut A,
     rt: &mut Runtime,
@@ -198,7 +206,7 @@ fn cut_at(m: &Model, stack: &[Frame], arrival: StateId) -> usize {
 /// return (Eq. 9), and pop the chooser if the cut reaches it.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-fn credit<A: Access, O: Observer>(
+fn credit<V: Value, A: Access<V>, O: Observer>(
     m: &Model,
     acc: &mut A,
     rt: &mut Runtime,
@@ -284,9 +292,9 @@ pub(super) enum Next {
 /// (docs/DESIGN.md §3 rules 4 and 8), 0 when its feature holds on arrival
 /// (`holds`: the arrival is terminal for it).
 #[inline(always)]
-pub(super) fn next_max(
+pub(super) fn next_max<V: Value>(
     m: &Model,
-    t: &Tables,
+    t: &Tables<V>,
     skill: Choice,
     holds: bool,
     x_w: StateId,
@@ -310,9 +318,9 @@ pub(super) fn next_max(
 /// cached row maxima, if any, up to date.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub(super) fn learn_q(
+pub(super) fn learn_q<V: Value>(
     m: &Model,
-    t: &mut Tables,
+    t: &mut Tables<V>,
     skill: Choice,
     x_v: StateId,
     u: Choice,
@@ -330,9 +338,9 @@ pub(super) fn learn_q(
     // η_Q·(c + (1 − c)·scale), c = eta_q_crystallised.
     let eta = m.policy.eta(p.eta_q, t.crystal.as_ref(), skill - PRIMITIVES);
     let i = m.q_index(skill, x_v) + u;
-    let old = t.q[i];
+    let old = t.q[i].get();
     let e_q = g * next - old + r; // Eq. 11
-    t.q[i] = old + eta * e_q; // Eq. 12 (Eq. 13: every other entry is unchanged)
+    t.q[i] = V::put(old + eta * e_q); // Eq. 12 (Eq. 13: every other entry is unchanged)
     if let Some(c) = &mut t.row_best {
         c.wrote(m, &t.q, skill, x_v, u, old);
     }

@@ -372,7 +372,7 @@ fn trace_text(
     let nested = sim.nested().ok_or_else(|| ConfigError::new("learner", "traces need the nested learner"))?;
     let world = sim.world();
     let wc = world.config();
-    let last = nested.model.choices - 1;
+    let last = nested.model().choices - 1;
     if skill > last {
         return Err(ConfigError::new("--skill", format!("must be a choice in [0, {last}], got {skill}")));
     }
