@@ -9,6 +9,7 @@
 //! - Eq. 4 (the sensed state x_l): [`world::Layout::state_id`]
 //! - Eq. 7 (r_FEAT), Eqs. 8–15 (choice, rewards, Q and B learning): [`nested`]
 //! - the recency exploration E of Eq. 8: [`explore`]
+//! - how the tables store Q and the counts (f64, or f32 and u32 above 64 cells): [`values`]
 //! - Eqs. 16–18 (the tasks): [`presets`]
 //! - the experiments over many seeds and the claims of docs/DESIGN.md §4 checked on
 //!   them, one table of claims: [`experiments`] ([`experiments::claims`]);

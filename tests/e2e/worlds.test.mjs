@@ -149,17 +149,25 @@ for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms'], 
     assert.equal(rows, [...Array(n).keys()].join(','));
     await page.locator('#heatmap-canvas').scrollIntoViewIfNeeded();
     const hb = await page.locator('#heatmap-canvas').boundingBox();
-    const row = hb.height / n;
-    assert.ok(row >= 8, `rows are ${row} px high`);
+    // Rows of 11 px while they fit in about one screen; beyond, the position
+    // skills' rows thinner (at least 3 px), the others still 11 px.
+    const tops = (await page.$eval('#heatmap-canvas', (c) => c.dataset.rowTops)).split(',').map(Number);
+    const heights = tops.map((t, u) => (u + 1 < n ? tops[u + 1] : hb.height) - t);
+    const thin = choices.map((c, u) => [c, heights[u]]).filter(([c, h]) => ((c.group !== 'position' || n * 11 <= 720) ? h !== 11 : h < 3));
+    assert.deepEqual(thin.map(([c, h]) => `${c.name} ${h} px`), [], 'row heights');
+    const positions = choices.filter((c) => c.group === 'position').length;
+    const tallest = n * 11 <= 720 ? n * 11 : Math.max(720, 11 * (n - positions) + 3 * positions);
+    assert.ok(hb.height <= tallest, `the map is ${hb.height} px high, at most ${tallest}`);
+    if (name === '16x16') await page.locator('#heatmap-canvas').screenshot({ path: `${ARTIFACTS}heatmap-16x16.png` });
     for (let u = 0; u < n; u++) {
       // A map taller than the window (four-rooms: 132 rows) is scrolled to the row, as a user would.
-      const at = await page.evaluate(({ u, n }) => {
+      const at = await page.evaluate(({ top, h }) => {
         const c = document.querySelector('#heatmap-canvas');
-        const y = () => c.getBoundingClientRect().top + ((u + 0.5) * c.getBoundingClientRect().height) / n;
+        const y = () => c.getBoundingClientRect().top + top + h / 2;
         if (y() < 0 || y() > innerHeight) window.scrollBy(0, y() - innerHeight / 2);
         const r = c.getBoundingClientRect();
         return { x: r.left + r.width * 0.8, y: y() };
-      }, { u, n });
+      }, { top: tops[u], h: heights[u] });
       await page.mouse.move(at.x, at.y);
       assert.match(await text(page, '#heatmap-tip'), new RegExp(`^Q${u} `), `heatmap row ${u}`);
     }

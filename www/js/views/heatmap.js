@@ -2,15 +2,36 @@
 // at once): each cell is the mean performance r_LOW of a choice's
 // invocations that ended in that time bucket; blank where it was not used.
 // The rows are the choices picked in the shared picker (all at first), a
-// line between groups.
+// line between groups. With many rows (a 16 × 16 world has 267 choices) the
+// position skills' rows get thinner, down to 3 px, so that the map stays
+// about one screen high, and are labelled as a group ("positions",
+// "Q11–Q266"); the other groups keep a named row each.
 import { el, fmt, int } from '../dom.js';
 import { viridis } from './colours.js';
 import { pngButton } from './plotTools.js';
 import { ChoicePicker } from './choicePicker.js';
-import { groupRanges, label } from './worldText.js';
+import { GROUP_LABEL, groupRanges, label, nameSpan } from './worldText.js';
 
-const ROW = 11; // CSS pixels per choice
+const ROW = 11; // CSS pixels per choice, when they fit
+const MIN_ROW = 3; // the thinnest position row
+const TALL = 720; // CSS pixels the rows shrink to fit in
 const LABEL = 42; // width of the name column
+const WIDE_LABEL = 56; // ... when thin rows carry a group's name ("positions")
+
+/** Each picked choice's row: its top and height in CSS pixels. */
+export function rowLayout(picked) {
+  const positions = picked.filter((c) => c.group === 'position').length;
+  const thin = picked.length * ROW > TALL && positions > 0
+    ? Math.max(MIN_ROW, Math.min(ROW, Math.floor((TALL - (picked.length - positions) * ROW) / positions)))
+    : ROW;
+  let top = 0;
+  return picked.map((c) => {
+    const h = c.group === 'position' ? thin : ROW;
+    const row = { top, h };
+    top += h;
+    return row;
+  });
+}
 
 export class Heatmap {
   constructor(root, { experiment }) {
@@ -70,7 +91,10 @@ export class Heatmap {
     this.lo.textContent = fmt(this.range[0], 1);
     this.hi.textContent = fmt(this.range[1], 1);
     const cssW = Math.max(300, this.canvas.parentElement.clientWidth || 460);
-    const cssH = Math.max(1, rows.length) * ROW;
+    const layout = rowLayout(picked);
+    this.layout = layout;
+    this.canvas.dataset.rowTops = layout.map((r) => r.top).join(',');
+    const cssH = Math.max(1, layout.length ? layout[layout.length - 1].top + layout[layout.length - 1].h : 0);
     const dpr = window.devicePixelRatio || 1;
     this.canvas.width = Math.round(cssW * dpr);
     this.canvas.height = Math.round(cssH * dpr);
@@ -79,7 +103,9 @@ export class Heatmap {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = '#fff';
     ctx.fillRect(0, 0, cssW, cssH);
-    const plotW = cssW - LABEL;
+    const labelW = layout.some((r) => r.h < ROW) ? WIDE_LABEL : LABEL;
+    this.labelW = labelW;
+    const plotW = cssW - labelW;
     this.plotW = plotW;
     this.cssW = cssW;
     if (rows.length === 0 || buckets === 0) return;
@@ -99,27 +125,39 @@ export class Heatmap {
     const off = new OffscreenCanvas(buckets, rows.length);
     off.getContext('2d').putImageData(img, 0, 0);
     ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(off, LABEL, 0, plotW, cssH);
+    layout.forEach(({ top, h }, j) => ctx.drawImage(off, 0, j, buckets, 1, labelW, top, plotW, h));
     ctx.font = '10px ui-monospace, monospace';
     ctx.textBaseline = 'middle';
     ctx.fillStyle = '#1d2330';
-    picked.forEach((c, j) => ctx.fillText(c.name, 2, j * ROW + ROW / 2));
+    // A name for each full-height row; a group of thin rows is named once.
     // A line where one group of choices ends and the next begins.
-    ctx.strokeStyle = '#1d2330';
     ctx.beginPath();
-    for (let j = 1; j < picked.length; j++) {
-      if (picked[j].group === picked[j - 1].group) continue;
-      ctx.moveTo(LABEL, j * ROW);
-      ctx.lineTo(cssW, j * ROW);
+    let first = 0;
+    for (let j = 0; j < picked.length; j++) {
+      const { top, h } = layout[j];
+      if (h === ROW) ctx.fillText(picked[j].name, 2, top + ROW / 2);
+      else if (j === first) {
+        const end = picked.findIndex((c, k) => k > j && c.group !== picked[j].group);
+        const g = picked.slice(j, end < 0 ? picked.length : end);
+        ctx.fillText(GROUP_LABEL[g[0].group] ?? g[0].group, 2, top + ROW / 2);
+        ctx.fillText(nameSpan([g[0], g[g.length - 1]]), 2, top + ROW + ROW / 2);
+      }
+      if (j + 1 < picked.length && picked[j + 1].group !== picked[j].group) {
+        first = j + 1;
+        ctx.moveTo(labelW, top + h);
+        ctx.lineTo(cssW, top + h);
+      }
     }
+    ctx.strokeStyle = '#1d2330';
     ctx.stroke();
   }
 
   hover(ev) {
     if (!this.data || !this.rows?.length || !this.buckets) return;
     const r = this.canvas.getBoundingClientRect();
-    const x = ((ev.clientX - r.left) / r.width) * this.cssW - LABEL;
-    const j = Math.floor((ev.clientY - r.top) / ROW);
+    const x = ((ev.clientX - r.left) / r.width) * this.cssW - this.labelW;
+    const y = ((ev.clientY - r.top) / r.height) * this.canvas.clientHeight;
+    const j = this.layout.findIndex((row) => y >= row.top && y < row.top + row.h);
     if (x < 0 || j < 0 || j >= this.rows.length) return;
     const u = this.rows[j];
     const i = Math.min(this.buckets - 1, Math.floor((x / this.plotW) * this.buckets));
