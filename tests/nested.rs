@@ -430,7 +430,9 @@ fn a_narrow_learner_computes_eq_12_in_f64_and_stores_the_nearest_f32() {
     let (mut world, rules) = row_world::row_world(3);
     let (a, layout) = (go(2), world.layout());
     let mut n: Nested<f32> = Nested::new(layout, &params(), StartValues::uniform(0.0), 7);
-    let qi = |skill: Choice, x: StateId, u: Choice| ((skill - PRIMITIVES) * layout.states() + x as usize) * n.model.choices + u;
+    let qi = |skill: Choice, x: StateId, u: Choice| {
+        ((skill - PRIMITIVES) * layout.states() + x as usize) * n.model.choices + u
+    };
     let (right, up) = (qi(a, 0, RIGHT), qi(a, 1, UP));
     n.tables.q[right] = 2.0;
     n.tables.q[up] = 0.7; // stored as 0.699999988079071044921875 = 11744051 / 2^24
