@@ -4,7 +4,8 @@
 //! in-process baseline docs/guide.md "Speed" quotes ratios against. Then
 //! the nested learner under both settings side by side on the 8 × 8
 //! "opposite free" world and on `four-rooms` (issue 27: recommended over
-//! paper-literal per step), each after 200,000 steps.
+//! paper-literal per step), each after 200,000 steps; and the recommended
+//! learner on `four-rooms` with f32 and with f64 tables.
 //!
 //!     cargo bench --bench steps
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -119,5 +120,35 @@ fn settings(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, steps, settings);
+/// The recommended learner on `four-rooms` with its tables stored as f32
+/// values and u32 counts (what worlds above 64 cells use) and as f64, side
+/// by side, each after 200,000 steps.
+fn storage(c: &mut Criterion) {
+    use nestedq::nested::Nested;
+    use nestedq::values::Value;
+    use nestedq::world::World;
+    fn stepping<V: Value>(config: &Config) -> impl FnMut(u64) {
+        let mut world = World::new(&config.world, 1).unwrap();
+        let rules = config.phases[0].rules.clone();
+        let mut n: Nested<V> = Nested::for_world(&world, &config.learner, nestedq::sim::start_values(config), 2);
+        let mut run = move |steps: u64| {
+            for _ in 0..steps {
+                n.step(&mut world, &rules);
+            }
+        };
+        run(200_000);
+        run
+    }
+    let config = presets::preset("four-rooms").unwrap();
+    let mut g = c.benchmark_group("storage");
+    g.throughput(Throughput::Elements(BATCH / 4));
+    g.sample_size(10);
+    let mut wide = stepping::<f64>(&config);
+    g.bench_function("four-rooms/f64", |b| b.iter(|| wide(black_box(BATCH / 4))));
+    let mut narrow = stepping::<f32>(&config);
+    g.bench_function("four-rooms/f32", |b| b.iter(|| narrow(black_box(BATCH / 4))));
+    g.finish();
+}
+
+criterion_group!(benches, steps, settings, storage);
 criterion_main!(benches);
