@@ -26,7 +26,7 @@ fn main() {
     }
     config.seed = 1;
     let mut sim = Simulation::new(&config).expect("a valid preset");
-    println!("preset {preset}, setting {:?}, seed 1", config.learner.setting());
+    println!("preset {preset}, setting {}, seed 1", config.learner.setting().map_or("custom", Setting::name));
     println!("{:>12}  {:>14}  {:>16}", "steps", "peak RSS (MiB)", "snapshot (bytes)");
     let mut done = 0;
     let mut next = 1_000;
