@@ -144,13 +144,15 @@ pub(crate) fn check_count(field: &str, len: usize, lo: usize, hi: usize, what: &
     }
 }
 
-/// Checks that every number in `values` is finite (loaded snapshots).
-pub(crate) fn check_finite(field: &str, values: &[f64]) -> Result<(), ConfigError> {
-    match values.iter().position(|v| !v.is_finite()) {
+/// Checks that every number in `values` (f64, or a narrow table's f32) is
+/// finite (loaded snapshots).
+pub(crate) fn check_finite<V: crate::values::Value>(field: &str, values: &[V]) -> Result<(), ConfigError> {
+    match values.iter().position(|v| !v.get().is_finite()) {
         None => Ok(()),
-        Some(i) => {
-            Err(ConfigError::new(format!("{field}[{i}]"), format!("must be a finite number, got {}", short(values[i]))))
-        }
+        Some(i) => Err(ConfigError::new(
+            format!("{field}[{i}]"),
+            format!("must be a finite number, got {}", short(values[i].get())),
+        )),
     }
 }
 

@@ -69,9 +69,6 @@ impl<'a> NestedRef<'a> {
     pub fn runtime(self) -> &'a Runtime {
         with_nested!(self, |n| &n.runtime)
     }
-    pub fn stats(self) -> &'a Stats {
-        with_nested!(self, |n| &n.stats)
-    }
     /// Per-skill exploration scales, when crystallisation is on.
     pub fn crystal(self) -> Option<&'a Crystal> {
         with_nested!(self, |n| n.tables.crystal.as_ref())
@@ -79,10 +76,6 @@ impl<'a> NestedRef<'a> {
     /// B^u(x) for every choice u ([`Nested::b_row`]).
     pub fn b_row(self, x: crate::world::StateId) -> std::borrow::Cow<'a, [f64]> {
         with_nested!(self, |n| n.b_row(x))
-    }
-    /// Q^skill(x, ·) as f64 values ([`Nested::q_values`]).
-    pub fn q_values(self, skill: crate::choices::Choice, x: crate::world::StateId) -> Vec<f64> {
-        with_nested!(self, |n| n.q_values(skill, x))
     }
 }
 

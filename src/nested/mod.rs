@@ -365,9 +365,7 @@ impl<V: Value> Nested<V> {
         let (nc, ns, sk) = (self.model.choices, self.model.rows.len(), self.model.skills());
         check_len("learner.tables.q", self.tables.q.len(), sk * ns * nc)?;
         check_len("learner.tables.b", self.tables.b.len(), ns * nc)?;
-        if let Some(i) = self.tables.q.iter().position(|v| !v.get().is_finite()) {
-            check_finite(&format!("learner.tables.q[{i}]"), &[self.tables.q[i].get()])?;
-        }
+        check_finite("learner.tables.q", &self.tables.q)?;
         check_finite("learner.tables.b", &self.tables.b)?;
         self.tables.recency.check("learner.tables.recency", 1 + sk, ns, nc)?;
         match (&self.model.params.crystallise, &self.tables.crystal) {
