@@ -10,7 +10,7 @@ import { el, fmt, int } from '../dom.js';
 import { viridis } from './colours.js';
 import { pngButton } from './plotTools.js';
 import { ChoicePicker } from './choicePicker.js';
-import { GROUP_LABEL, groupRanges, label, nameSpan } from './worldText.js';
+import { groupRanges, groups, label, nameSpan } from './worldText.js';
 
 const ROW = 11; // CSS pixels per choice, when they fit
 const MIN_ROW = 3; // the thinnest position row
@@ -132,20 +132,18 @@ export class Heatmap {
     // A name for each full-height row; a group of thin rows is named once.
     // A line where one group of choices ends and the next begins.
     ctx.beginPath();
-    let first = 0;
-    for (let j = 0; j < picked.length; j++) {
+    let j = 0;
+    for (const g of groups(picked)) {
       const { top, h } = layout[j];
-      if (h === ROW) ctx.fillText(picked[j].name, 2, top + ROW / 2);
-      else if (j === first) {
-        const end = picked.findIndex((c, k) => k > j && c.group !== picked[j].group);
-        const g = picked.slice(j, end < 0 ? picked.length : end);
-        ctx.fillText(GROUP_LABEL[g[0].group] ?? g[0].group, 2, top + ROW / 2);
-        ctx.fillText(nameSpan([g[0], g[g.length - 1]]), 2, top + ROW + ROW / 2);
+      if (h === ROW) g.choices.forEach((c, k) => ctx.fillText(c.name, 2, top + k * ROW + ROW / 2));
+      else {
+        ctx.fillText(g.label, 2, top + ROW / 2);
+        ctx.fillText(nameSpan(g.choices), 2, top + ROW + ROW / 2);
       }
-      if (j + 1 < picked.length && picked[j + 1].group !== picked[j].group) {
-        first = j + 1;
-        ctx.moveTo(labelW, top + h);
-        ctx.lineTo(cssW, top + h);
+      j += g.choices.length;
+      if (j < picked.length) {
+        ctx.moveTo(labelW, layout[j].top);
+        ctx.lineTo(cssW, layout[j].top);
       }
     }
     ctx.strokeStyle = '#1d2330';
