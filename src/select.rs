@@ -66,11 +66,18 @@ pub fn max<V: Value>(values: &[V], available: Mask) -> f64 {
     best
 }
 
-/// [`max`], faster for long rows: `values` is copied into `scratch` (at least
-/// as long), the unavailable entries set to −∞, and four running maxima kept
-/// so the comparisons do not wait on each other.
+/// [`max`], faster for long rows: the value at [`first_max_index_fast`]
+/// (`scratch` at least as long as `values`).
 #[inline]
 pub fn max_with<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> f64 {
+    values[first_max_index_fast(values, available, scratch)].get()
+}
+
+/// [`max`] over a copy: `values` is copied into `scratch`, the unavailable
+/// entries set to −∞, and four running maxima kept so the comparisons do
+/// not wait on each other.
+#[inline]
+fn masked_max<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> f64 {
     let row = &mut scratch[..values.len()];
     V::widen(values, row);
     mask_out(row, available);
@@ -101,9 +108,37 @@ pub fn max_with<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) ->
 /// to the maximum. `scratch` as in [`max_with`].
 #[inline]
 pub fn first_max_index<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
-    let best = max_with(values, available, scratch);
+    let best = masked_max(values, available, scratch);
     // `scratch` holds the row with the unavailable entries at −∞.
     scratch[..values.len()].iter().position(|&v| v == best).expect("some choice is available")
+}
+
+/// [`first_max_index`] without the copy and the mask where that is enough:
+/// the row's first entry equal (==) to its unmasked maximum is the answer
+/// when it is available (two passes a compiler vectorises); otherwise the
+/// masked scan decides.
+#[inline]
+pub fn first_max_index_fast<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
+    let mut lanes = [f64::NEG_INFINITY; 4];
+    let mut chunks = values.chunks_exact(4);
+    for c in &mut chunks {
+        for j in 0..4 {
+            let v = c[j].get();
+            lanes[j] = if v > lanes[j] { v } else { lanes[j] };
+        }
+    }
+    for (j, v) in chunks.remainder().iter().enumerate() {
+        lanes[j] = if v.get() > lanes[j] { v.get() } else { lanes[j] };
+    }
+    // ±0 compare equal, so whichever a lane kept finds the same entries.
+    let best = lanes.iter().fold(f64::NEG_INFINITY, |b, &v| if v > b { v } else { b });
+    let first = values
+        .chunks(8)
+        .enumerate()
+        .find(|(_, c)| c.iter().fold(false, |hit, v| hit | (v.get() == best)))
+        .and_then(|(i, c)| Some(8 * i + c.iter().position(|v| v.get() == best)?))
+        .unwrap_or(0);
+    if available.has(first) { first } else { first_max_index(values, available, scratch) }
 }
 
 #[cfg(test)]
@@ -141,6 +176,28 @@ mod tests {
         for avail in (1..64u128).map(Mask::from) {
             let u = first_max_index(&values, avail, &mut scratch);
             assert_eq!(values[u].to_bits(), max(&values, avail).to_bits(), "mask {avail:?}");
+            assert_eq!(first_max_index_fast(&values, avail, &mut scratch), u, "one pass, mask {avail:?}");
+        }
+    }
+
+    #[test]
+    fn the_one_pass_first_max_index_agrees_with_the_masked_scan() {
+        use rand::RngExt;
+        let mut rng = Pcg64Mcg::seed_from_u64(3);
+        let mut scratch = [0.0; MAX_CHOICES];
+        // Few distinct values (ties, ±0, maxima masked out), every row length
+        // up to 75 (every remainder of the four lanes), random masks.
+        let pool = [-0.0, 0.0, -1.5, 2.0, -7.25, 2.0];
+        for _ in 0..20_000 {
+            let n = rng.random_range(1..76);
+            let values: Vec<f64> = (0..n).map(|_| pool[rng.random_range(0..pool.len())]).collect();
+            let mut avail: Mask = (0..n).filter(|_| rng.random_range(0..4) > 0).collect();
+            avail.insert(rng.random_range(0..n));
+            let want = first_max_index(&values, avail, &mut scratch);
+            assert_eq!(first_max_index_fast(&values, avail, &mut scratch), want, "{values:?} {avail:?}");
+            assert_eq!(max_with(&values, avail, &mut scratch).to_bits(), max(&values, avail).to_bits(), "{values:?}");
+            let narrow: Vec<f32> = values.iter().map(|&v| v as f32).collect();
+            assert_eq!(first_max_index_fast(&narrow, avail, &mut scratch), want, "f32 {values:?}");
         }
     }
 }

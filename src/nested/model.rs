@@ -168,6 +168,12 @@ impl Model {
         self.rows.row(x)
     }
 
+    /// How far Q^(f+1)(x, u) lies from Q^f(x, u) in the Q table.
+    #[inline(always)]
+    pub fn skill_stride(&self) -> usize {
+        self.rows.len() * self.choices
+    }
+
     /// Where Q^skill(x, ·) starts in the Q table: `q[(f · rows + row(x)) · choices + u]`.
     #[inline(always)]
     pub fn q_index(&self, skill: Choice, x: StateId) -> usize {

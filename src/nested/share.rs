@@ -19,7 +19,7 @@
 use super::step::{Next, Returned, feature, learn_q, next_max, totals};
 use super::{Frame, Model, Tables};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
-use crate::config::AcrossCompletion;
+use crate::config::{AcrossCompletion, Discount};
 use crate::mask::Mask;
 use crate::select;
 use crate::values::Value;
@@ -104,17 +104,50 @@ fn share_primitive<V: Value>(
 ) {
     let chooser = stack.last().map_or(Mask::EMPTY, |f| Mask::bit(f.skill));
     let on_stack: Mask = stack.iter().map(|g| g.skill).collect();
-    let learners = with & !chooser & !m.holding[ret.invoked as usize];
-    let from = |f: Choice| {
-        if on_stack.has(f)
-            && let Some(i) = stack.iter().rposition(|g| g.skill == f)
-        {
-            Next::Stack { depth: i + 1, mask: stack[..=i].iter().map(|g| g.skill).collect() }
-        } else {
-            Next::Alone
-        }
+    let learners = with & !chooser & !m.holding[ret.invoked as usize] & m.skills_mask;
+    // Each learner reads and writes only its own rows, so the few on the
+    // stack can go first and the rest after, in one tight loop.
+    let from = |f: Choice| match stack.iter().rposition(|g| g.skill == f) {
+        Some(i) => Next::Stack { depth: i + 1, mask: stack[..=i].iter().map(|g| g.skill).collect() },
+        None => Next::Alone,
     };
-    learn_from(m, t, learners, ret, tr, from, scores);
+    learn_from(m, t, learners & on_stack, ret, tr, from, scores);
+    learn_alone(m, t, learners & !on_stack, ret, tr);
+}
+
+/// [`learn_from`] for the skills off the stack learning from a primitive
+/// step, the bulk of shared experience (every position skill, every step):
+/// the same Eqs. 7 and 10–13 with the same operations in the same order, the
+/// terms every learner shares worked out once, and the learners' entries
+/// found by stride.
+fn learn_alone<V: Value>(m: &Model, t: &mut Tables<V>, learners: Mask, ret: &Returned, tr: &Transition) {
+    let p = &m.params;
+    let r_ext = m.policy.r_ext(ret.choice, tr.reward); // Eq. 10
+    // Eq. 7: r_FEAT = 0 where a learner's feature holds on arrival, −R_FEAT elsewhere.
+    let (reached, missed) = (totals(m, ret, r_ext, 0.0), totals(m, ret, r_ext, -p.r_feat)); // Eq. 10
+    let k = ret.steps as usize;
+    // Eq. 11's reward term and γ^K, as learn_q takes them.
+    let (g, r_reached, r_missed) = match m.policy.discount {
+        Discount::Smdp => (m.gamma_pow[k], reached.1, missed.1),
+        Discount::PerDecision => (p.gamma, reached.0, missed.0),
+    };
+    let (x, u, holding) = (ret.invoked, ret.choice, m.holding[tr.arrival as usize]);
+    let (first, stride) = (m.q_index(PRIMITIVES, x) + u, m.skill_stride());
+    let cache = t.row_best.as_mut().expect("built when shared experience is on");
+    let (at, next_at) = (cache.key(m, PRIMITIVES, x), cache.key(m, PRIMITIVES, tr.next));
+    for f in learners.ones() {
+        let s = f - PRIMITIVES;
+        let holds = holding.has(f);
+        let next = if holds { 0.0 } else { cache.value[next_at + s] }; // Eq. 11's max
+        let r = if holds { r_reached } else { r_missed };
+        let eta = m.policy.eta(p.eta_q, t.crystal.as_ref(), s);
+        let i = first + s * stride;
+        let old = t.q[i].get();
+        let e_q = g * next - old + r; // Eq. 11
+        let new = V::put(old + eta * e_q); // Eq. 12 (Eq. 13: every other entry is unchanged)
+        t.q[i] = new;
+        cache.wrote_at(m, &t.q, f, x, at + s, u, old, new.get());
+    }
 }
 
 /// A skill c's run that ended by c's own rule (its feature or its step cap),
@@ -165,7 +198,9 @@ fn learn_from<V: Value>(
     }
 }
 
-/// Per (skill, state), the index of the standard-mask maximum of Q^f(x, ·).
+/// Per (state, skill), the index of the standard-mask maximum of Q^f(x, ·):
+/// one state's entries for every skill side by side, since shared experience
+/// reads and writes them for all skills at once.
 #[derive(Debug, Clone)]
 pub struct RowBest {
     best: Vec<u16>,
@@ -192,9 +227,9 @@ impl RowBest {
         let mut best = vec![0u16; m.skills() * ns];
         let mut value = vec![0.0; m.skills() * ns];
         let mut scratch = vec![0.0; m.choices];
-        for s in 0..m.skills() {
-            for r in 0..ns {
-                let (k, x) = (s * ns + r, m.rows.state(r));
+        for r in 0..ns {
+            for s in 0..m.skills() {
+                let (k, x) = (r * m.skills() + s, m.rows.state(r));
                 best[k] = scan(m, q, PRIMITIVES + s, x, locked, &mut scratch);
                 value[k] = q[m.q_index(PRIMITIVES + s, x) + best[k] as usize].get();
             }
@@ -202,16 +237,17 @@ impl RowBest {
         RowBest { best, value, locked, scratch }
     }
 
-    #[inline]
-    fn key(m: &Model, skill: Choice, x: StateId) -> usize {
-        (skill - PRIMITIVES) * m.rows.len() + m.row(x)
+    /// Where (x, skill)'s entry is: a state's skills side by side.
+    #[inline(always)]
+    fn key(&self, m: &Model, skill: Choice, x: StateId) -> usize {
+        m.row(x) * m.skills() + (skill - PRIMITIVES)
     }
 
     /// max_u Q^skill(x, u) over the standard mask: the same value as
     /// `select::max(row, m.alone(x, skill, locked))`.
     #[inline]
     pub fn max(&self, m: &Model, skill: Choice, x: StateId) -> f64 {
-        self.value[Self::key(m, skill, x)]
+        self.value[self.key(m, skill, x)]
     }
 
     /// Q^skill(x, u) has just changed from `old` to its value in `q`. An
@@ -219,8 +255,24 @@ impl RowBest {
     /// decreasing rescans the row.
     #[inline]
     pub fn wrote<V: Value>(&mut self, m: &Model, q: &[V], skill: Choice, x: StateId, u: Choice, old: f64) {
-        let k = Self::key(m, skill, x);
         let new = q[m.q_index(skill, x) + u].get();
+        self.wrote_at(m, q, skill, x, self.key(m, skill, x), u, old, new);
+    }
+
+    /// [`RowBest::wrote`] with (x, skill)'s key `k` and the entry's new value known.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn wrote_at<V: Value>(
+        &mut self,
+        m: &Model,
+        q: &[V],
+        skill: Choice,
+        x: StateId,
+        k: usize,
+        u: Choice,
+        old: f64,
+        new: f64,
+    ) {
         let b = self.best[k] as usize;
         if u == b {
             // Every earlier available entry is below `old`, every later one
@@ -253,7 +305,7 @@ impl RowBest {
 fn scan<V: Value>(m: &Model, q: &[V], skill: Choice, x: StateId, locked: Mask, scratch: &mut [f64]) -> u16 {
     let row = &q[m.q_index(skill, x)..][..m.choices];
     let avail = m.alone(x, skill, locked);
-    let u = select::first_max_index(row, avail, scratch);
+    let u = select::first_max_index_fast(row, avail, scratch);
     debug_assert_eq!(row[u].get().to_bits(), select::max(row, avail).to_bits());
     u as u16
 }
