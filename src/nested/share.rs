@@ -66,7 +66,7 @@ pub(super) fn returned<V: Value>(
     } else if s.runs && ret.updates_b {
         let with = shareable_with(m, ret, tr);
         if !with.is_empty() {
-            share_return(m, t, stack_mask, with, ret, tr, scores);
+            share_return(m, t, stack_mask, with, ret, tr);
         }
     }
 }
@@ -115,11 +115,11 @@ fn share_primitive<V: Value>(
     learn_alone(m, t, learners & !on_stack, ret, tr);
 }
 
-/// [`learn_from`] for the skills off the stack learning from a primitive
-/// step, the bulk of shared experience (every position skill, every step):
-/// the same Eqs. 7 and 10–13 with the same operations in the same order, the
-/// terms every learner shares worked out once, and the learners' entries
-/// found by stride.
+/// [`learn_from`] for skills off the stack, which choose next from their
+/// cached row maxima: the bulk of shared experience (every position skill
+/// learns from every primitive step) and every shared run. The same Eqs. 7
+/// and 10–13 with the same operations in the same order, the terms every
+/// learner shares worked out once, and the learners' entries found by stride.
 fn learn_alone<V: Value>(m: &Model, t: &mut Tables<V>, learners: Mask, ret: &Returned, tr: &Transition) {
     let p = &m.params;
     let r_ext = m.policy.r_ext(ret.choice, tr.reward); // Eq. 10
@@ -157,22 +157,14 @@ fn learn_alone<V: Value>(m: &Model, t: &mut Tables<V>, learners: Mask, ret: &Ret
 /// neither in x₀ nor at any arrival of the run but the last, and c was
 /// available to f alone in x₀. Eq. 11's max is over f's available set alone
 /// on the stack at x_w.
-fn share_return<V: Value>(
-    m: &Model,
-    t: &mut Tables<V>,
-    below: Mask,
-    with: Mask,
-    ret: &Returned,
-    tr: &Transition,
-    scores: &mut [f64],
-) {
+fn share_return<V: Value>(m: &Model, t: &mut Tables<V>, below: Mask, with: Mask, ret: &Returned, tr: &Transition) {
     let (c, x0) = (ret.choice, ret.invoked);
     // c available to a skill alone in x₀ (c ≠ f is excluded below).
     if !m.available_locked(x0, 1, Mask::EMPTY, t.locked()).has(c) {
         return;
     }
     let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | Mask::bit(c);
-    learn_from(m, t, !skip, ret, tr, |_| Next::Alone, scores);
+    learn_alone(m, t, !skip & m.skills_mask, ret, tr);
 }
 
 /// Eqs. 7 and 10–13 for every skill f in `learners`, in order: Q^f(x, u)
