@@ -209,8 +209,11 @@ bench-seeds: wasm setup-npm setup-browser
 run: setup
 	$(CARGO) run --release -- run --preset eq16
 
+# Criterion's steps per second, then both settings timed in alternating
+# batches in one process (the recommended / paper-literal ratio on 8 × 8).
 bench: setup
 	$(CARGO) bench --bench steps
+	$(CARGO) run --release --no-default-features --example cost_ratio
 
 # The fidelity table of docs/notebook/2026-12-13-fidelity-notes.md: trace shapes over 20 seeds, defaults and variants.
 fidelity: setup

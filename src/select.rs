@@ -119,24 +119,25 @@ pub fn first_max_index<V: Value>(values: &[V], available: Mask, scratch: &mut [f
 /// masked scan decides.
 #[inline]
 pub fn first_max_index_fast<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
-    let mut lanes = [f64::NEG_INFINITY; 4];
-    let mut chunks = values.chunks_exact(4);
+    // In the stored type: widening is exact and keeps the order, so the
+    // entries equal to the maximum are the same either way.
+    let mut lanes = [V::NEG_INFINITY; 8];
+    let mut chunks = values.chunks_exact(8);
     for c in &mut chunks {
-        for j in 0..4 {
-            let v = c[j].get();
-            lanes[j] = if v > lanes[j] { v } else { lanes[j] };
+        for j in 0..8 {
+            lanes[j] = if c[j] > lanes[j] { c[j] } else { lanes[j] };
         }
     }
-    for (j, v) in chunks.remainder().iter().enumerate() {
-        lanes[j] = if v.get() > lanes[j] { v.get() } else { lanes[j] };
+    for (j, &v) in chunks.remainder().iter().enumerate() {
+        lanes[j] = if v > lanes[j] { v } else { lanes[j] };
     }
     // ±0 compare equal, so whichever a lane kept finds the same entries.
-    let best = lanes.iter().fold(f64::NEG_INFINITY, |b, &v| if v > b { v } else { b });
+    let best = lanes.iter().fold(V::NEG_INFINITY, |b, &v| if v > b { v } else { b });
     let first = values
         .chunks(8)
         .enumerate()
-        .find(|(_, c)| c.iter().fold(false, |hit, v| hit | (v.get() == best)))
-        .and_then(|(i, c)| Some(8 * i + c.iter().position(|v| v.get() == best)?))
+        .find(|(_, c)| c.iter().fold(false, |hit, &v| hit | (v == best)))
+        .and_then(|(i, c)| Some(8 * i + c.iter().position(|&v| v == best)?))
         .unwrap_or(0);
     if available.has(first) { first } else { first_max_index(values, available, scratch) }
 }

@@ -18,6 +18,8 @@ pub trait Value:
 {
     /// How the recency counts of a learner with these values are stored.
     type Count: Count;
+    /// −∞, below every stored value.
+    const NEG_INFINITY: Self;
     /// The stored value, exactly.
     fn get(self) -> f64;
     /// `v` as stored: itself (f64) or rounded to nearest (f32).
@@ -28,6 +30,7 @@ pub trait Value:
 
 impl Value for f64 {
     type Count = f64;
+    const NEG_INFINITY: f64 = f64::NEG_INFINITY;
     #[inline(always)]
     fn get(self) -> f64 {
         self
@@ -44,6 +47,7 @@ impl Value for f64 {
 
 impl Value for f32 {
     type Count = u32;
+    const NEG_INFINITY: f32 = f32::NEG_INFINITY;
     #[inline(always)]
     fn get(self) -> f64 {
         f64::from(self)
