@@ -66,18 +66,11 @@ pub fn max<V: Value>(values: &[V], available: Mask) -> f64 {
     best
 }
 
-/// [`max`], faster for long rows: the value at [`first_max_index_fast`]
-/// (`scratch` at least as long as `values`).
+/// [`max`], faster for long rows: `values` is copied into `scratch` (at least
+/// as long), the unavailable entries set to −∞, and four running maxima kept
+/// so the comparisons do not wait on each other.
 #[inline]
 pub fn max_with<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> f64 {
-    values[first_max_index_fast(values, available, scratch)].get()
-}
-
-/// [`max`] over a copy: `values` is copied into `scratch`, the unavailable
-/// entries set to −∞, and four running maxima kept so the comparisons do
-/// not wait on each other.
-#[inline]
-fn masked_max<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> f64 {
     let row = &mut scratch[..values.len()];
     V::widen(values, row);
     mask_out(row, available);
@@ -108,7 +101,7 @@ fn masked_max<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> f
 /// to the maximum. `scratch` as in [`max_with`].
 #[inline]
 pub fn first_max_index<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
-    let best = masked_max(values, available, scratch);
+    let best = max_with(values, available, scratch);
     // `scratch` holds the row with the unavailable entries at −∞.
     scratch[..values.len()].iter().position(|&v| v == best).expect("some choice is available")
 }
@@ -116,7 +109,10 @@ pub fn first_max_index<V: Value>(values: &[V], available: Mask, scratch: &mut [f
 /// [`first_max_index`] without the copy and the mask where that is enough:
 /// the row's first entry equal (==) to its unmasked maximum is the answer
 /// when it is available (two passes a compiler vectorises); otherwise the
-/// masked scan decides.
+/// masked scan decides. Faster where the unavailable entries are seldom the
+/// largest (shared experience's row maxima: 0.2 % of rescans on 8 × 8); not
+/// where they often are (Eq. 11's max on the stack from Q = 0, whose
+/// unavailable entries stay at 0 while the rest fall).
 #[inline]
 pub fn first_max_index_fast<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
     // In the stored type: widening is exact and keeps the order, so the
