@@ -74,17 +74,7 @@ pub fn max_with<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) ->
     let row = &mut scratch[..values.len()];
     V::widen(values, row);
     mask_out(row, available);
-    let mut lanes = [f64::NEG_INFINITY; 4];
-    let mut chunks = row.chunks_exact(4);
-    for c in &mut chunks {
-        for j in 0..4 {
-            lanes[j] = if c[j] > lanes[j] { c[j] } else { lanes[j] };
-        }
-    }
-    for (j, &v) in chunks.remainder().iter().enumerate() {
-        lanes[j] = if v > lanes[j] { v } else { lanes[j] };
-    }
-    let [a, b, c, d] = lanes;
+    let [a, b, c, d] = lane_maxima::<f64, 4>(row, f64::NEG_INFINITY);
     let (ab, cd) = (if b > a { b } else { a }, if d > c { d } else { c });
     let best = if cd > ab { cd } else { ab };
     if best != 0.0 {
@@ -94,6 +84,25 @@ pub fn max_with<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) ->
     }
     // 0.0 and −0.0 compare equal: return the first, as one scan in order does.
     row.iter().fold(f64::NEG_INFINITY, |b, &v| if v > b { v } else { b })
+}
+
+/// The running maxima of `values` in `N` lanes (entry i in lane i mod N),
+/// `lowest` where a lane has none: `N` comparisons that do not wait on each
+/// other, compare-and-select so that a compiler vectorises them and keeps
+/// whichever of ±0 came first.
+#[inline(always)]
+fn lane_maxima<T: PartialOrd + Copy, const N: usize>(values: &[T], lowest: T) -> [T; N] {
+    let mut lanes = [lowest; N];
+    let mut chunks = values.chunks_exact(N);
+    for c in &mut chunks {
+        for j in 0..N {
+            lanes[j] = if c[j] > lanes[j] { c[j] } else { lanes[j] };
+        }
+    }
+    for (j, &v) in chunks.remainder().iter().enumerate() {
+        lanes[j] = if v > lanes[j] { v } else { lanes[j] };
+    }
+    lanes
 }
 
 /// The index [`max`] takes its value from: the first available entry larger
@@ -117,16 +126,7 @@ pub fn first_max_index<V: Value>(values: &[V], available: Mask, scratch: &mut [f
 pub fn first_max_index_fast<V: Value>(values: &[V], available: Mask, scratch: &mut [f64]) -> usize {
     // In the stored type: widening is exact and keeps the order, so the
     // entries equal to the maximum are the same either way.
-    let mut lanes = [V::NEG_INFINITY; 8];
-    let mut chunks = values.chunks_exact(8);
-    for c in &mut chunks {
-        for j in 0..8 {
-            lanes[j] = if c[j] > lanes[j] { c[j] } else { lanes[j] };
-        }
-    }
-    for (j, &v) in chunks.remainder().iter().enumerate() {
-        lanes[j] = if v > lanes[j] { v } else { lanes[j] };
-    }
+    let lanes = lane_maxima::<V, 8>(values, V::NEG_INFINITY);
     // ±0 compare equal, so whichever a lane kept finds the same entries.
     let best = lanes.iter().fold(V::NEG_INFINITY, |b, &v| if v > b { v } else { b });
     let first = values
