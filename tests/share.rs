@@ -19,6 +19,7 @@ use nestedq::nested::{Nested, RowBest, StartValues};
 use nestedq::rules::RuleSet;
 use nestedq::select;
 use nestedq::snapshot::Snapshot;
+use nestedq::values::Value;
 use nestedq::world::{Floor, Light, World};
 use nestedq::{Simulation, presets};
 
@@ -381,12 +382,11 @@ fn a_run_that_ends_on_a_completion_is_shared_when_terminal_with_the_skills_whose
     }
 }
 
-fn check_cache(n: &Nested, what: &str) {
+fn check_cache<V: Value>(n: &Nested<V>, what: &str) {
     let cache = n.tables.row_best.as_ref().expect("built at the first step");
     assert!(cache.matches(&n.model, &n.tables.q, n.tables.locked()), "{what}: the cache is what a fresh scan finds");
-    let ns = n.model.layout.states() as u32;
     for f in PRIMITIVES..n.model.choices {
-        for x in 0..ns {
+        for &x in n.model.rows.states() {
             let direct = select::max(&n.q_row(f, x), n.alone(x, f));
             let cached = cache.max(&n.model, f, x);
             assert_eq!(cached.to_bits(), direct.to_bits(), "{what}: Q{f} in {x}");
@@ -416,6 +416,28 @@ fn the_cached_row_maxima_equal_the_direct_max_after_random_steps() {
                 sim.run(if preset == &"rooms" { 3_000 } else { 10_000 });
                 check_cache(sim.wide().unwrap(), &format!("{preset} learner {j} after part {k}"));
             }
+        }
+    }
+}
+
+#[test]
+fn the_cached_row_maxima_of_f32_tables_equal_the_direct_max_after_random_steps() {
+    // four-rooms (above 64 cells): f32 values, rows only for producible states.
+    for (j, learner) in
+        [LearnerConfig::recommended(), LearnerConfig { share: Share::All, ..LearnerConfig::paper_literal() }]
+            .into_iter()
+            .enumerate()
+    {
+        let mut c = presets::preset("four-rooms").unwrap();
+        c.learner = learner;
+        c.seed = 30 + j as u64;
+        let mut sim = Simulation::new(&c).unwrap();
+        for k in 0..3 {
+            sim.run(4_000);
+            check_cache(
+                sim.narrow().expect("f32 tables above 64 cells"),
+                &format!("four-rooms learner {j} after part {k}"),
+            );
         }
     }
 }
