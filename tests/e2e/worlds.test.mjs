@@ -129,11 +129,23 @@ for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms'], 
     // The skill plot: every choice can be picked, one at a time, and the group buttons pick a group.
     await page.locator('#skill-picks > summary').click();
     await page.locator('#skill-picks').getByRole('button', { name: 'none', exact: true }).click();
-    for (let u = 0; u < n; u++) {
+    // The first and the last by Playwright's own checks, every one in the
+    // page (one round trip, not two per choice: 267 at 16 × 16).
+    for (const u of [0, n - 1]) {
       const box = page.locator(`#skill-picks input[data-choice="${u}"]`);
       assert.ok(await box.isVisible(), `Q${u} is reachable in the skill plot`);
       await box.check();
     }
+    const unreachable = await page.evaluate((k) => {
+      const missing = [];
+      for (let u = 0; u < k; u++) {
+        const box = document.querySelector(`#skill-picks input[data-choice="${u}"]`);
+        if (!box?.checkVisibility()) missing.push(u);
+        else if (!box.checked) box.click();
+      }
+      return missing;
+    }, n);
+    assert.deepEqual(unreachable, [], 'every choice is reachable in the skill plot');
     await page.waitForFunction((k) => document.querySelectorAll('#skill-uplot .u-legend .u-series').length === k + 1, n);
     assert.match(await text(page, '#skill-picks > summary'), new RegExp(`^Plotted: all \\(${n} of ${n}\\)$`));
     await page.locator('#skill-picks').getByRole('button', { name: 'none', exact: true }).click();
@@ -159,7 +171,24 @@ for (const [width, height, preset] of [[8, 8], [7, 2], [1, 1], [8, 8, 'rooms'], 
     const tallest = n * 11 <= 720 ? n * 11 : Math.max(720, 11 * (n - positions) + 3 * positions);
     assert.ok(hb.height <= tallest, `the map is ${hb.height} px high, at most ${tallest}`);
     if (name === '16x16') await page.locator('#heatmap-canvas').screenshot({ path: `${ARTIFACTS}heatmap-16x16.png` });
-    for (let u = 0; u < n; u++) {
+    // Every row answers a pointer over it (dispatched in the page, one round
+    // trip for all of them) ...
+    const misses = await page.evaluate(({ tops, heights }) => {
+      const c = document.querySelector('#heatmap-canvas');
+      const tip = document.querySelector('#heatmap-tip');
+      const r = c.getBoundingClientRect();
+      const wrong = [];
+      for (let u = 0; u < tops.length; u++) {
+        const at = { clientX: r.left + r.width * 0.8, clientY: r.top + tops[u] + heights[u] / 2 };
+        c.dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerType: 'mouse', ...at }));
+        if (!tip.textContent.startsWith(`Q${u} `)) wrong.push(`row ${u}: ${tip.textContent}`);
+      }
+      return wrong;
+    }, { tops, heights });
+    assert.deepEqual(misses, [], 'every heatmap row answers a pointer over it');
+    // ... and the mouse itself: the first row, one in the middle (a thin
+    // position row at 16 × 16) and the last.
+    for (const u of [...new Set([0, n >> 1, n - 1])]) {
       // A map taller than the window (four-rooms: 132 rows) is scrolled to the row, as a user would.
       const at = await page.evaluate(({ top, h }) => {
         const c = document.querySelector('#heatmap-canvas');
