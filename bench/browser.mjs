@@ -2,12 +2,17 @@
 // and frame rate of the page at max speed in headless Chromium, against a
 // bare run() loop in the same page as the baseline. Medians over RUNS runs
 // of SECONDS each, after WARMUP steps of eq16 so the hierarchy has formed
-// (as `make bench` does natively). A benchmark, not a test: it asserts nothing.
-import { start, open } from '../tests/e2e/helpers.mjs';
+// (as `make bench` does natively). Then each of eq16, `rooms` and
+// `four-rooms` opened fresh from its link at max speed: steps per second over
+// its first FRESH_SECONDS, learning from nothing with every view drawing, the
+// median of FRESH_RUNS page opens. A benchmark, not a test: it asserts nothing.
+import { start, open, closePage, presetConfig, linkFor } from '../tests/e2e/helpers.mjs';
 
 const RUNS = Number(process.env.RUNS ?? 5);
 const SECONDS = Number(process.env.SECONDS_PER_RUN ?? 3);
 const WARMUP = 200_000;
+const FRESH_SECONDS = Number(process.env.FRESH_SECONDS ?? 8);
+const FRESH_RUNS = Number(process.env.FRESH_RUNS ?? 3);
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -57,6 +62,31 @@ try {
     }, { seconds: SECONDS, warmup: WARMUP }));
   }
 
+  // Opened fresh: each preset under its own learner (eq16 paper-literal,
+  // rooms and four-rooms recommended).
+  const fresh = {};
+  for (const preset of ['eq16', 'rooms', 'four-rooms']) {
+    const hash = await linkFor(page, await presetConfig(page, preset));
+    const rates = [];
+    for (let r = 0; r < FRESH_RUNS; r++) {
+      const opened = await open(env.browser, env.base + hash);
+      await opened.page.selectOption('#speed', 'max');
+      rates.push(await opened.page.evaluate(async (seconds) => {
+        const { experiment, runner } = window.playground;
+        const s0 = experiment.handle.steps();
+        const t0 = performance.now();
+        runner.play();
+        await new Promise((ok) => setTimeout(ok, seconds * 1000));
+        const rate = ((experiment.handle.steps() - s0) * 1000) / (performance.now() - t0);
+        runner.pause();
+        return rate;
+      }, FRESH_SECONDS));
+      errors.push(...opened.errors);
+      await closePage(opened.page);
+    }
+    fresh[preset] = { median: median(rates), runs: rates };
+  }
+
   const steps = median(pageRuns.map((r) => r.stepsPerSecond));
   const fps = median(pageRuns.map((r) => r.framesPerSecond));
   const bare = median(bareRuns);
@@ -66,7 +96,10 @@ try {
   console.log(`  bare run() loop:    ${M(bare)} steps/s`);
   console.log(`  ratio page / bare:  ${(steps / bare).toFixed(2)}`);
   console.log(`  targets: ≥ 1 M steps/s ${steps >= 1e6 ? 'met' : 'NOT met'}, ≥ 30 frames/s ${fps >= 30 ? 'met' : 'NOT met'}`);
-  console.log(JSON.stringify({ page_steps_per_second: steps, page_frames_per_second: fps, bare_steps_per_second: bare, ratio: steps / bare, runs: pageRuns, bare_runs: bareRuns }));
+  for (const [preset, f] of Object.entries(fresh)) {
+    console.log(`  opened fresh, ${preset}: ${M(f.median)} steps/s over its first ${FRESH_SECONDS} s (median of ${FRESH_RUNS})`);
+  }
+  console.log(JSON.stringify({ fresh, page_steps_per_second: steps, page_frames_per_second: fps, bare_steps_per_second: bare, ratio: steps / bare, runs: pageRuns, bare_runs: bareRuns }));
   if (errors.length) console.log('page errors:', errors);
   await page.context().close();
 } finally {
