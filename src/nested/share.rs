@@ -16,7 +16,7 @@
 //! step with shared experience on, dropped whenever the mask it is for could
 //! change (the caps, the stack masking) or the tables are replaced.
 
-use super::step::{Next, Returned, feature, learn_q, next_max, totals};
+use super::step::{Returned, feature, learn_q, next_max, totals};
 use super::{Frame, Model, Tables};
 use crate::choices::{Choice, PRIMITIVES, is_primitive};
 use crate::config::{AcrossCompletion, Discount};
@@ -107,15 +107,11 @@ fn share_primitive<V: Value>(
     let learners = with & !chooser & !m.holding[ret.invoked as usize] & m.skills_mask;
     // Each learner reads and writes only its own rows, so the few on the
     // stack can go first and the rest after, in one tight loop.
-    let from = |f: Choice| match stack.iter().rposition(|g| g.skill == f) {
-        Some(i) => Next::Stack { depth: i + 1, mask: stack[..=i].iter().map(|g| g.skill).collect() },
-        None => Next::Alone,
-    };
-    learn_from(m, t, learners & on_stack, ret, tr, from, scores);
+    learn_on_stack(m, t, learners & on_stack, stack, ret, tr, scores);
     learn_alone(m, t, learners & !on_stack, ret, tr);
 }
 
-/// [`learn_from`] for skills off the stack, which choose next from their
+/// [`learn_on_stack`] for skills off the stack, which choose next from their
 /// cached row maxima: the bulk of shared experience (every position skill
 /// learns from every primitive step) and every shared run. The same Eqs. 7
 /// and 10–13 with the same operations in the same order, the terms every
@@ -134,7 +130,7 @@ fn learn_alone<V: Value>(m: &Model, t: &mut Tables<V>, learners: Mask, ret: &Ret
     let (x, u, holding) = (ret.invoked, ret.choice, m.holding[tr.arrival as usize]);
     let (first, stride) = (m.q_index(PRIMITIVES, x) + u, m.skill_stride());
     let cache = t.row_best.as_mut().expect("built when shared experience is on");
-    let (at, next_at) = (cache.key(m, PRIMITIVES, x), cache.key(m, PRIMITIVES, tr.next));
+    let (at, next_at) = (RowBest::key(m, PRIMITIVES, x), RowBest::key(m, PRIMITIVES, tr.next));
     for f in learners.ones() {
         let s = f - PRIMITIVES;
         let holds = holding.has(f);
@@ -167,24 +163,25 @@ fn share_return<V: Value>(m: &Model, t: &mut Tables<V>, below: Mask, with: Mask,
     learn_alone(m, t, !skip & m.skills_mask, ret, tr);
 }
 
-/// Eqs. 7 and 10–13 for every skill f in `learners`, in order: Q^f(x, u)
-/// learns from `ret` (choice u, invoked in x, K steps) as if f had chosen it,
-/// with f's own r_FEAT on arrival and Eq. 11's max where `from` says f
-/// chooses next.
-#[inline]
-fn learn_from<V: Value>(
+/// Eqs. 7 and 10–13 for every skill f in `learners`, each on `stack`:
+/// Q^f(x, u) learns from `ret` (choice u, invoked in x, K steps) as if f had
+/// chosen it, with f's own r_FEAT on arrival and Eq. 11's max over the set
+/// f will choose from (its depth and the skills below it).
+fn learn_on_stack<V: Value>(
     m: &Model,
     t: &mut Tables<V>,
     learners: Mask,
+    stack: &[Frame],
     ret: &Returned,
     tr: &Transition,
-    from: impl Fn(Choice) -> Next,
     scores: &mut [f64],
 ) {
     let r_ext = m.policy.r_ext(ret.choice, tr.reward); // Eq. 10
-    for f in (learners & m.skills_mask).ones() {
+    for f in learners.ones() {
+        let i = stack.iter().rposition(|g| g.skill == f).expect("a learner on the stack");
+        let below: Mask = stack[..=i].iter().map(|g| g.skill).collect();
         let (holds, r_feat) = feature(m, f, tr.arrival); // Eq. 7
-        let next = next_max(m, t, f, holds, tr.next, from(f), scores); // Eq. 11
+        let next = next_max(m, t, f, holds, tr.next, i + 1, below, scores); // Eq. 11
         let (total, disc) = totals(m, ret, r_ext, r_feat); // Eq. 10
         learn_q(m, t, f, ret.invoked, ret.choice, total, disc, ret.steps as usize, next); // Eqs. 11–13
     }
@@ -231,7 +228,7 @@ impl RowBest {
 
     /// Where (x, skill)'s entry is: a state's skills side by side.
     #[inline(always)]
-    fn key(&self, m: &Model, skill: Choice, x: StateId) -> usize {
+    fn key(m: &Model, skill: Choice, x: StateId) -> usize {
         m.row(x) * m.skills() + (skill - PRIMITIVES)
     }
 
@@ -239,7 +236,7 @@ impl RowBest {
     /// `select::max(row, m.alone(x, skill, locked))`.
     #[inline]
     pub fn max(&self, m: &Model, skill: Choice, x: StateId) -> f64 {
-        self.value[self.key(m, skill, x)]
+        self.value[Self::key(m, skill, x)]
     }
 
     /// Q^skill(x, u) has just changed from `old` to its value in `q`. An
@@ -248,7 +245,7 @@ impl RowBest {
     #[inline]
     pub fn wrote<V: Value>(&mut self, m: &Model, q: &[V], skill: Choice, x: StateId, u: Choice, old: f64) {
         let new = q[m.q_index(skill, x) + u].get();
-        self.wrote_at(m, q, skill, x, self.key(m, skill, x), u, old, new);
+        self.wrote_at(m, q, skill, x, Self::key(m, skill, x), u, old, new);
     }
 
     /// [`RowBest::wrote`] with (x, skill)'s key `k` and the entry's new value known.

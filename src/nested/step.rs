@@ -237,8 +237,7 @@ fn credit<V: Value, A: Access<V>, O: Observer>(
         let (total, disc) = totals(m, &ret, m.policy.r_ext(ret.choice, tr.reward), r_feat); // Eq. 10
         if A::LEARN {
             let (t, _) = acc.learn();
-            let from = Next::Stack { depth: level, mask: rt.stack_mask };
-            let next = next_max(m, t, f.skill, holds, tr.next, from, scores); // Eq. 11
+            let next = next_max(m, t, f.skill, holds, tr.next, level, rt.stack_mask, scores); // Eq. 11
             learn_q(m, t, f.skill, f.dec_state, f.dec_choice, total, disc, ret.steps as usize, next); // Eqs. 11–13
         }
         f.sum += total; // Eq. 9: the skill's r_LOW to its own chooser
@@ -278,19 +277,12 @@ pub(super) fn totals(m: &Model, ret: &Returned, r_ext: f64, r_feat: f64) -> (f64
     (total, disc)
 }
 
-/// Where a skill makes its next choice, the set Eq. 11's max runs over.
-pub(super) enum Next {
-    /// On the stack with `depth` skills on it, those in `mask` (itself
-    /// included): exactly the set it will choose from.
-    Stack { depth: usize, mask: Mask },
-    /// Alone on the stack (a skill off it, shared experience): its cached
-    /// row maximum ([`super::RowBest`]).
-    Alone,
-}
-
-/// Eq. 11's max_u Q^skill(x_w, u) over the choices `skill` may make next
-/// (docs/DESIGN.md §3 rules 4 and 8), 0 when its feature holds on arrival
-/// (`holds`: the arrival is terminal for it).
+/// Eq. 11's max_u Q^skill(x_w, u) over the choices `skill` will make next
+/// on a stack of `depth` skills, those in `mask` (itself included;
+/// docs/DESIGN.md §3 rules 4 and 8), 0 when its feature holds on arrival
+/// (`holds`: the arrival is terminal for it). A skill off the stack reads
+/// its cached row maximum instead ([`super::RowBest`], share.rs).
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn next_max<V: Value>(
     m: &Model,
@@ -298,19 +290,15 @@ pub(super) fn next_max<V: Value>(
     skill: Choice,
     holds: bool,
     x_w: StateId,
-    from: Next,
+    depth: usize,
+    mask: Mask,
     scores: &mut [f64],
 ) -> f64 {
     if holds {
         return 0.0;
     }
-    match from {
-        Next::Stack { depth, mask } => {
-            let qi = m.q_index(skill, x_w);
-            select::max_with(&t.q[qi..][..m.choices], m.available_locked(x_w, depth, mask, t.locked()), scores)
-        }
-        Next::Alone => t.row_best.as_ref().expect("built when shared experience is on").max(m, skill, x_w),
-    }
+    let qi = m.q_index(skill, x_w);
+    select::max_with(&t.q[qi..][..m.choices], m.available_locked(x_w, depth, mask, t.locked()), scores)
 }
 
 /// Eqs. 11–13 for Q^skill(x_v, u), a choice that took `k` steps, returned
