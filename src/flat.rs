@@ -77,7 +77,7 @@ impl Flat {
         let tr = world.step(Action::from_index(a), rules);
         let next = select::max(&self.q[tr.next as usize * PRIMITIVES..][..PRIMITIVES], Mask::low(PRIMITIVES));
         let q = &mut self.q[x * PRIMITIVES + a];
-        *q += self.params.eta_q * (tr.reward + self.params.gamma * next - *q);
+        *q += self.params.eta_q * (tr.reward + self.params.gamma.number() * next - *q);
         self.stats.record(a, -self.params.cost, true);
         self.stats.tick(tr.reward);
         tr

@@ -225,7 +225,7 @@ mod tests {
     #[test]
     fn invalid_configurations_name_their_field() {
         let mut c = presets::preset("eq16").unwrap();
-        c.learner.gamma = 2.0;
+        c.learner.gamma = crate::config::Gamma::Value(2.0);
         let e = decode(&encode(&c)).unwrap_err();
         assert_eq!(e.field, "learner.gamma");
     }

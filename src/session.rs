@@ -496,6 +496,12 @@ impl Session {
         self.sim.config().learner.setting()
     }
 
+    /// γ in this world ([`crate::config::Gamma::in_world`]).
+    pub fn gamma(&self) -> f64 {
+        let c = self.sim.config();
+        c.learner.gamma.in_world(&c.world)
+    }
+
     /// Where `learner.initial_q` starts every Q value for this world and these
     /// rules ([`crate::config::InitialQ::value`]); the tables take it at the
     /// next reset of the learner.

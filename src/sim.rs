@@ -26,6 +26,16 @@ pub enum Learner {
 }
 
 impl Learner {
+    /// Changes the parameters live ([`Nested::set_params`]); `params` as a
+    /// learner holds them ([`LearnerConfig::for_world`]).
+    fn set_params(&mut self, params: &LearnerConfig) {
+        match self {
+            Learner::Nested(n) => n.set_params(params),
+            Learner::Narrow(n) => n.set_params(params),
+            Learner::Flat(f) => f.params = params.clone(),
+        }
+    }
+
     pub fn stats(&self) -> &Stats {
         match self {
             Learner::Nested(n) => &n.stats,
@@ -208,11 +218,7 @@ impl Simulation {
         if params.kind != self.config.learner.kind {
             return Err(ConfigError::new("learner.kind", "cannot change while running; start a new run"));
         }
-        match &mut self.learner {
-            Learner::Nested(n) => n.set_params(&params),
-            Learner::Narrow(n) => n.set_params(&params),
-            Learner::Flat(f) => f.params = params.clone(),
-        }
+        self.learner.set_params(&params.for_world(self.world.config()));
         self.config = Config { learner: params, ..self.config.clone() }.upgraded_if_needed();
         Ok(())
     }
@@ -244,7 +250,7 @@ impl Simulation {
                 (LearnerKind::Flat, &f.params)
             }
         };
-        if kind != self.config.learner.kind || *params != self.config.learner {
+        if kind != self.config.learner.kind || *params != self.config.learner.for_world(self.world.config()) {
             return Err(ConfigError::new("learner", "does not match config.learner"));
         }
         crate::error::check_int("phase", self.phase, 0, self.config.phases.len() - 1)?;
@@ -268,6 +274,11 @@ impl Simulation {
             Learner::Nested(n) => n.cover(&producible()),
             Learner::Narrow(n) => n.cover(&producible()),
             Learner::Flat(_) => {}
+        }
+        // A "diameter" γ follows the world's width.
+        let params = config.learner.for_world(next.config());
+        if params != self.config.learner.for_world(self.world.config()) {
+            self.learner.set_params(&params);
         }
         self.world = next;
         self.config = config;
@@ -358,6 +369,8 @@ fn new_learner(world: &World, config: &Config) -> Learner {
             Learner::Narrow(Box::new(Nested::for_world(world, params, start_values(config), seed)))
         }
         LearnerKind::Nested => Learner::Nested(Box::new(Nested::for_world(world, params, start_values(config), seed))),
-        LearnerKind::Flat => Learner::Flat(Box::new(Flat::new(world.layout(), params, seed))),
+        LearnerKind::Flat => {
+            Learner::Flat(Box::new(Flat::new(world.layout(), &params.for_world(world.config()), seed)))
+        }
     }
 }

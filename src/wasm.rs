@@ -271,6 +271,11 @@ impl Playground {
         self.0.setting().map(|s| s.name().to_string())
     }
 
+    /// γ in this world: `learner.gamma`, or what `"diameter"` makes of it here.
+    pub fn gamma(&self) -> f64 {
+        self.0.gamma()
+    }
+
     /// Where `learner.initial_q` starts every Q value for this world and these
     /// rules (taken by the tables at the next reset of the learner).
     #[wasm_bindgen(js_name = initialQ)]

@@ -1,7 +1,7 @@
 //! Configuration (JSON, defaults, validation), the live setters of a
 //! simulation, and determinism — through the public API only.
 
-use nestedq::config::{CONFIG_VERSION, Crystallise, InitialQ, LearnerConfig, LearnerKind, Setting};
+use nestedq::config::{CONFIG_VERSION, Crystallise, Gamma, InitialQ, LearnerConfig, LearnerKind, Setting};
 use nestedq::presets::{self, PRESETS};
 use nestedq::rules::{Completion, Rule, RuleSet};
 use nestedq::summary;
@@ -92,7 +92,7 @@ fn a_config_with_every_option_changed_round_trips_through_json() {
         kind: LearnerKind::Flat,
         eta_q: 0.37,
         eta_b: 0.003,
-        gamma: 0.95,
+        gamma: Gamma::Value(0.95),
         cost: 0.5,
         r_feat: 2.25,
         kappa: 0.3,
@@ -141,7 +141,7 @@ fn missing_optional_fields_take_their_defaults() {
 #[test]
 fn the_defaults_are_the_papers_values() {
     let l = LearnerConfig::default();
-    assert_eq!((l.eta_q, l.eta_b, l.gamma), (0.2, 0.01, 0.9));
+    assert_eq!((l.eta_q, l.eta_b, l.gamma), (0.2, 0.01, Gamma::Value(0.9)));
     assert_eq!((l.cost, l.r_feat, l.kappa), (1.0, 1.0, 0.1));
     assert_eq!((l.max_skill_steps, l.max_depth), (50, 5));
     assert_eq!(l.kind, LearnerKind::Nested);
@@ -193,9 +193,9 @@ fn eta_q_nan_is_refused_naming_learner_eta_q() {
 #[test]
 fn gamma_of_one_is_refused_naming_learner_gamma() {
     let mut c = eq16();
-    c.learner.gamma = 1.0;
+    c.learner.gamma = Gamma::Value(1.0);
     assert_refused(&c, "learner.gamma", "[0, 1)", true);
-    c.learner.gamma = f64::NAN;
+    c.learner.gamma = Gamma::Value(f64::NAN);
     assert_refused(&c, "learner.gamma", "[0, 1)", false);
 }
 

@@ -1,7 +1,7 @@
 //! Crystallisation in the learner (paper §4): skills' exploration fades once
 //! their returns stop improving and re-opens when the world changes.
 
-use nestedq::config::Setting;
+use nestedq::config::{Gamma, Setting};
 use nestedq::nested::crystal::{CRYSTALLISED, EventKind};
 use nestedq::{Simulation, presets};
 
@@ -68,7 +68,7 @@ fn settled_q(c: f64, scale: f64) -> f64 {
     let params = LearnerConfig {
         eta_q: 0.5,
         eta_b: 0.5,
-        gamma: 0.5,
+        gamma: Gamma::Value(0.5),
         kappa: 0.0,
         bottom_up_weight: 0.0,
         crystallise: Some(Crystallise::default()),

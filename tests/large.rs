@@ -179,7 +179,7 @@ fn rows_for_the_producible_states_learn_exactly_what_a_row_for_every_state_learn
     let start = start_values(&c);
     let mut wa = World::new(&c.world, 9).unwrap();
     let mut wb = wa.clone();
-    let mut every: Nested = Nested::new(wa.layout(), &c.learner, start, 4);
+    let mut every: Nested = Nested::new(wa.layout(), &c.learner.for_world(&c.world), start, 4);
     let mut listed: Nested = Nested::for_world(&wb, &c.learner, start, 4);
     assert_eq!(every.model.rows.len(), 9 * 121);
     assert_eq!(listed.model.rows.len(), 212);

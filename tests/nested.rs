@@ -21,7 +21,7 @@ use crate::row_world;
 use crate::row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, description, skill_choice};
-use nestedq::config::{Discount, LearnerConfig};
+use nestedq::config::{Discount, Gamma, LearnerConfig};
 use nestedq::mask::Mask;
 use nestedq::nested::{Nested, StartValues};
 use nestedq::rules::RuleSet;
@@ -36,7 +36,7 @@ fn params() -> LearnerConfig {
     LearnerConfig {
         eta_q: 0.5,
         eta_b: 0.5,
-        gamma: 0.5,
+        gamma: Gamma::Value(0.5),
         cost: 1.0,
         r_feat: 1.0,
         kappa: 0.0,

@@ -6,8 +6,8 @@
 //! share link decodes to the configuration it encodes.
 
 use nestedq::config::{
-    AcrossCompletion, BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, InitialQ, LearnerConfig,
-    LearnerKind, MAX_INITIAL_Q, Phase, Share, Stratify,
+    AcrossCompletion, BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, Gamma, InitialQ,
+    LearnerConfig, LearnerKind, MAX_INITIAL_Q, Phase, Share, Stratify,
 };
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
@@ -109,7 +109,12 @@ fn initial_q() -> impl Strategy<Value = InitialQ> {
 
 fn learner() -> impl Strategy<Value = LearnerConfig> {
     (
-        (prop_oneof![Just(LearnerKind::Nested), Just(LearnerKind::Flat)], 0.0..=1.0, 0.0..=1.0, 0.0..=1.0),
+        (
+            prop_oneof![Just(LearnerKind::Nested), Just(LearnerKind::Flat)],
+            0.0..=1.0,
+            0.0..=1.0,
+            prop_oneof![Just(Gamma::Diameter), (0.0..=1.0).prop_map(Gamma::Value)],
+        ),
         (0.0..=MAX_REWARD, 0.0..=MAX_REWARD, 0.0..=100.0, 0.0..=10.0),
         (1u32..=200, 0u32..=16, any::<bool>()),
         (
@@ -278,7 +283,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         kind: LearnerKind::Nested,
         eta_q: 1.0,
         eta_b: 1.0,
-        gamma: 1.0 - f64::EPSILON,
+        gamma: Gamma::Value(1.0 - f64::EPSILON),
         cost: MAX_REWARD,
         r_feat: MAX_REWARD,
         kappa: 100.0,

@@ -14,7 +14,7 @@ use crate::row_world;
 use crate::row_world::{RIGHT, STAY, UP, assert_changes, go};
 
 use nestedq::choices::{Choice, PRIMITIVES, skill_choice};
-use nestedq::config::{AcrossCompletion, Config, LearnerConfig, Setting, Share, Stratify};
+use nestedq::config::{AcrossCompletion, Config, Gamma, LearnerConfig, Setting, Share, Stratify};
 use nestedq::nested::{Nested, RowBest, StartValues};
 use nestedq::rules::RuleSet;
 use nestedq::select;
@@ -39,7 +39,7 @@ fn params(share: Share) -> LearnerConfig {
     LearnerConfig {
         eta_q: 0.5,
         eta_b: 0.5,
-        gamma: 0.5,
+        gamma: Gamma::Value(0.5),
         cost: 1.0,
         r_feat: 1.0,
         kappa: 0.0,

@@ -2,7 +2,9 @@
 //! bit (tests/fixtures/v1/, written by the engine before version 2), and a
 //! version-2 document fills what it leaves out with the recommended learner.
 
-use nestedq::config::{AcrossCompletion, CONFIG_VERSION, Config, Crystallise, InitialQ, LearnerConfig, Setting, Share};
+use nestedq::config::{
+    AcrossCompletion, CONFIG_VERSION, Config, Crystallise, Gamma, InitialQ, LearnerConfig, Setting, Share,
+};
 use nestedq::snapshot::Snapshot;
 use nestedq::{Simulation, link, presets};
 
@@ -115,6 +117,7 @@ fn every_version_2_learner_value_reads_back_the_same_and_a_bad_one_is_refused_by
 #[test]
 fn a_version_1_document_with_a_field_beyond_the_paper_is_refused_naming_it() {
     for (field, json) in [
+        ("learner.gamma", r#""learner": {"gamma": "diameter"}"#),
         ("learner.initial_q", r#""learner": {"initial_q": -5}"#),
         ("learner.crystallise", r#""learner": {"crystallise": {"window": 50}}"#),
         ("world.walls", r#""world": {"walls": [3]}"#),
@@ -213,6 +216,9 @@ fn a_configuration_is_written_as_version_2_with_every_learner_field_so_it_reads_
 fn bad_version_2_learner_values_are_refused_naming_the_field() {
     for (json, field, mentions) in [
         (r#"{"initial_q": "warm"}"#, "learner.initial_q", "diameter"),
+        (r#"{"gamma": "width"}"#, "learner.gamma", r#"a number in [0, 1) or "diameter""#),
+        (r#"{"gamma": 1}"#, "learner.gamma", r#"a number in [0, 1) or "diameter""#),
+        (r#"{"gamma": true}"#, "learner.gamma", "diameter"),
         (r#"{"initial_q": 1e9}"#, "learner.initial_q", "[-1000000, 1000000]"),
         (r#"{"crystallise": {"window": 1}}"#, "learner.crystallise.window", "[2, 1000000]"),
         (r#"{"crystallise": {"fade": 1.5}}"#, "learner.crystallise.fade", "[0, 1]"),
@@ -237,6 +243,68 @@ fn the_diameter_start_value_scales_with_the_costs_the_rewards_and_the_world() {
     let mut cheap = paper.clone();
     cheap.learner.cost = 0.0;
     assert!(InitialQ::Diameter.value(&cheap) > InitialQ::Diameter.value(&paper));
+}
+
+/// An open `w` × `h` eq16-like world of version 2: its start bottom left,
+/// blue and green panels in the other bottom and top corners.
+fn open_world(w: u32, h: u32, learner: &str) -> Config {
+    let (right, top) = (w - 1, (h - 1) * w);
+    Config::from_json(&format!(
+        r#"{{"version": 2, "world": {{"width": {w}, "height": {h}, "start": 0,
+        "configurations": [{{"name": "W", "panels": [{{"cell": {right}, "colour": "blue"}}, {{"cell": {top}, "colour": "green"}}]}}],
+        "lights": ["blue"]}}, "learner": {learner}, {}}}"#,
+        phases()
+    ))
+    .unwrap()
+}
+
+#[test]
+fn a_diameter_discount_is_the_papers_up_to_15_moves_across_and_1_minus_1_5_over_d_beyond() {
+    let g = |d| Gamma::Diameter.for_diameter(d);
+    assert_eq!([g(0), g(6), g(14), g(15)], [0.9; 4]);
+    assert_eq!([g(16), g(20), g(30)], [0.90625, 0.925, 0.95]);
+    assert_eq!(Gamma::Value(0.5).for_diameter(30), 0.5, "a number is kept");
+    // The recommended learner's; a version-2 document that leaves it out gets it.
+    assert_eq!(LearnerConfig::recommended().gamma, Gamma::Diameter);
+    assert_eq!(LearnerConfig::paper_literal().gamma, Gamma::Value(0.9));
+    let c = open_world(16, 16, "{}");
+    assert_eq!(c.learner.gamma, Gamma::Diameter);
+    assert!(c.to_json().contains(r#""gamma": "diameter""#));
+    assert_eq!(c.world.diameter(), 30);
+    // The learner is built with the number; a snapshot holds it and loads.
+    let sim = Simulation::new(&c).unwrap();
+    assert_eq!(sim.nested().unwrap().model().params.gamma, Gamma::Value(0.95));
+    let back = Snapshot::from_json(&Snapshot::new(sim.clone(), None).to_json()).unwrap().simulation;
+    assert_eq!(back.checksum(), sim.checksum());
+    // Start values use the same γ: D = 30 steps of C + R_FEAT + 1 = 3 each.
+    let want = -3.0 * (1.0 - 0.95f64.powi(30)) / (1.0 - 0.95);
+    assert!((InitialQ::Diameter.value(&c) - want).abs() < 1e-9, "{}", InitialQ::Diameter.value(&c));
+    // Paper-literal keeps 0.9 in the same world.
+    let paper = Simulation::new(&c.clone().under(Setting::PAPER_LITERAL)).unwrap();
+    assert_eq!(paper.nested().unwrap().model().params.gamma, Gamma::Value(0.9));
+}
+
+#[test]
+fn a_diameter_discount_follows_walls_drawn_while_the_learner_runs() {
+    // 8 × 8 open: 14 moves across, the paper's γ.
+    let mut sim = Simulation::new(&open_world(8, 8, "{}")).unwrap();
+    sim.run(500);
+    assert_eq!(sim.nested().unwrap().model().params.gamma, Gamma::Value(0.9));
+    // A wall across row 4 but its last cell: from cell 56 (top left) to 0,
+    // 7 + 7 + 7 = 21 moves.
+    let mut world = sim.config().world.clone();
+    world.walls = (32..39).collect();
+    sim.set_world(world).unwrap();
+    assert_eq!(sim.config().world.diameter(), 21);
+    assert_eq!(sim.nested().unwrap().model().params.gamma, Gamma::Value(1.0 - 1.5 / 21.0));
+    sim.check().expect("the learner's γ matches the document's in this world");
+    sim.run(500);
+    // A number stays what it is.
+    let mut fixed = Simulation::new(&open_world(8, 8, r#"{"gamma": 0.8}"#)).unwrap();
+    let mut world = fixed.config().world.clone();
+    world.walls = (32..39).collect();
+    fixed.set_world(world).unwrap();
+    assert_eq!(fixed.nested().unwrap().model().params.gamma, Gamma::Value(0.8));
 }
 
 #[test]

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::Config;
 use crate::error::{ConfigError, check_int, check_range};
 use crate::rules::MAX_REWARD;
+use crate::world::WorldConfig;
 
 /// Caps on the skill caps themselves.
 pub const MAX_SKILL_STEPS: u32 = 10_000;
@@ -71,8 +72,9 @@ pub struct LearnerConfig {
     pub eta_q: f64,
     /// η_B, Eq. 15.
     pub eta_b: f64,
-    /// γ, Eq. 11.
-    pub gamma: f64,
+    /// γ, Eq. 11: a number, or `"diameter"` (the recommended learner's:
+    /// longer for worlds wider than the paper's, [`Gamma::Diameter`]).
+    pub gamma: Gamma,
     /// C, the cost of a primitive (Eq. 9).
     pub cost: f64,
     /// R_FEAT, Eq. 7.
@@ -336,6 +338,7 @@ impl Setting {
     pub fn fields(self) -> SettingFields {
         let l = self.learner();
         SettingFields {
+            gamma: l.gamma,
             initial_q: l.initial_q,
             crystallise: l.crystallise,
             share: l.share,
@@ -350,6 +353,7 @@ impl Setting {
     /// stratify included, kept.
     pub fn apply(self, learner: &LearnerConfig) -> LearnerConfig {
         let SettingFields {
+            gamma,
             initial_q,
             crystallise,
             share,
@@ -359,6 +363,7 @@ impl Setting {
             bottom_up_weight_crystallised,
         } = self.fields();
         LearnerConfig {
+            gamma,
             initial_q,
             crystallise,
             share,
@@ -383,10 +388,11 @@ impl Serialize for Setting {
     }
 }
 
-/// The learner fields a named [`Setting`] sets: the options beyond the paper
-/// but stratification.
+/// The learner fields a named [`Setting`] sets: γ and the options beyond
+/// the paper but stratification.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SettingFields {
+    pub gamma: Gamma,
     pub initial_q: InitialQ,
     pub crystallise: Option<Crystallise>,
     pub share: Share,
@@ -394,6 +400,97 @@ pub struct SettingFields {
     pub eta_q_crystallised: f64,
     pub initial_q_position_moves: Option<InitialQ>,
     pub bottom_up_weight_crystallised: f64,
+}
+
+/// The discount γ of Eq. 11 (docs/DESIGN.md §8). Written in JSON as a
+/// number or `"diameter"`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Gamma {
+    /// A fixed value in [0, 1).
+    Value(f64),
+    /// By the world's diameter D (its longest shortest path, in moves):
+    /// the paper's 0.9 for a world at most [`Gamma::WIDEST_AT_PAPER`] moves
+    /// across, 1 − [`Gamma::HORIZONS`]/D beyond, so a route across the world
+    /// stays worth about as much against a loop as it is at 0.9 in a world
+    /// of that width: γ^D ≈ e^−1.5 ≈ 0.22 either way. At 0.9 in a 16 × 16
+    /// world (D = 30) a 30-step route is worth barely more than never
+    /// arriving (docs/notebook/2026-12-24-narrow-tables.md).
+    Diameter,
+}
+
+impl Gamma {
+    /// The paper's γ.
+    pub const PAPER: f64 = 0.9;
+    /// D·(1 − γ): how many moves across the world, in units of γ's horizon
+    /// 1/(1 − γ), a `"diameter"` γ allows.
+    pub const HORIZONS: f64 = 1.5;
+    /// The widest world, in moves across, that keeps the paper's γ under
+    /// `"diameter"`: 1 − 1.5/15 = 0.9.
+    pub const WIDEST_AT_PAPER: u32 = 15;
+
+    /// The number γ is in a world `diameter` moves across.
+    pub fn for_diameter(self, diameter: u32) -> f64 {
+        match self {
+            Gamma::Value(g) => g,
+            Gamma::Diameter if diameter <= Gamma::WIDEST_AT_PAPER => Gamma::PAPER,
+            Gamma::Diameter => 1.0 - Gamma::HORIZONS / f64::from(diameter),
+        }
+    }
+
+    /// The number γ is in `world` (a breadth-first search past its walls).
+    pub fn in_world(self, world: &WorldConfig) -> f64 {
+        match self {
+            Gamma::Value(g) => g,
+            Gamma::Diameter => self.for_diameter(world.diameter()),
+        }
+    }
+
+    /// The number of a resolved γ ([`LearnerConfig::for_world`]), as every
+    /// learner holds it; `"diameter"`, which a built learner never holds,
+    /// reads as the paper's.
+    pub fn number(self) -> f64 {
+        match self {
+            Gamma::Value(g) => g,
+            Gamma::Diameter => Gamma::PAPER,
+        }
+    }
+}
+
+impl Serialize for Gamma {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Gamma::Value(g) => s.serialize_f64(*g),
+            Gamma::Diameter => s.serialize_str("diameter"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Gamma {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = Gamma;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number in [0, 1) or \"diameter\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Gamma, E> {
+                match v {
+                    "diameter" => Ok(Gamma::Diameter),
+                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
+                }
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Gamma, E> {
+                Ok(Gamma::Value(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Gamma, E> {
+                Ok(Gamma::Value(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Gamma, E> {
+                Ok(Gamma::Value(v as f64))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// Where the Q values start (docs/DESIGN.md §8). Written in JSON as
@@ -438,9 +535,10 @@ impl InitialQ {
                     .iter()
                     .flat_map(|ph| ph.rules.rules.iter().map(|r| r.reward).chain([ph.rules.default_reward]))
                     .fold(0.0_f64, f64::min);
-                let d = config.world.diameter() as i32;
+                let d = config.world.diameter();
+                let gamma = p.gamma.for_diameter(d);
                 // The discounted sum of D steps each costing C + R_FEAT − min r_EXT.
-                -(p.cost + p.r_feat - min_ext) * (1.0 - p.gamma.powi(d)) / (1.0 - p.gamma)
+                -(p.cost + p.r_feat - min_ext) * (1.0 - gamma.powi(d as i32)) / (1.0 - gamma)
             }
         }
     }
@@ -523,7 +621,7 @@ impl Default for LearnerConfig {
             kind: LearnerKind::Nested,
             eta_q: 0.2,
             eta_b: 0.01,
-            gamma: 0.9,
+            gamma: Gamma::Value(Gamma::PAPER),
             cost: 1.0,
             r_feat: 1.0,
             kappa: 0.1,
@@ -562,6 +660,7 @@ impl LearnerConfig {
     /// completion only the skills it ends.
     pub fn recommended() -> LearnerConfig {
         LearnerConfig {
+            gamma: Gamma::Diameter,
             initial_q: InitialQ::Diameter,
             initial_q_position_moves: Some(InitialQ::Zero),
             crystallise: Some(Crystallise::default()),
@@ -582,6 +681,13 @@ impl LearnerConfig {
         }
     }
 
+    /// The parameters a learner for `world` is built with: these, with γ
+    /// resolved to its number there ([`Gamma::in_world`]). A learner holds
+    /// them, so a snapshot holds the number it ran with.
+    pub fn for_world(&self, world: &WorldConfig) -> LearnerConfig {
+        LearnerConfig { gamma: Gamma::Value(self.gamma.in_world(world)), ..self.clone() }
+    }
+
     /// Which named setting this learner's fields are, if any.
     pub fn setting(&self) -> Option<Setting> {
         Setting::ALL.into_iter().find(|s| s.apply(self) == *self)
@@ -590,8 +696,13 @@ impl LearnerConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         check_range("learner.eta_q", self.eta_q, 0.0, 1.0)?;
         check_range("learner.eta_b", self.eta_b, 0.0, 1.0)?;
-        if !(self.gamma.is_finite() && self.gamma >= 0.0 && self.gamma < 1.0) {
-            return Err(ConfigError::new("learner.gamma", format!("must be a number in [0, 1), got {}", self.gamma)));
+        if let Gamma::Value(g) = self.gamma
+            && !(g.is_finite() && (0.0..1.0).contains(&g))
+        {
+            return Err(ConfigError::new(
+                "learner.gamma",
+                format!("must be a number in [0, 1) or \"diameter\", got {g}"),
+            ));
         }
         check_range("learner.cost", self.cost, 0.0, MAX_REWARD)?;
         check_range("learner.r_feat", self.r_feat, 0.0, MAX_REWARD)?;

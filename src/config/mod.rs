@@ -16,7 +16,7 @@ use crate::world::WorldConfig;
 /// The configuration format this build writes. It reads versions 1 and 2:
 /// version 1 is the paper-literal learner without walls, exactly as it ran
 /// when the format was first written; version 2 adds `world.walls` and the
-/// learner fields beyond the paper (`initial_q`, `initial_q_position_moves`,
+/// learner fields beyond the paper (`gamma` `"diameter"`, `initial_q`, `initial_q_position_moves`,
 /// `crystallise`, `share`, `share_across_completion`, `stratify`,
 /// `eta_q_crystallised`, `bottom_up_weight_crystallised`), and a version-2
 /// document that leaves a learner field out gets
@@ -236,6 +236,7 @@ impl Config {
     pub fn version_2_field(&self) -> Option<&'static str> {
         let l = &self.learner;
         [
+            ("learner.gamma", l.gamma == Gamma::Diameter),
             ("learner.initial_q", l.initial_q != InitialQ::Zero),
             ("learner.crystallise", l.crystallise.is_some()),
             ("world.walls", !self.world.walls.is_empty()),

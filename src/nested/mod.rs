@@ -229,16 +229,18 @@ impl<V: Value> From<StoredNested<V>> for Nested<V> {
 impl<V: Value> Nested<V> {
     /// A learner that knows nothing yet: every Q^f(x, u) at `start.q` but a
     /// position skill's primitive choices, at `start.position_moves`; every
-    /// B^u(x) 0.
+    /// B^u(x) 0. `params.gamma` should be a number: without the world, a
+    /// `"diameter"` γ reads as the paper's ([`Nested::for_world`] resolves it).
     pub fn new(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested<V> {
         Nested::with_rows(layout, params, start, seed, Rows::every(layout))
     }
 
-    /// [`Nested::new`] with the rows a learner for `world` keeps
-    /// ([`Rows::for_world`]).
+    /// The learner for `world`: [`Nested::new`] with the rows it keeps
+    /// ([`Rows::for_world`]) and γ resolved there ([`LearnerConfig::for_world`]).
     pub fn for_world(world: &World, params: &LearnerConfig, start: StartValues, seed: u64) -> Nested<V> {
         let layout = world.layout();
-        Nested::with_rows(layout, params, start, seed, Rows::for_world(world.config(), layout))
+        let params = params.for_world(world.config());
+        Nested::with_rows(layout, &params, start, seed, Rows::for_world(world.config(), layout))
     }
 
     fn with_rows(layout: Layout, params: &LearnerConfig, start: StartValues, seed: u64, rows: Rows) -> Nested<V> {

@@ -99,7 +99,7 @@ impl Model {
         let mut p = 1.0;
         for _ in 0..=params.max_skill_steps {
             g.push(p);
-            p *= params.gamma;
+            p *= params.gamma.number();
         }
         self.gamma_pow = g;
         self.bottom_up_weight = (0..self.choices)

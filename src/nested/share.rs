@@ -125,7 +125,7 @@ fn learn_alone<V: Value>(m: &Model, t: &mut Tables<V>, learners: Mask, ret: &Ret
     // Eq. 11's reward term and γ^K, as learn_q takes them.
     let (g, r_reached, r_missed) = match m.policy.discount {
         Discount::Smdp => (m.gamma_pow[k], reached.1, missed.1),
-        Discount::PerDecision => (p.gamma, reached.0, missed.0),
+        Discount::PerDecision => (p.gamma.number(), reached.0, missed.0),
     };
     let (x, u, holding) = (ret.invoked, ret.choice, m.holding[tr.arrival as usize]);
     let (first, stride) = (m.q_index(PRIMITIVES, x) + u, m.skill_stride());

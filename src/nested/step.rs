@@ -320,7 +320,7 @@ pub(super) fn learn_q<V: Value>(
     let p = &m.params;
     let (r, g) = match m.policy.discount {
         Discount::Smdp => (disc, m.gamma_pow[k]),
-        Discount::PerDecision => (total, p.gamma),
+        Discount::PerDecision => (total, p.gamma.number()),
     };
     // A crystallising skill settles its values (docs/DESIGN.md §8):
     // η_Q·(c + (1 − c)·scale), c = eta_q_crystallised.

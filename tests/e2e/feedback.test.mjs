@@ -30,13 +30,13 @@ async function enter(page, sel, v) {
 
 test('an error from an edit far down the page is in view, and the next good edit clears it', async () => {
   const { page, errors } = await open(env.browser, env.base);
-  await page.locator('#learner-gamma').scrollIntoViewIfNeeded();
-  await enter(page, '#learner-gamma', '5');
+  await page.locator('#learner-gamma-value').scrollIntoViewIfNeeded();
+  await enter(page, '#learner-gamma-value', '5');
   const m = await shownMessage(page);
   assert.ok(m, 'an error is shown');
-  assert.match(m.text, /learner\.gamma: must be a number in \[0, 1\), got 5/);
+  assert.match(m.text, /learner\.gamma: must be a number in \[0, 1\) or "diameter", got 5/);
   assert.ok(m.inView, 'the message is in the window where the field is, not scrolled away at the top');
-  assert.equal(await value(page, '#learner-gamma'), '0.9', 'the field shows the value in force again');
+  assert.equal(await value(page, '#learner-gamma-value'), '0.9', 'the field shows the value in force again');
   await enter(page, '#learner-kappa', '0.05');
   assert.equal(await shownMessage(page), null, 'a later edit that succeeds clears the error');
   assert.deepEqual(errors, []);
@@ -168,7 +168,7 @@ test('"compare with flat" travels in the link beside the experiment, outside the
 
 test('on a touch screen a field tapped shows its title, its range with it, until it loses the focus', async () => {
   const { page, errors } = await open(env.browser, env.base, { device: PHONE });
-  const gamma = page.locator('#learner-gamma');
+  const gamma = page.locator('#learner-gamma-value');
   await gamma.scrollIntoViewIfNeeded();
   await gamma.tap();
   await page.waitForFunction(() => !document.querySelector('#tap-tip').hidden);

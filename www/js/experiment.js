@@ -227,6 +227,8 @@ export class Experiment extends EventTarget {
   freeCells() { return [...this.handle.freeCells()]; }
   /** The named learner setting running ('paper-literal', 'recommended'), or undefined when the fields match neither. */
   setting() { return this.handle.setting(); }
+  /** γ in this world: learner.gamma, or what "diameter" makes of it here. */
+  gamma() { return this.handle.gamma(); }
   /** The value learner.initial_q starts every Q at in this world (the tables take it at the next reset). */
   initialQ() { return this.handle.initialQ(); }
   /** The value learner.initial_q_position_moves starts the position skills' moves at (initialQ() when null). */

@@ -19,6 +19,8 @@ const SETTING_LABEL = { 'paper-literal': "the paper's algorithm", recommended: '
 /** share_across_completion's values as the select holds them, and back. */
 const ACROSS = [['true', 'with every skill'], ['terminal', 'with the skills it ends'], ['false', 'with none']];
 const acrossValue = (v) => (v === 'true' ? true : v === 'false' ? false : v);
+/** gamma: "diameter" or a number. */
+const GAMMA = [['diameter', 'by the world\'s width'], ['number', 'a number']];
 const INITIAL = [['zero', 'zero (the paper\'s)'], ['diameter', 'diameter (−cost of crossing the world)'], ['number', 'a number']];
 /** initial_q_position_moves: null ("same") or a start value like initial_q's. */
 const MOVES = [['same', 'as initial Q'], ...INITIAL];
@@ -40,7 +42,6 @@ const SHARE = [
 const NUMBERS = [
   ['eta_q', 'η_Q', 'Learning rate of the Q tables (Eq. 12). Paper: 0.2. Range [0, 1].', 'any'],
   ['eta_b', 'η_B', 'Learning rate of the bottom-up responses B (Eq. 15). Paper: 0.01. Range [0, 1].', 'any'],
-  ['gamma', 'γ', 'Discount factor (Eq. 11). Paper: 0.9. Range [0, 1).', 'any'],
   ['cost', 'C', 'Cost of a primitive step, r_LOW = −C (Eq. 10). Paper: 1.', 'any'],
   ['r_feat', 'R_FEAT', 'Penalty while a skill\'s feature does not hold (Eq. 7): r_FEAT = 0 when it holds, else −R_FEAT. Paper: 1.', 'any'],
   ['kappa', 'κ', 'Weight of the recency exploration bonus E = κ·√(steps since last tried in this state). Default 0.1.', 'any'],
@@ -73,6 +74,8 @@ export class LearnerPanel {
     this.setting.querySelector('option[value="custom"]').disabled = true;
     this.settingNow = el('output', { id: 'learner-setting-now', for: 'learner-setting' });
     this.scaleHint = el('p', { class: 'hint warn', id: 'learner-scale-hint', hidden: true });
+    this.gamma = this.startInput('gamma', GAMMA, 'The discount factor γ (Eq. 11): a number (the paper\'s 0.9), or "diameter" (the recommended learner\'s): 0.9 in a world at most 15 moves across, 1 − 1.5/D in a world D moves across beyond, so a route across a large world is still worth more than a loop.', () => this.exp.gamma(), { exact: true, valueTitle: 'Discount factor (Eq. 11). Paper: 0.9. Range [0, 1).' });
+    this.gammaNow = el('output', { id: 'learner-gamma-now', for: 'learner-gamma', title: 'γ in this world' });
     this.initial = this.startInput('initial_q', INITIAL, 'Where every Q^f(x, u) starts: 0 (the paper\'s; optimistic, so every untried choice is tried in every state), "diameter" (minus the discounted cost of crossing the world once by its longest shortest path, from C, R_FEAT and the rules), or a number.', () => this.exp.initialQ());
     this.moves = this.startInput('initial_q_position_moves', MOVES, 'Where a position skill\'s primitive moves start (initial_q_position_moves): "as initial Q" (null; the paper\'s), or a start value of their own (recommended: 0). At 0 they are optimistic: each move is tried in each state until its value falls below the best known, and the position skills share what one step teaches. Measured: more runs near the optimum at 200 k steps, the first near-optimal policy on the largest grids some 100 k steps later.', () => this.exp.initialQPositionMoves());
     this.initialStart = el('output', { id: 'learner-initial_q-start', title: 'The value the setting resolves to in this world, with these costs and rules.' });
@@ -109,6 +112,9 @@ export class LearnerPanel {
     this.flat = el('input', { id: 'compare-flat', type: 'checkbox', title: 'Run a flat Q-learner beside the nested one, from step 0, on an identical world stream; both reward curves share one plot.' });
     this.mask = el('input', { id: 'mask-stack', type: 'checkbox', title: 'Skills already on the call stack cannot be chosen (default, measured). Off: self-invocation allowed, as the paper permits.' });
     const grid = el('div', { class: 'learner-grid' });
+    const gammaTitle = this.gamma.kind.title;
+    grid.append(el('label', { for: 'learner-gamma', title: gammaTitle, text: 'γ' }),
+      el('span', { class: 'gamma' }, this.gamma.kind, this.gamma.value, this.gammaNow));
     for (const [key, label, title, step] of NUMBERS) {
       const input = this.numberInput(key, title, step);
       this.inputs[key] = input;
@@ -160,17 +166,19 @@ export class LearnerPanel {
   }
 
   /**
-   * A start value's select and number input, edited live: `learner[key]` is
-   * "zero", "diameter", a number or (when `options` has "same") null.
-   * `inForce()` is the value it resolves to here, where a new number starts.
+   * A select of words or a number, and the number's input, edited live:
+   * `learner[key]` is one of the words ("zero", "diameter"), a number or (when
+   * `options` has "same") null. `inForce()` is the value it resolves to
+   * here, where a new number starts (to two decimals unless `exact`).
    */
-  startInput(key, options, title, inForce) {
+  startInput(key, options, title, inForce, { exact = false, valueTitle = 'The starting value (|value| at most 1e6).' } = {}) {
     const kind = select(options, options[0][0], { id: `learner-${key}`, title });
-    const value = el('input', { id: `learner-${key}-value`, type: 'number', step: 'any', class: 'short', 'aria-label': `${key} value`, title: 'The starting value (|value| at most 1e6).' });
+    const value = el('input', { id: `learner-${key}-value`, type: 'number', step: 'any', class: 'short', 'aria-label': `${key} value`, title: valueTitle });
     const words = options.map(([k]) => (k === 'same' ? 'null' : k === 'number' ? 'a number' : `"${k}"`));
     kind.addEventListener('change', () => this.edit((l) => {
       const k = kind.value;
-      l[key] = k === 'number' ? Math.round(inForce() * 100) / 100 : k === 'same' ? null : k;
+      const number = exact ? inForce() : Math.round(inForce() * 100) / 100;
+      l[key] = k === 'number' ? number : k === 'same' ? null : k;
     }));
     value.addEventListener('change', () => this.edit((l) => {
       l[key] = numberField(value, `learner.${key}`, `${words.slice(0, -1).join(', ')} or ${words.at(-1)}`);
@@ -221,6 +229,8 @@ export class LearnerPanel {
     const what = name === 'custom' ? 'initial Q, crystallisation and shared experience match no named setting' : this.settings.find((s) => s.name === name)?.about ?? '';
     this.settingNow.value = `Running: ${name}. ${what} (configuration version ${config.version}).`;
     this.initial.show(l.initial_q ?? 'zero');
+    this.gamma.show(l.gamma);
+    this.gammaNow.value = l.gamma === 'diameter' ? `= ${fmt(exp.gamma(), 3)} here` : '';
     const moves = l.initial_q_position_moves ?? null;
     this.moves.show(moves ?? 'same');
     const flat = l.kind !== 'nested';
