@@ -5,8 +5,9 @@
 // settling of η_Q and of w_B included) edits the learner live, the share link
 // following; a version-1 link switched to recommended becomes version 2,
 // without an error; a grid larger than the paper's warns under paper-literal;
-// and the crystallised skills the engine reports after training rooms are the
-// ones the panel lists (and the structure graph marks).
+// γ "by the world's width" shows the value it takes; and the crystallised
+// skills the engine reports after training rooms are the ones the panel lists
+// (and the structure graph marks).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, runSteps, steps, text, shot, versionOneLinkFor, ARTIFACTS, linked, closePage } from './helpers.mjs';
@@ -75,6 +76,8 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.equal(await running(page), 'recommended');
   assert.ok((await text(page, '#learner-setting-now')).startsWith(`Running: recommended. ${recommended.about} (configuration version 2)`), 'the engine\'s line on it');
   assert.equal(await page.locator('#learner-initial_q').inputValue(), 'diameter');
+  assert.equal(l.gamma, 'diameter');
+  assert.equal(await text(page, '#learner-gamma-now'), '= 0.900 here', 'the paper\'s world is 6 moves across');
   assert.equal(await page.locator('#learner-initial_q_position_moves').inputValue(), 'zero');
   assert.equal(l.initial_q_position_moves, 'zero');
   assert.equal(await page.locator('#learner-crystallise').isChecked(), true);
@@ -207,6 +210,30 @@ test('on a grid larger than the paper\'s, paper-literal says it needs many milli
   assert.match(await text(page, '#learner-scale-hint'), /^This 8 × 8 grid is larger than the paper's world \(64 cells against \d+\): here the paper-literal learner needs many millions of steps/);
   await page.selectOption('#learner-setting', 'recommended');
   await page.waitForFunction(() => document.querySelector('#learner-scale-hint').hidden);
+  assert.deepEqual(errors, []);
+  await closePage(page);
+});
+
+test('γ "by the world\'s width" shows its value in this world; a number chosen starts there; paper-literal sets 0.9', async () => {
+  const { page, errors } = await open(env.browser, env.base);
+  await loadPreset(page, 'four-rooms');
+  assert.equal(await running(page), 'recommended');
+  assert.equal(await page.locator('#learner-gamma').inputValue(), 'diameter');
+  assert.equal(await page.locator('#learner-gamma-value').isVisible(), false);
+  // four-rooms is 20 moves across: 1 − 1.5/20.
+  assert.equal(await page.evaluate(() => window.playground.experiment.gamma()), 0.925);
+  assert.equal(await text(page, '#learner-gamma-now'), '= 0.925 here');
+  await page.selectOption('#learner-gamma', 'number');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.gamma === 0.925);
+  assert.equal((await linked(page)).learner.gamma, 0.925, 'the link follows');
+  assert.equal(await page.locator('#learner-gamma-value').inputValue(), '0.925');
+  assert.equal(await text(page, '#learner-gamma-now'), '');
+  assert.equal(await running(page), 'custom', 'a number is not the recommended setting');
+  await page.selectOption('#learner-setting', 'paper-literal');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.gamma === 0.9);
+  await page.selectOption('#learner-setting', 'recommended');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.gamma === 'diameter');
+  assert.equal(await text(page, '#learner-gamma-now'), '= 0.925 here');
   assert.deepEqual(errors, []);
   await closePage(page);
 });
