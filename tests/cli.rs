@@ -280,7 +280,7 @@ fn link_refuses_a_base_that_is_not_a_page_address() {
 fn reproduce_beyond_measures_every_world_under_every_setting_and_claim_7() {
     let out = scratch("beyond");
     let o = nestedq(
-        &["reproduce", "--beyond", "--seeds", "2", "--steps-scale", "0.02", "--out", out.to_str().unwrap()],
+        &["reproduce", "--beyond", "--seeds", "2", "--steps-scale", "0.01", "--out", out.to_str().unwrap()],
         Some("2"),
     );
     assert!(o.status.success(), "reproduce --beyond failed: {}", String::from_utf8_lossy(&o.stderr));
@@ -293,22 +293,24 @@ fn reproduce_beyond_measures_every_world_under_every_setting_and_claim_7() {
     for r in rows {
         assert_eq!(r["seeds"], 2);
         let steps: Vec<f64> = r["steps"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
-        assert!(steps[0] <= steps[1] && steps[1] <= steps[2] && steps[2] <= 600_000.0, "{r}");
+        assert!(steps[0] <= steps[1] && steps[1] <= steps[2] && steps[2] <= 300_000.0, "{r}");
     }
     assert_eq!(json["seeds"].as_array().unwrap().len(), worlds * settings * 2, "every (world, setting, seed)");
     for o in json["seeds"].as_array().unwrap() {
-        let large = o["world"] == "FourRooms" || o["world"] == "Rooms12x12";
-        let want = if large && o["setting"] == "paper-literal" { 100_000 } else { 600_000 };
+        let large = ["FourRooms", "Rooms12x12", "Rooms16x16"].iter().any(|w| o["world"] == *w);
+        let want = if large && o["setting"] == "paper-literal" { 50_000 } else { 300_000 };
         assert_eq!(o["budget"], want, "{o}");
     }
-    assert_eq!(json["schedule"]["budget"], 600_000, "30 M scaled by 0.02");
+    assert_eq!(json["schedule"]["budget"], 300_000, "30 M scaled by 0.01");
     let claim_7 = json["claim_7"].as_array().unwrap();
     assert_eq!(claim_7.len(), settings);
     assert!(claim_7.iter().all(|c| c["seeds"] == 2));
     let md = std::fs::read_to_string(out.join("beyond.md")).unwrap();
     assert!(md.contains("| 8×8 | paper-literal |") && md.contains("| rooms (8×8, walls) | recommended |"));
     assert!(
-        md.contains("| four-rooms (11×11) | recommended |") && md.contains("| four rooms, 12×12 | paper-literal |")
+        md.contains("| four-rooms (11×11) | recommended |")
+            && md.contains("| four rooms, 12×12 | paper-literal |")
+            && md.contains("| four rooms, 16×16 | recommended |")
     );
     assert!(md.contains("## Claim 7"));
     assert!(md.contains("reproduce --beyond --seeds 2"), "the command is recorded");

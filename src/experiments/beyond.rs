@@ -45,7 +45,7 @@ impl Schedule {
 
 /// The worlds measured: the paper's, one corner layout of each larger grid
 /// from `examples/worlds/` (start and panels in opposite corners), `rooms`,
-/// `four-rooms` and the 12 × 12 four-room world of `examples/worlds/`.
+/// `four-rooms` and the 12 × 12 and 16 × 16 four-room worlds of `examples/worlds/`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum World {
     Paper,
@@ -55,6 +55,7 @@ pub enum World {
     Rooms,
     FourRooms,
     Rooms12x12,
+    Rooms16x16,
 }
 
 /// The paper-literal learner's budget in the worlds above 64 cells, as a
@@ -63,7 +64,7 @@ pub enum World {
 pub const LARGE_PAPER_LITERAL_BUDGET: f64 = 1.0 / 6.0;
 
 impl World {
-    pub const ALL: [World; 7] = [
+    pub const ALL: [World; 8] = [
         World::Paper,
         World::Grid6x4,
         World::Grid8x5,
@@ -71,11 +72,12 @@ impl World {
         World::Rooms,
         World::FourRooms,
         World::Rooms12x12,
+        World::Rooms16x16,
     ];
 
     /// Whether it has more than 64 cells.
     pub fn large(self) -> bool {
-        matches!(self, World::FourRooms | World::Rooms12x12)
+        matches!(self, World::FourRooms | World::Rooms12x12 | World::Rooms16x16)
     }
 
     /// The steps a seed may train under `setting` before it counts as
@@ -99,6 +101,7 @@ impl World {
             World::Rooms => "rooms (8×8, walls)",
             World::FourRooms => "four-rooms (11×11)",
             World::Rooms12x12 => "four rooms, 12×12",
+            World::Rooms16x16 => "four rooms, 16×16",
         }
     }
 
@@ -112,6 +115,7 @@ impl World {
             World::Rooms => "preset rooms",
             World::FourRooms => "preset four-rooms",
             World::Rooms12x12 => "examples/worlds/12x12-rooms.json",
+            World::Rooms16x16 => "examples/worlds/16x16-rooms.json",
         }
     }
 
@@ -122,6 +126,7 @@ impl World {
             World::Grid8x5 => Some(include_str!("../../examples/worlds/8x5-opposite-free.json")),
             World::Grid8x8 => Some(include_str!("../../examples/worlds/8x8-opposite-free.json")),
             World::Rooms12x12 => Some(include_str!("../../examples/worlds/12x12-rooms.json")),
+            World::Rooms16x16 => Some(include_str!("../../examples/worlds/16x16-rooms.json")),
             World::Paper | World::Rooms | World::FourRooms => None,
         };
         let preset = match self {

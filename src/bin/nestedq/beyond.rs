@@ -74,6 +74,7 @@ pub fn run(a: Args) -> Result<(), String> {
     // The longest first (paper-literal on the big worlds), so the threads end together.
     let mut jobs = Vec::new();
     for world in [
+        World::Rooms16x16,
         World::Rooms12x12,
         World::Grid8x8,
         World::Rooms,
