@@ -14,6 +14,8 @@
 //! - the experiments over many seeds and the claims of docs/DESIGN.md §4 checked on
 //!   them, one table of claims: [`experiments`] ([`experiments::claims`]);
 //!   sweeps: [`sweep`]
+//! - interval estimates over runs as rliable defines them (IQM, median, stratified
+//!   bootstrap, probability of improvement, performance profiles): [`intervals`]
 //!
 //! ```
 //! use nestedq::{presets, Simulation};
@@ -32,6 +34,7 @@ pub mod explore;
 pub mod flat;
 pub mod history;
 pub mod inspect;
+pub mod intervals;
 pub mod link;
 pub mod mask;
 pub mod nested;

@@ -18,6 +18,7 @@ mod cli;
 mod config;
 mod crystallise;
 mod experiments;
+mod intervals;
 mod large;
 mod nested;
 mod properties;
