@@ -1,7 +1,7 @@
 //! Parameter sweeps: the cross product of settings × seeds as numbered runs,
 //! sharding them for a batch scheduler's array job (every N-th run), the one
 //! JSON line each run leaves ([`line()`]), and merging the shards' lines back
-//! into one summary. `nestedq sweep` and `nestedq merge` do the threads and
+//! into one summary, with interval estimates ([`crate::intervals`]). `nestedq sweep` and `nestedq merge` do the threads and
 //! files; [`SeedRun`] runs one line step by step, with bounded curves, for the
 //! page's Seeds panel (one Web Worker per seed), and writes the same line.
 
@@ -15,6 +15,7 @@ use crate::choices::Choice;
 use crate::config::{Config, MAX_SEED};
 use crate::error::ConfigError;
 use crate::experiments::aggregate::Spread;
+use crate::intervals::{Bootstrap, Estimates};
 use crate::shapes::{self, TraceShape};
 use crate::sim::Simulation;
 use crate::stats::Stats;
@@ -215,23 +216,33 @@ pub struct Group {
     pub settings: Value,
     pub runs: usize,
     pub greedy_reward_per_step: Option<Spread>,
+    /// Its IQM and median with their 95 % intervals.
+    pub greedy_reward_per_step_intervals: Option<Estimates>,
     pub reward_per_step: Option<Spread>,
+    pub reward_per_step_intervals: Option<Estimates>,
     pub optimum_reward_per_step: Option<f64>,
 }
 
 /// Shards combined: the lines sorted by run index, the groups (in order of
-/// first run), and which run indices are missing from `0..of`.
+/// first run), which run indices are missing from `0..of`, and how the
+/// intervals were resampled.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Merged {
     pub lines: Vec<Value>,
     pub groups: Vec<Group>,
     pub missing: Vec<usize>,
+    pub bootstrap: Bootstrap,
 }
 
 /// Combines sweep lines (each a `run --json` object with `index`, `of` and
 /// `settings`). A run index seen twice is an error, unless both lines are
-/// identical (the same shard given twice).
-pub fn merge(lines: Vec<Value>) -> Result<Merged, ConfigError> {
+/// identical (the same shard given twice). Every figure of every group gets
+/// its IQM and median with 95 % intervals ([`Estimates::of`]), resampled
+/// from the group's runs in run-index order with `bootstrap`'s count and
+/// seed (the same seed for each), so a group's intervals depend only on its
+/// own runs: not on the order of the files nor on the other groups. The runs
+/// of a group share their settings, hence their world: one task, no strata.
+pub fn merge(lines: Vec<Value>, bootstrap: Bootstrap) -> Result<Merged, ConfigError> {
     let mut by_index: BTreeMap<u64, Value> = BTreeMap::new();
     let mut of = 0;
     for (k, line) in lines.into_iter().enumerate() {
@@ -266,24 +277,36 @@ pub fn merge(lines: Vec<Value>) -> Result<Merged, ConfigError> {
         .iter()
         .map(|k| {
             let ls = &groups[k];
+            let (greedy, reward) = (num(ls, "greedy_reward_per_step"), num(ls, "reward_per_step"));
             Group {
                 settings: ls[0].get("settings").cloned().unwrap_or(Value::Null),
                 runs: ls.len(),
-                greedy_reward_per_step: Spread::of(&num(ls, "greedy_reward_per_step")),
-                reward_per_step: Spread::of(&num(ls, "reward_per_step")),
+                greedy_reward_per_step: Spread::of(&greedy),
+                greedy_reward_per_step_intervals: Estimates::of(&greedy, bootstrap),
+                reward_per_step: Spread::of(&reward),
+                reward_per_step_intervals: Estimates::of(&reward, bootstrap),
                 optimum_reward_per_step: ls
                     .iter()
                     .find_map(|l| l.get("optimum_reward_per_step").and_then(Value::as_f64)),
             }
         })
         .collect();
-    Ok(Merged { lines, groups, missing })
+    Ok(Merged { lines, groups, missing, bootstrap })
 }
 
-/// The merged groups as a Markdown table.
+/// `IQM p [low, high]; median p [low, high]` with 3 decimals, or "–".
+fn estimates_text(e: Option<Estimates>) -> String {
+    e.map_or("–".into(), |e| format!("IQM {}; median {}", e.iqm.text(3), e.median.text(3)))
+}
+
+/// The merged groups as a Markdown table: every figure's mean ± sd, and its
+/// IQM and median with 95 % intervals, then a line stating how the
+/// intervals were resampled.
 pub fn summary_table(m: &Merged) -> String {
     let mut s = String::from(
-        "| settings | runs | greedy reward/step (mean ± sd, min…max) | reward/step, last 10% (mean ± sd) | optimum |\n|---|---|---|---|---|\n",
+        "| settings | runs | greedy reward/step (mean ± sd, min…max) | greedy reward/step: IQM, median [95% CI] \
+         | reward/step, last 10% (mean ± sd) | reward/step, last 10%: IQM, median [95% CI] | optimum |\n\
+         |---|---|---|---|---|---|---|\n",
     );
     for g in &m.groups {
         let settings = match &g.settings {
@@ -295,8 +318,23 @@ pub fn summary_table(m: &Merged) -> String {
         let greedy =
             g.greedy_reward_per_step.map_or("–".into(), |s| format!("{} ({:.3}…{:.3})", s.text(3), s.min, s.max));
         let reward = g.reward_per_step.map_or("–".into(), |s| s.text(3));
+        let (greedy_ci, reward_ci) =
+            (estimates_text(g.greedy_reward_per_step_intervals), estimates_text(g.reward_per_step_intervals));
         let opt = g.optimum_reward_per_step.map_or("–".into(), |o| format!("{o:.3}"));
-        s.push_str(&format!("| {settings} | {} | {greedy} | {reward} | {opt} |\n", g.runs));
+        s.push_str(&format!("| {settings} | {} | {greedy} | {greedy_ci} | {reward} | {reward_ci} | {opt} |\n", g.runs));
+    }
+    if !m.groups.is_empty() {
+        let b = m.bootstrap;
+        s.push_str(&format!(
+            "\nIQM: the mean of the middle 50% of a group's runs (⌊n/4⌋ dropped at each end). \
+             95% intervals: percentile bootstrap over each group's runs, {} resamples, seed {}.",
+            b.resamples, b.seed
+        ));
+        let one = |s: Option<Spread>| s.is_some_and(|s| s.n == 1);
+        if m.groups.iter().any(|g| one(g.greedy_reward_per_step) || one(g.reward_per_step)) {
+            s.push_str(" A figure of one run has that run as its interval.");
+        }
+        s.push('\n');
     }
     if !m.missing.is_empty() {
         let shown: Vec<String> = m.missing.iter().take(20).map(|i| i.to_string()).collect();
@@ -631,21 +669,35 @@ mod tests {
     fn merge_sorts_shards_groups_by_settings_and_names_missing_runs() {
         let shard1 = [line(1, 0.1, -0.3), line(3, 0.2, -0.5)];
         let shard0 = [line(0, 0.1, -0.2), line(2, 0.2, -0.4)];
-        let m = merge(shard1.iter().chain(&shard0).cloned().collect()).unwrap();
+        let b = Bootstrap::default();
+        let m = merge(shard1.iter().chain(&shard0).cloned().collect(), b).unwrap();
         assert_eq!(m.lines.iter().map(|l| l["index"].as_u64().unwrap()).collect::<Vec<_>>(), [0, 1, 2, 3]);
         assert_eq!(m.groups.len(), 2);
         assert_eq!(m.groups[0].runs, 2);
         assert!((m.groups[0].greedy_reward_per_step.unwrap().mean + 0.25).abs() < 1e-12);
         assert!((m.groups[1].greedy_reward_per_step.unwrap().mean + 0.45).abs() < 1e-12);
         assert!(m.missing.is_empty());
-        assert!(summary_table(&m).contains("learner.eta_q=0.1 | 2 | -0.250"));
+        let table = summary_table(&m);
+        assert!(table.contains("learner.eta_q=0.1 | 2 | -0.250"), "{table}");
+        // Two runs, −0.2 and −0.3: the four ordered resamples give IQM (the
+        // mean, for two) and median −0.2, −0.25, −0.25, −0.3, so the 95%
+        // interval runs from the 2.5th to the 97.5th percentile: −0.3 to −0.2.
+        assert!(table.contains("| IQM -0.250 [-0.300, -0.200]; median -0.250 [-0.300, -0.200] |"), "{table}");
+        assert!(table.contains("10000 resamples, seed 0."), "{table}");
+        assert!(!table.contains("one run"), "{table}");
+        // The files' order changes nothing.
+        let again = merge(shard0.iter().chain(&shard1).cloned().collect(), b).unwrap();
+        assert_eq!(summary_table(&again), table);
 
-        let partial = merge(shard0.to_vec()).unwrap();
+        let partial = merge(shard0.to_vec(), b).unwrap();
         assert_eq!(partial.missing, [1, 3]);
-        assert!(summary_table(&partial).contains("2 run(s) missing: 1, 3"));
+        let table = summary_table(&partial);
+        assert!(table.contains("2 run(s) missing: 1, 3"), "{table}");
+        assert!(table.contains("| IQM -0.200 [-0.200, -0.200]; median -0.200 [-0.200, -0.200] |"), "{table}");
+        assert!(table.contains("A figure of one run has that run as its interval."), "{table}");
         // The same shard twice is harmless; a clash is not.
-        assert_eq!(merge([shard0.clone(), shard0.clone()].concat()).unwrap().lines.len(), 2);
-        assert!(merge(vec![line(0, 0.1, -0.2), line(0, 0.1, -0.9)]).is_err());
+        assert_eq!(merge([shard0.clone(), shard0.clone()].concat(), b).unwrap().lines.len(), 2);
+        assert!(merge(vec![line(0, 0.1, -0.2), line(0, 0.1, -0.9)], b).is_err());
     }
 
     fn short(name: &str, steps: u64) -> Config {

@@ -135,6 +135,17 @@ fn sweep_shards_merge_back_into_the_whole_sweep() {
     assert!(table.contains("learner.eta_q=0.1 learner.kappa=0.05 | 3 |"), "{table}");
     assert!(table.contains("learner.eta_q=0.2 learner.kappa=0.05 | 3 |"), "{table}");
     assert!(!table.contains("missing"), "{table}");
+    // Every group states both figures' IQM and median with intervals, and the
+    // table how they were resampled; the same files give the same intervals,
+    // in any order; the count and seed given are the ones stated.
+    let rows: Vec<&str> = table.lines().filter(|l| l.starts_with("| learner.")).collect();
+    assert_eq!(rows.len(), 2, "{table}");
+    assert!(rows.iter().all(|r| r.matches("IQM ").count() == 2 && r.matches("; median ").count() == 2), "{table}");
+    assert!(table.contains("10000 resamples, seed 0."), "{table}");
+    assert_eq!(ok(&["merge", &p("runs-1.jsonl"), &p("runs-0.jsonl")]), table, "the same files twice");
+    assert_eq!(ok(&["merge", &p("runs-0.jsonl"), &p("runs-1.jsonl")]), table, "the files in another order");
+    let seeded = ok(&["merge", &p("all.jsonl"), "--resamples", "500", "--bootstrap-seed", "9"]);
+    assert!(seeded.contains("500 resamples, seed 9."), "{seeded}");
     let mut all: Vec<String> =
         std::fs::read_to_string(d.join("all.jsonl")).unwrap().lines().map(String::from).collect();
     let merged: Vec<String> =
@@ -184,7 +195,7 @@ fn run_link_runs_the_experiment_the_link_describes() {
 
 #[test]
 fn bad_flags_are_refused_naming_the_flag_and_range() {
-    let cases: [(&[&str], &[&str]); 15] = [
+    let cases: [(&[&str], &[&str]); 17] = [
         (
             &["sweep", "--steps", "100", "--first-seed", "9007199254740990", "--seeds", "3"],
             &["--first-seed", "at most 9007199254740989", "2^53"],
@@ -195,6 +206,8 @@ fn bad_flags_are_refused_naming_the_flag_and_range() {
         (&["sweep", "--steps", "100", "--seeds", "0"], &["--seeds", "1..=100000"]),
         (&["reproduce", "--seeds", "0"], &["--seeds", "1..=10000"]),
         (&["reproduce", "--steps-scale", "0"], &["--steps-scale", "(0, 10]"]),
+        (&["merge", "--resamples", "0", "/nonexistent/runs.jsonl"], &["--resamples", "1..=1000000"]),
+        (&["merge", "--resamples", "1000001", "/nonexistent/runs.jsonl"], &["--resamples", "1..=1000000"]),
         (&["sweep", "--steps", "100", "--set", "learner.nope=1"], &["--set", "learner.nope", "no such setting"]),
         (&["sweep", "--steps", "100", "--set", "gamma=2"], &["--set", "learner.gamma", "[0, 1)"]),
         // Hostile files and values: bounded reads, fields named.

@@ -15,6 +15,7 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Parser, Subcommand, ValueEnum};
 use nestedq::config::{Config, LearnerKind, Setting};
 use nestedq::inspect;
+use nestedq::intervals;
 use nestedq::presets::{self, PRESETS};
 use nestedq::summary::{self, RunSummary};
 use nestedq::world::Light;
@@ -180,6 +181,13 @@ enum Command {
         /// Also write the merged lines, sorted by run index, to this file.
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Bootstrap resamples behind each 95% interval (IQM, median).
+        #[arg(long, value_name = "N", default_value_t = intervals::DEFAULT_RESAMPLES,
+              value_parser = clap::value_parser!(u32).range(1..=intervals::MAX_RESAMPLES as i64))]
+        resamples: u32,
+        /// The seed of the bootstrap's resampling (the same seed, the same intervals).
+        #[arg(long, value_name = "SEED", default_value_t = 0)]
+        bootstrap_seed: u64,
     },
 }
 
@@ -343,7 +351,9 @@ fn run(cli: Cli) -> Result<(), String> {
             let base = experiment.config()?;
             sweep::run(sweep::Args { base, sets, seeds, first_seed, shard, out })
         }
-        Command::Merge { files, out } => sweep::merge(&files, out.as_ref()),
+        Command::Merge { files, out, resamples, bootstrap_seed } => {
+            sweep::merge(&files, out.as_ref(), intervals::Bootstrap { resamples, seed: bootstrap_seed })
+        }
     }
 }
 

@@ -1,9 +1,11 @@
 //! `nestedq sweep` (settings × seeds, optionally one shard of them, one JSON
-//! line per run) and `nestedq merge` (shards back together, with a summary).
+//! line per run) and `nestedq merge` (shards back together, with a summary
+//! and its interval estimates).
 
 use std::path::PathBuf;
 
 use nestedq::Config;
+use nestedq::intervals::Bootstrap;
 use nestedq::summary;
 use nestedq::sweep::{self, Axis, Shard};
 use rayon::prelude::*;
@@ -52,7 +54,7 @@ pub fn run(a: Args) -> Result<(), String> {
 /// Largest shard file `merge` reads (a run's line is a few KB).
 const MAX_RUNS_FILE_BYTES: usize = 256 << 20;
 
-pub fn merge(files: &[PathBuf], out: Option<&PathBuf>) -> Result<(), String> {
+pub fn merge(files: &[PathBuf], out: Option<&PathBuf>, bootstrap: Bootstrap) -> Result<(), String> {
     let mut lines = Vec::new();
     for f in files {
         let text = crate::read_text(f, MAX_RUNS_FILE_BYTES)?;
@@ -65,7 +67,7 @@ pub fn merge(files: &[PathBuf], out: Option<&PathBuf>) -> Result<(), String> {
             lines.push(v);
         }
     }
-    let m = sweep::merge(lines).map_err(|e| e.to_string())?;
+    let m = sweep::merge(lines, bootstrap).map_err(|e| e.to_string())?;
     if let Some(p) = out {
         let text: String = m.lines.iter().map(|l| serde_json::to_string(l).expect("values serialise") + "\n").collect();
         std::fs::write(p, text).map_err(|e| format!("--out {}: {e}", p.display()))?;
