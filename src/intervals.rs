@@ -134,7 +134,7 @@ fn level_ok(resamples: u32, level: f64) -> bool {
 }
 
 /// The interval from resampled statistics: their (1 − level)/2 and
-/// (1 + level)/2 quantiles ([`percentile`]); `None` if any is NaN.
+/// (1 + level)/2 quantiles (`percentile`); `None` if any is NaN.
 fn interval(point: f64, mut stats: Vec<f64>, level: f64) -> Option<Interval> {
     if point.is_nan() || stats.iter().any(|v| v.is_nan()) {
         return None;
@@ -150,10 +150,11 @@ fn interval(point: f64, mut stats: Vec<f64>, level: f64) -> Option<Interval> {
 /// with replacement from that task's runs as it has, pools the draws of all
 /// tasks (in task order) and applies `statistic` to the pool. The interval
 /// is the (1 − level)/2 and (1 + level)/2 quantiles of the resampled
-/// statistics, by numpy's default linear interpolation ([`percentile`]);
-/// the point is `statistic` of all the runs pooled. One task is the plain
-/// bootstrap; a task with one run always draws that run, so a single run
-/// gives the interval `[point, point]`.
+/// statistics by numpy's default `np.percentile` (linear: the virtual index
+/// (m − 1)·q into the m sorted statistics, interpolated between its two
+/// neighbours); the point is `statistic` of all the runs pooled. One task
+/// is the plain bootstrap; a task with one run always draws that run, so a
+/// single run gives the interval `[point, point]`.
 ///
 /// The draws come from `Pcg64Mcg::seed_from_u64(seed)` in a fixed order
 /// (resample by resample, task by task, run by run), so the same inputs,
