@@ -111,6 +111,7 @@ fn a_config_with_every_option_changed_round_trips_through_json() {
         eta_q_crystallised: 0.35,
         initial_q_position_moves: Some(InitialQ::Diameter),
         bottom_up_weight_crystallised: 0.25,
+        position_choices: nestedq::config::PositionChoices::Moves,
     };
     config.world.walls = vec![2, 19];
     config.phases[0].rules.rules.push(Rule {

@@ -464,3 +464,55 @@ fn a_narrow_learner_computes_eq_12_in_f64_and_stores_the_nearest_f32() {
     w.step(&mut world, &rules);
     assert_eq!(w.tables.q[right], exact);
 }
+
+#[test]
+fn a_position_skill_under_moves_chooses_and_bootstraps_over_the_five_moves_only() {
+    use nestedq::config::PositionChoices;
+    let mut t = tiny(3, LearnerConfig { position_choices: PositionChoices::Moves, ..params() });
+    let a = go(2);
+    // Open to A alone in cell 0: the five moves, no skill; a panel skill keeps its skills.
+    let alone = t.n.alone(0, a);
+    assert!((0..PRIMITIVES).all(|u| alone.has(u)) && (PRIMITIVES..t.n.model.choices).all(|u| !alone.has(u)));
+    assert!(t.n.alone(0, blue_floor()).has(go(1)), "a skill that is not a position skill still chooses skills");
+    t.set_q(a, 0, go(1), 9.0); // the largest entry, but a skill: not open to A
+    t.set_q(a, 0, RIGHT, 2.0);
+    t.set_q(a, 1, go(0), 7.0); // not open to A in cell 1 either
+    t.set_q(a, 1, UP, 0.75); // the largest open entry in cell 1
+    t.n.runtime.forced_top = Some(a);
+    let q0 = t.n.tables.q.clone();
+    t.step(0, 1);
+    assert_eq!(t.stack(), [(a, 1)], "A chose Right itself (under \"all\" it would call position 1)");
+    // Eqs. 10–12 as in a_primitive_choice_of_a_skill_is_learned_by_eqs_11_and_12:
+    // r_TOTAL = 0.5 − 1 − 1 = −1.5; e_Q = γ·max over A's open choices in 1
+    // (0.75, not the 7 of position 0) − 2 − 1.5 = −3.125; Q^A(0, Right) = 2 − 1.5625.
+    assert_changes("Q", &q0, &t.n.tables.q, &[(t.qi(a, 0, RIGHT), 0.4375)]);
+
+    let mut all = tiny(3, params());
+    all.set_q(a, 0, go(1), 9.0);
+    all.set_q(a, 0, RIGHT, 2.0);
+    all.set_q(go(1), 0, STAY, 1.0);
+    all.n.runtime.forced_top = Some(a);
+    all.step(0, 0); // the top level's forced A calls position 1, which stays
+    assert_eq!(all.stack()[..2], [(a, 1), (go(1), 1)], "under \"all\" A calls position 1");
+}
+
+#[test]
+fn under_moves_no_position_skill_learns_a_value_for_a_skill_choice_and_under_all_some_do() {
+    use nestedq::config::{PositionChoices, Share};
+    let trained = |position_choices| {
+        let p = LearnerConfig { kappa: 0.1, share: Share::All, position_choices, ..params() };
+        let mut t = tiny(3, p);
+        for _ in 0..20_000 {
+            t.n.step(&mut t.world, &t.rules);
+        }
+        // Q^f(x, u) for every position skill f, cell x and skill choice u.
+        let (cells, nc) = (0..3u32, t.n.model.choices);
+        cells
+            .flat_map(|p| (0..3).flat_map(move |c| (PRIMITIVES..nc).map(move |u| (go(c), p, u))))
+            .map(|(f, p, u)| t.q(f, t.x(p), u))
+            .collect::<Vec<f64>>()
+    };
+    // Never chosen, never bootstrapped over, no run shared with them: at the start value.
+    assert!(trained(PositionChoices::Moves).iter().all(|&q| q == 0.0));
+    assert!(trained(PositionChoices::All).iter().any(|&q| q != 0.0), "the test can fail: under \"all\" they learn");
+}

@@ -7,7 +7,7 @@
 
 use nestedq::config::{
     AcrossCompletion, BottomUpIn, CONFIG_VERSION, Crystallise, Discount, ExternalReward, Gamma, InitialQ,
-    LearnerConfig, LearnerKind, MAX_INITIAL_Q, Phase, Share, Stratify,
+    LearnerConfig, LearnerKind, MAX_INITIAL_Q, Phase, PositionChoices, Share, Stratify,
 };
 use nestedq::rules::{Completion, MAX_REWARD, Rule, RuleSet};
 use nestedq::sim::Learner;
@@ -114,6 +114,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
             0.0..=1.0,
             0.0..=1.0,
             prop_oneof![Just(Gamma::Diameter), (0.0..=1.0).prop_map(Gamma::Value)],
+            prop_oneof![Just(PositionChoices::All), Just(PositionChoices::Moves)],
         ),
         (0.0..=MAX_REWARD, 0.0..=MAX_REWARD, 0.0..=100.0, 0.0..=10.0),
         (1u32..=200, 0u32..=16, any::<bool>()),
@@ -152,7 +153,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
     )
         .prop_map(
             |(
-                (kind, eta_q, eta_b, gamma),
+                (kind, eta_q, eta_b, gamma, position_choices),
                 (cost, r_feat, kappa, w),
                 (max_skill_steps, max_depth, mask_stack),
                 (bin, disc, ext),
@@ -190,6 +191,7 @@ fn learner() -> impl Strategy<Value = LearnerConfig> {
                     eta_q_crystallised,
                     initial_q_position_moves,
                     bottom_up_weight_crystallised,
+                    position_choices,
                 }
             },
         )
@@ -302,6 +304,7 @@ fn the_most_extreme_configuration_stays_finite_over_ten_million_steps() {
         eta_q_crystallised: 0.0,
         initial_q_position_moves: Some(InitialQ::Value(nestedq::config::MAX_INITIAL_Q)),
         bottom_up_weight_crystallised: 0.0,
+        position_choices: PositionChoices::All,
     };
     config.phases[0].rules.default_reward = MAX_REWARD;
     config.phases[0].rules.rules.iter_mut().for_each(|r| r.reward = -MAX_REWARD);

@@ -128,6 +128,7 @@ fn a_version_1_document_with_a_field_beyond_the_paper_is_refused_naming_it() {
         ("learner.eta_q_crystallised", r#""learner": {"eta_q_crystallised": 0.1}"#),
         ("learner.initial_q_position_moves", r#""learner": {"initial_q_position_moves": "zero"}"#),
         ("learner.bottom_up_weight_crystallised", r#""learner": {"bottom_up_weight_crystallised": 0}"#),
+        ("learner.position_choices", r#""learner": {"position_choices": "moves"}"#),
     ] {
         let e = Config::from_json(&format!(r#"{{"version": 1, {json}, {}}}"#, phases())).unwrap_err();
         assert_eq!(e.field, field, "{json}: {e:?}");
@@ -219,6 +220,7 @@ fn bad_version_2_learner_values_are_refused_naming_the_field() {
         (r#"{"gamma": "width"}"#, "learner.gamma", r#"a number in [0, 1) or "diameter""#),
         (r#"{"gamma": 1}"#, "learner.gamma", r#"a number in [0, 1) or "diameter""#),
         (r#"{"gamma": true}"#, "learner.gamma", "diameter"),
+        (r#"{"position_choices": "skills"}"#, "learner.position_choices", "moves"),
         (r#"{"initial_q": 1e9}"#, "learner.initial_q", "[-1000000, 1000000]"),
         (r#"{"crystallise": {"window": 1}}"#, "learner.crystallise.window", "[2, 1000000]"),
         (r#"{"crystallise": {"fade": 1.5}}"#, "learner.crystallise.fade", "[0, 1]"),

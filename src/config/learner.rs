@@ -159,6 +159,10 @@ pub struct LearnerConfig {
     /// crystallisation, nor at the top level, whose choice is B alone.
     #[serde(skip_serializing_if = "is_one")]
     pub bottom_up_weight_crystallised: f64,
+    /// What a position skill chooses among: `"all"` (the paper's) or
+    /// `"moves"` (the recommended learner's).
+    #[serde(skip_serializing_if = "PositionChoices::is_all")]
+    pub position_choices: PositionChoices,
 }
 
 fn is_one(x: &f64) -> bool {
@@ -245,6 +249,25 @@ pub struct Stratify {
 impl Default for Stratify {
     fn default() -> Self {
         Stratify { window: 50, reach: 0.9, keep: 0.5 }
+    }
+}
+
+/// What a position skill chooses among (docs/DESIGN.md §8, "Position
+/// skills that choose only moves").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum PositionChoices {
+    /// Every choice open to a skill, other skills included (the paper's).
+    #[default]
+    All,
+    /// The five primitive moves only: a position skill's feature is one
+    /// cell, reached by moves; its greedy routes use nothing else.
+    Moves,
+}
+
+impl PositionChoices {
+    fn is_all(&self) -> bool {
+        *self == PositionChoices::All
     }
 }
 
@@ -346,6 +369,7 @@ impl Setting {
             eta_q_crystallised: l.eta_q_crystallised,
             initial_q_position_moves: l.initial_q_position_moves,
             bottom_up_weight_crystallised: l.bottom_up_weight_crystallised,
+            position_choices: l.position_choices,
         }
     }
 
@@ -361,6 +385,7 @@ impl Setting {
             eta_q_crystallised,
             initial_q_position_moves,
             bottom_up_weight_crystallised,
+            position_choices,
         } = self.fields();
         LearnerConfig {
             gamma,
@@ -371,6 +396,7 @@ impl Setting {
             eta_q_crystallised,
             initial_q_position_moves,
             bottom_up_weight_crystallised,
+            position_choices,
             ..learner.clone()
         }
     }
@@ -400,6 +426,7 @@ pub struct SettingFields {
     pub eta_q_crystallised: f64,
     pub initial_q_position_moves: Option<InitialQ>,
     pub bottom_up_weight_crystallised: f64,
+    pub position_choices: PositionChoices,
 }
 
 /// The discount γ of Eq. 11 (docs/DESIGN.md §8). Written in JSON as a
@@ -640,6 +667,7 @@ impl Default for LearnerConfig {
             eta_q_crystallised: 1.0,
             initial_q_position_moves: None,
             bottom_up_weight_crystallised: 1.0,
+            position_choices: PositionChoices::All,
         }
     }
 }
@@ -668,6 +696,7 @@ impl LearnerConfig {
             share_across_completion: AcrossCompletion::Terminal,
             eta_q_crystallised: 0.1,
             bottom_up_weight_crystallised: 0.25,
+            position_choices: PositionChoices::Moves,
             ..LearnerConfig::default()
         }
     }

@@ -18,7 +18,7 @@ use crate::world::WorldConfig;
 /// when the format was first written; version 2 adds `world.walls` and the
 /// learner fields beyond the paper (`gamma` `"diameter"`, `initial_q`, `initial_q_position_moves`,
 /// `crystallise`, `share`, `share_across_completion`, `stratify`,
-/// `eta_q_crystallised`, `bottom_up_weight_crystallised`), and a version-2
+/// `eta_q_crystallised`, `bottom_up_weight_crystallised`, `position_choices`), and a version-2
 /// document that leaves a learner field out gets
 /// [`LearnerConfig::recommended`]'s value. The version changes only when a
 /// document a released build wrote would change meaning (docs/DESIGN.md,
@@ -246,6 +246,7 @@ impl Config {
             ("learner.eta_q_crystallised", l.eta_q_crystallised != 1.0),
             ("learner.initial_q_position_moves", l.initial_q_position_moves.is_some()),
             ("learner.bottom_up_weight_crystallised", l.bottom_up_weight_crystallised != 1.0),
+            ("learner.position_choices", l.position_choices != PositionChoices::All),
         ]
         .into_iter()
         .find_map(|(field, set)| set.then_some(field))
@@ -310,7 +311,7 @@ pub fn is_learner_field(name: &str) -> bool {
 
 /// The learner fields that serialise only off the paper's value
 /// (`skip_serializing_if`), each with the paper's value as a document writes it.
-fn paper_values() -> [(&'static str, serde_json::Value); 8] {
+fn paper_values() -> [(&'static str, serde_json::Value); 9] {
     [
         ("initial_q", serde_json::json!("zero")),
         ("crystallise", serde_json::Value::Null),
@@ -320,6 +321,7 @@ fn paper_values() -> [(&'static str, serde_json::Value); 8] {
         ("eta_q_crystallised", serde_json::json!(1.0)),
         ("initial_q_position_moves", serde_json::Value::Null),
         ("bottom_up_weight_crystallised", serde_json::json!(1.0)),
+        ("position_choices", serde_json::json!("all")),
     ]
 }
 

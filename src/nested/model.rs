@@ -62,7 +62,7 @@ impl From<Stored> for Model {
             policy: Policy::default(),
             rows: Rows::every(layout),
         };
-        m.policy = Policy::new(&m.params, m.skills_mask, m.spatial_mask());
+        m.policy = Policy::new(&m.params, m.choices, m.skills_mask, m.spatial_mask());
         m
     }
 }
@@ -108,7 +108,7 @@ impl Model {
                 _ => params.bottom_up_weight,
             })
             .collect();
-        self.policy = Policy::new(params, self.skills_mask, self.spatial_mask());
+        self.policy = Policy::new(params, self.choices, self.skills_mask, self.spatial_mask());
     }
 
     /// The position skills, one per cell (not a field: the model is part
@@ -159,7 +159,7 @@ impl Model {
     /// [`super::Nested::greedy_choice`].
     #[inline]
     pub fn alone(&self, x: StateId, skill: Choice, locked: Mask) -> Mask {
-        self.available_locked(x, 1, Mask::bit(skill), locked)
+        self.available_locked(x, 1, Mask::bit(skill), locked) & self.policy.open(1 + skill - PRIMITIVES)
     }
 
     /// The row of state `x` in the tables ([`Rows`]).

@@ -5,8 +5,9 @@
 //! instead of branching on the configuration. Derived from the parameters
 //! and the layout, so never in a snapshot: rebuilt when a model is loaded.
 
+use crate::choices::PRIMITIVES;
 use crate::choices::{Choice, is_primitive};
-use crate::config::{AcrossCompletion, Discount, ExternalReward, LearnerConfig, Share};
+use crate::config::{AcrossCompletion, Discount, ExternalReward, LearnerConfig, PositionChoices, Share};
 use crate::mask::Mask;
 
 use super::crystal::Crystal;
@@ -25,6 +26,13 @@ pub struct Policy {
     eta_settles: f64,
     b_settles: f64,
     pub(super) share: Sharing,
+    /// Per chooser (0 the top level, 1 + f skill f): the choices it may
+    /// ever choose among (`position_choices`; every choice but for a
+    /// position skill under `"moves"`), ANDed with what is open in a state.
+    open: Vec<Mask>,
+    /// Per choice c: the skills that may choose it, so a run of c is
+    /// shared only with those (docs/DESIGN.md §8).
+    chosen_by: Vec<Mask>,
 }
 
 /// Shared experience (`share`, `share_across_completion`, docs/DESIGN.md §8).
@@ -43,11 +51,18 @@ pub struct Sharing {
 }
 
 impl Policy {
-    /// The options of `params` for a model whose skills are `skills` and
-    /// position skills `spatial`.
-    pub fn new(params: &LearnerConfig, skills: Mask, spatial: Mask) -> Policy {
+    /// The options of `params` for a model of `choices` choices whose skills
+    /// are `skills` and position skills `spatial`.
+    pub fn new(params: &LearnerConfig, choices: usize, skills: Mask, spatial: Mask) -> Policy {
         let share = params.share;
+        let moves_only = match params.position_choices {
+            PositionChoices::All => Mask::EMPTY,
+            PositionChoices::Moves => spatial,
+        };
+        let open = |u: Choice| if moves_only.has(u) { Mask::low(PRIMITIVES) } else { Mask::FULL };
         Policy {
+            open: std::iter::once(Mask::FULL).chain((PRIMITIVES..choices).map(open)).collect(),
+            chosen_by: (0..choices).map(|c| if is_primitive(c) { skills } else { skills & !moves_only }).collect(),
             every_level: params.external_reward == ExternalReward::EveryLevel,
             discount: params.discount,
             eta_settles: params.eta_q_crystallised,
@@ -64,6 +79,19 @@ impl Policy {
                 across: params.share_across_completion,
             },
         }
+    }
+
+    /// The choices chooser `chooser` (0 the top level, 1 + f skill f) may
+    /// choose among.
+    #[inline(always)]
+    pub fn open(&self, chooser: usize) -> Mask {
+        self.open[chooser]
+    }
+
+    /// The skills that may choose `c`.
+    #[inline(always)]
+    pub fn chosen_by(&self, c: Choice) -> Mask {
+        self.chosen_by[c]
     }
 
     /// Eq. 10's r_EXT in the r_TOTAL of returned choice `u`, the arrival

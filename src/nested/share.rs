@@ -160,7 +160,7 @@ fn share_return<V: Value>(m: &Model, t: &mut Tables<V>, below: Mask, with: Mask,
         return;
     }
     let skip = below | !with | ret.above | ret.held | m.holding[x0 as usize] | Mask::bit(c);
-    learn_alone(m, t, !skip & m.skills_mask, ret, tr);
+    learn_alone(m, t, !skip & m.policy.chosen_by(c), ret, tr);
 }
 
 /// Eqs. 7 and 10–13 for every skill f in `learners`, each on `stack`:

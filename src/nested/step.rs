@@ -165,7 +165,7 @@ fn descend<V: Value, A: Access<V>, O: Observer>(
     loop {
         let depth = rt.stack.len();
         let chooser = chooser_of(&rt.stack);
-        let avail = m.available_locked(x, depth, rt.stack_mask, acc.tables().locked());
+        let avail = m.available_locked(x, depth, rt.stack_mask, acc.tables().locked()) & m.policy.open(chooser);
         let u = match rt.forced_top.take() {
             Some(u) if depth == 0 => u,
             forced => {
@@ -298,7 +298,8 @@ pub(super) fn next_max<V: Value>(
         return 0.0;
     }
     let qi = m.q_index(skill, x_w);
-    select::max_with(&t.q[qi..][..m.choices], m.available_locked(x_w, depth, mask, t.locked()), scores)
+    let avail = m.available_locked(x_w, depth, mask, t.locked()) & m.policy.open(1 + skill - PRIMITIVES);
+    select::max_with(&t.q[qi..][..m.choices], avail, scores)
 }
 
 /// Eqs. 11–13 for Q^skill(x_v, u), a choice that took `k` steps, returned

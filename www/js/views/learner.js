@@ -6,7 +6,7 @@
 // defaults of a version-2 experiment), with the one running shown ("custom"
 // when the fields match none); then those fields themselves (initial_q,
 // crystallise, share, share_across_completion, eta_q_crystallised,
-// initial_q_position_moves, bottom_up_weight_crystallised), and the skills
+// initial_q_position_moves, bottom_up_weight_crystallised, position_choices), and the skills
 // crystallisation has frozen (./crystal.js). A field a version-1 experiment
 // cannot hold upgrades it to version 2 (the engine does).
 import { el, select, fmt, numberField } from '../dom.js';
@@ -31,6 +31,8 @@ const CRYSTAL = [
   ['fade', 'fade', 'Factor on the skill\'s exploration scale per window without improvement, in [0, 1].', 'any'],
 ];
 
+/** position_choices: what a position skill chooses among. */
+const POSITION = [['all', 'every choice (the paper\'s)'], ['moves', 'the five moves']];
 const SHARE = [
   ['off', 'off (the paper\'s)'],
   ['primitives', 'primitive steps'],
@@ -100,6 +102,8 @@ export class LearnerPanel {
     this.share.addEventListener('change', () => this.edit((l) => { l.share = this.share.value; }));
     this.acrossCompletion = select(ACROSS, 'true', { id: 'learner-share-across-completion', title: 'Who shared experience tells of the step that completes the task, and of a run during which it was completed (docs/DESIGN.md §8). Such a step is followed by the jump back to the start, which depends on the configuration the state does not show: a skill that looks past it learns of a short cut that exists in one configuration only (measured: position skills that loop between two cells). "with the skills it ends": only the skills whose feature holds on that arrival, which end there and never look past it (a run that completed the task before its end: none). "with none": such experience is only the own of the skills that took it.' });
     this.acrossCompletion.addEventListener('change', () => this.edit((l) => { l.share_across_completion = acrossValue(this.acrossCompletion.value); }));
+    this.position = select(POSITION, 'all', { id: 'learner-position_choices', title: 'What a position skill (one per cell) chooses among (position_choices): every choice open to a skill, other skills included (the paper\'s), or the five primitive moves only (recommended): its feature is one cell, reached by moves, and its greedy routes use nothing else. With moves only its values for other skills are never learned and no skill\'s run is shared with it.' });
+    this.position.addEventListener('change', () => this.edit((l) => { l.position_choices = this.position.value; }));
     this.stratify = el('input', { id: 'learner-stratify', type: 'checkbox', title: 'Stratification (paper §4): a skill is a choice for other skills only once it is mastered (of its last 50 returns, 90 % reached its feature; locked again below 50 %); the top level may always choose it, so it keeps learning. Off: every skill is open to every skill.' });
     this.stratify.addEventListener('change', () => this.edit((l) => {
       // On: the engine's default rule (an empty object takes every default).
@@ -138,6 +142,7 @@ export class LearnerPanel {
       crystalGrid,
       el('div', { class: 'row' }, el('label', { for: 'learner-share', text: 'shared experience' }), this.share),
       el('div', { class: 'row' }, el('label', { for: 'learner-share-across-completion', text: 'a completion is shared' }), this.acrossCompletion),
+      el('div', { class: 'row' }, el('label', { for: 'learner-position_choices', text: 'position skills choose among' }), this.position),
       el('div', { class: 'row' }, this.stratify, el('label', { for: 'learner-stratify', text: 'stratification (mastered skills only, below the top)' })));
     root.append(
       settingBox,
@@ -252,6 +257,8 @@ export class LearnerPanel {
     this.share.value = l.share ?? 'off';
     this.acrossCompletion.value = String(l.share_across_completion ?? true);
     this.acrossCompletion.disabled = this.share.value === 'off';
+    this.position.value = l.position_choices ?? 'all';
+    this.position.disabled = flat;
     this.stratify.checked = (l.stratify ?? null) !== null;
     const p = this.paperWorld;
     const larger = p && config.world.width * config.world.height > p.width * p.height;
