@@ -159,8 +159,8 @@ pub struct LearnerConfig {
     /// crystallisation, nor at the top level, whose choice is B alone.
     #[serde(skip_serializing_if = "is_one")]
     pub bottom_up_weight_crystallised: f64,
-    /// What a position skill chooses among: `"all"` (the paper's) or
-    /// `"moves"` (the recommended learner's).
+    /// What a position skill chooses among: `"all"` (the paper's and the
+    /// recommended learner's) or `"moves"`.
     #[serde(skip_serializing_if = "PositionChoices::is_all")]
     pub position_choices: PositionChoices,
 }
@@ -696,7 +696,6 @@ impl LearnerConfig {
             share_across_completion: AcrossCompletion::Terminal,
             eta_q_crystallised: 0.1,
             bottom_up_weight_crystallised: 0.25,
-            position_choices: PositionChoices::Moves,
             ..LearnerConfig::default()
         }
     }

@@ -9,4 +9,4 @@ pub const EQ16_SEED7_20K: u64 = 0x0358_e668_5912_0c1d;
 pub const FLAT_TRANSFER_SEED3_20K: u64 = 0xf471_3e40_de7e_8e1c;
 /// rooms as the preset writes it (a version-2 document: walls, the
 /// recommended learner), seed 7, after 20,000 steps.
-pub const ROOMS_SEED7_20K: u64 = 0x7a03_40a8_8bfc_d51d;
+pub const ROOMS_SEED7_20K: u64 = 0xb02f_7d4d_8e8c_552e;

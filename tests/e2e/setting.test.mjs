@@ -56,7 +56,7 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   assert.deepEqual(all.map((s) => s.eta_q_crystallised), [1, 0.1]);
   assert.deepEqual(all.map((s) => s.initial_q_position_moves), [null, 'zero']);
   assert.deepEqual(all.map((s) => s.bottom_up_weight_crystallised), [1, 0.25]);
-  assert.deepEqual(all.map((s) => s.position_choices), ['all', 'moves']);
+  assert.deepEqual(all.map((s) => s.position_choices), ['all', 'all']);
   assert.deepEqual(all.map((s) => s.gamma), [0.9, 'diameter']);
   assert.deepEqual([recommended.crystallise.window, recommended.crystallise.fade], [800, 0.85]);
   assert.equal(await page.locator('#learner-setting option').count(), 3, 'the two settings and custom');
@@ -116,11 +116,11 @@ test('the setting selector switches paper-literal ↔ recommended live and the l
   await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
 
   // What the position skills choose among: live, and the link follows.
-  assert.equal(await page.locator('#learner-position_choices').inputValue(), 'moves');
-  await page.selectOption('#learner-position_choices', 'all');
-  await page.waitForFunction(() => window.playground.experiment.config.learner.position_choices === 'all');
+  assert.equal(await page.locator('#learner-position_choices').inputValue(), 'all');
+  await page.selectOption('#learner-position_choices', 'moves');
+  await page.waitForFunction(() => window.playground.experiment.config.learner.position_choices === 'moves');
   assert.equal(await running(page), 'custom');
-  assert.equal((await linked(page)).learner.position_choices, 'all');
+  assert.equal((await linked(page)).learner.position_choices, 'moves');
   await page.selectOption('#learner-setting', 'recommended');
   await page.waitForFunction(() => window.playground.experiment.setting() === 'recommended');
 
