@@ -494,29 +494,8 @@ impl Serialize for Gamma {
 
 impl<'de> Deserialize<'de> for Gamma {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = Gamma;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a number in [0, 1) or \"diameter\"")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Gamma, E> {
-                match v {
-                    "diameter" => Ok(Gamma::Diameter),
-                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
-                }
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Gamma, E> {
-                Ok(Gamma::Value(v))
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Gamma, E> {
-                Ok(Gamma::Value(v as f64))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Gamma, E> {
-                Ok(Gamma::Value(v as f64))
-            }
-        }
-        d.deserialize_any(V)
+        let word = |w: &str| (w == "diameter").then_some(Gamma::Diameter);
+        d.deserialize_any(WordOrNumber { expecting: "a number in [0, 1) or \"diameter\"", word, number: Gamma::Value })
     }
 }
 
@@ -583,30 +562,42 @@ impl Serialize for InitialQ {
 
 impl<'de> Deserialize<'de> for InitialQ {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = InitialQ;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("\"zero\", \"diameter\" or a number")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<InitialQ, E> {
-                match v {
-                    "zero" => Ok(InitialQ::Zero),
-                    "diameter" => Ok(InitialQ::Diameter),
-                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
-                }
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<InitialQ, E> {
-                Ok(InitialQ::Value(v))
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<InitialQ, E> {
-                Ok(InitialQ::Value(v as f64))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<InitialQ, E> {
-                Ok(InitialQ::Value(v as f64))
-            }
-        }
-        d.deserialize_any(V)
+        let word = |w: &str| match w {
+            "zero" => Some(InitialQ::Zero),
+            "diameter" => Some(InitialQ::Diameter),
+            _ => None,
+        };
+        d.deserialize_any(WordOrNumber {
+            expecting: "\"zero\", \"diameter\" or a number",
+            word,
+            number: InitialQ::Value,
+        })
+    }
+}
+
+/// A JSON value that is one of some words or a number ([`Gamma`], [`InitialQ`]).
+struct WordOrNumber<T, W: Fn(&str) -> Option<T>> {
+    expecting: &'static str,
+    word: W,
+    number: fn(f64) -> T,
+}
+
+impl<T, W: Fn(&str) -> Option<T>> serde::de::Visitor<'_> for WordOrNumber<T, W> {
+    type Value = T;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(self.expecting)
+    }
+    fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<T, E> {
+        (self.word)(v).ok_or_else(|| E::invalid_value(serde::de::Unexpected::Str(v), &self))
+    }
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<T, E> {
+        Ok((self.number)(v))
+    }
+    fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<T, E> {
+        Ok((self.number)(v as f64))
+    }
+    fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<T, E> {
+        Ok((self.number)(v as f64))
     }
 }
 
