@@ -210,6 +210,9 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     assert_eq!(get(&settings.get(1), "initial_q_position_moves").as_string().as_deref(), Some("zero"));
     assert_eq!(get(&settings.get(1), "bottom_up_weight_crystallised").as_f64(), Some(0.25));
     assert_eq!(get(&settings.get(1), "initial_q").as_string().as_deref(), Some("diameter"));
+    assert_eq!(get(&settings.get(1), "gamma").as_string().as_deref(), Some("diameter"));
+    assert_eq!(get(&settings.get(0), "gamma").as_f64(), Some(0.9));
+    assert_eq!(get(&settings.get(1), "position_choices").as_string().as_deref(), Some("all"));
     assert_eq!(get(&settings.get(0), "share").as_string().as_deref(), Some("off"));
     assert_eq!(get(&settings.get(0), "share_across_completion").as_bool(), Some(true));
     assert_eq!(get(&settings.get(0), "initial_q").as_string().as_deref(), Some("zero"));
@@ -217,17 +220,14 @@ fn walls_free_cells_settings_and_crystallisation_read() {
     // The recommended fields, given to the version-1 experiment live.
     let mut learner: serde_json::Value =
         serde_json::from_str::<serde_json::Value>(&v1.config_json()).unwrap()["learner"].clone();
-    for field in [
-        "initial_q",
-        "crystallise",
-        "share",
-        "share_across_completion",
-        "eta_q_crystallised",
-        "initial_q_position_moves",
-        "bottom_up_weight_crystallised",
-    ] {
-        learner[field] =
-            serde_json::from_str(&js_sys::JSON::stringify(&get(&settings.get(1), field)).unwrap().as_string().unwrap())
+    let recommended = js_sys::Object::from(settings.get(1));
+    for key in js_sys::Object::keys(&recommended).iter() {
+        let field = key.as_string().unwrap();
+        if field == "name" || field == "about" {
+            continue;
+        }
+        learner[&field] =
+            serde_json::from_str(&js_sys::JSON::stringify(&get(&recommended, &field)).unwrap().as_string().unwrap())
                 .unwrap();
     }
     v1.set_learner(&learner.to_string()).unwrap();
