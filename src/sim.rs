@@ -36,6 +36,15 @@ impl Learner {
         }
     }
 
+    /// The parameters it was built with ([`LearnerConfig::for_world`]).
+    fn params(&self) -> &LearnerConfig {
+        match self {
+            Learner::Nested(n) => &n.model.params,
+            Learner::Narrow(n) => &n.model.params,
+            Learner::Flat(f) => &f.params,
+        }
+    }
+
     pub fn stats(&self) -> &Stats {
         match self {
             Learner::Nested(n) => &n.stats,
@@ -236,21 +245,23 @@ impl Simulation {
         if *self.world.config() != self.config.world {
             return Err(ConfigError::new("world", "does not match config.world"));
         }
-        let (kind, params) = match &self.learner {
+        let kind = match &self.learner {
             Learner::Nested(n) => {
                 n.check(self.world.config(), self.world.layout())?;
-                (LearnerKind::Nested, &n.model.params)
+                LearnerKind::Nested
             }
             Learner::Narrow(n) => {
                 n.check(self.world.config(), self.world.layout())?;
-                (LearnerKind::Nested, &n.model.params)
+                LearnerKind::Nested
             }
             Learner::Flat(f) => {
                 f.check(self.world.layout())?;
-                (LearnerKind::Flat, &f.params)
+                LearnerKind::Flat
             }
         };
-        if kind != self.config.learner.kind || *params != self.config.learner.for_world(self.world.config()) {
+        if kind != self.config.learner.kind
+            || *self.learner.params() != self.config.learner.for_world(self.world.config())
+        {
             return Err(ConfigError::new("learner", "does not match config.learner"));
         }
         crate::error::check_int("phase", self.phase, 0, self.config.phases.len() - 1)?;
@@ -277,7 +288,7 @@ impl Simulation {
         }
         // A "diameter" γ follows the world's width.
         let params = config.learner.for_world(next.config());
-        if params != self.config.learner.for_world(self.world.config()) {
+        if params != *self.learner.params() {
             self.learner.set_params(&params);
         }
         self.world = next;

@@ -159,7 +159,7 @@ impl Model {
     /// [`super::Nested::greedy_choice`].
     #[inline]
     pub fn alone(&self, x: StateId, skill: Choice, locked: Mask) -> Mask {
-        self.available_locked(x, 1, Mask::bit(skill), locked) & self.policy.open(1 + skill - PRIMITIVES)
+        self.available_locked(x, 1, Mask::bit(skill), locked) & self.policy.open_to(skill)
     }
 
     /// The row of state `x` in the tables ([`Rows`]).

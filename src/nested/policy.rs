@@ -88,6 +88,12 @@ impl Policy {
         self.open[chooser]
     }
 
+    /// The choices skill `skill` may choose among ([`Policy::open`] of its chooser number).
+    #[inline(always)]
+    pub fn open_to(&self, skill: Choice) -> Mask {
+        self.open[1 + skill - PRIMITIVES]
+    }
+
     /// The skills that may choose `c`.
     #[inline(always)]
     pub fn chosen_by(&self, c: Choice) -> Mask {

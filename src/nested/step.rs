@@ -298,7 +298,7 @@ pub(super) fn next_max<V: Value>(
         return 0.0;
     }
     let qi = m.q_index(skill, x_w);
-    let avail = m.available_locked(x_w, depth, mask, t.locked()) & m.policy.open(1 + skill - PRIMITIVES);
+    let avail = m.available_locked(x_w, depth, mask, t.locked()) & m.policy.open_to(skill);
     select::max_with(&t.q[qi..][..m.choices], avail, scores)
 }
 
