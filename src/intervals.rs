@@ -65,10 +65,8 @@ impl Estimates {
     /// Both statistics of one task's runs, resampled as `b` says at
     /// [`DEFAULT_LEVEL`]; `None` for no runs or a non-finite value.
     pub fn of(runs: &[f64], b: Bootstrap) -> Option<Estimates> {
-        Some(Estimates {
-            iqm: bootstrap_ci(&[runs], iqm, b.resamples, b.seed, DEFAULT_LEVEL)?,
-            median: bootstrap_ci(&[runs], median, b.resamples, b.seed, DEFAULT_LEVEL)?,
-        })
+        let [iqm, median] = bootstrap_cis(&[runs], [iqm, median], b.resamples, b.seed, DEFAULT_LEVEL)?;
+        Some(Estimates { iqm, median })
     }
 }
 
@@ -121,12 +119,14 @@ fn percentile(s: &[f64], q: f64) -> f64 {
     if t >= 0.5 { b - (b - a) * (1.0 - t) } else { a + (b - a) * t }
 }
 
-/// The indices of one stratified resample: for every task in turn, as many
-/// draws with replacement from its runs as it has runs, each uniform by
-/// `random_range` over `u32` (the same draws on every platform).
-fn draw(rng: &mut Pcg64Mcg, n: usize, into: &mut Vec<usize>) {
-    into.clear();
-    into.extend((0..n).map(|_| rng.random_range(0..n as u32) as usize));
+/// One task's share of a resample, appended to `into`: as many draws with
+/// replacement from `runs` as it has, each index uniform by `random_range`
+/// over `u32` (the same draws on every platform); `idx` is scratch.
+fn resample_into(rng: &mut Pcg64Mcg, runs: &[f64], idx: &mut Vec<usize>, into: &mut Vec<f64>) {
+    let n = runs.len();
+    idx.clear();
+    idx.extend((0..n).map(|_| rng.random_range(0..n as u32) as usize));
+    into.extend(idx.iter().map(|&i| runs[i]));
 }
 
 fn level_ok(resamples: u32, level: f64) -> bool {
@@ -168,23 +168,40 @@ pub fn bootstrap_ci(
     seed: u64,
     level: f64,
 ) -> Option<Interval> {
+    bootstrap_cis(tasks, [statistic], resamples, seed, level).map(|[i]| i)
+}
+
+/// [`bootstrap_ci`] of several statistics over the same resamples: each
+/// interval is the one [`bootstrap_ci`] gives for its statistic with this
+/// seed, the draws made once. `None` as there, if for any statistic.
+pub fn bootstrap_cis<const N: usize>(
+    tasks: &[&[f64]],
+    statistics: [fn(&[f64]) -> f64; N],
+    resamples: u32,
+    seed: u64,
+    level: f64,
+) -> Option<[Interval; N]> {
     if tasks.is_empty() || tasks.iter().any(|t| t.is_empty() || !all_finite(t)) || !level_ok(resamples, level) {
         return None;
     }
     let pooled: Vec<f64> = tasks.concat();
     let mut rng = Pcg64Mcg::seed_from_u64(seed);
     let (mut pool, mut idx) = (Vec::with_capacity(pooled.len()), Vec::new());
-    let stats = (0..resamples)
-        .map(|_| {
-            pool.clear();
-            for t in tasks {
-                draw(&mut rng, t.len(), &mut idx);
-                pool.extend(idx.iter().map(|&i| t[i]));
-            }
-            statistic(&pool)
-        })
-        .collect();
-    interval(statistic(&pooled), stats, level)
+    let mut stats = statistics.map(|_| Vec::with_capacity(resamples as usize));
+    for _ in 0..resamples {
+        pool.clear();
+        for t in tasks {
+            resample_into(&mut rng, t, &mut idx, &mut pool);
+        }
+        for (s, f) in stats.iter_mut().zip(statistics) {
+            s.push(f(&pool));
+        }
+    }
+    let mut out = [Interval { point: 0.0, low: 0.0, high: 0.0 }; N];
+    for ((o, s), f) in out.iter_mut().zip(stats).zip(statistics) {
+        *o = interval(f(&pooled), s, level)?;
+    }
+    Some(out)
 }
 
 /// The probability that a run of A scores more than a run of B, as rliable
@@ -249,12 +266,10 @@ pub fn probability_of_improvement_ci(
         .map(|_| {
             let mut sum = 0.0;
             for (a, b) in tasks {
-                draw(&mut rng, a.len(), &mut idx);
                 ra.clear();
-                ra.extend(idx.iter().map(|&i| a[i]));
-                draw(&mut rng, b.len(), &mut idx);
+                resample_into(&mut rng, a, &mut idx, &mut ra);
                 rb.clear();
-                rb.extend(idx.iter().map(|&i| b[i]));
+                resample_into(&mut rng, b, &mut idx, &mut rb);
                 sum += pairs_above(&ra, &rb) / (a.len() as f64 * b.len() as f64);
             }
             sum / tasks.len() as f64
